@@ -1,0 +1,1 @@
+//! body stage (in progress).

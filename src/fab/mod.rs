@@ -1,0 +1,1 @@
+//! fab stage (in progress).

@@ -1,0 +1,30 @@
+//! # mosculp: motion in, sculptures, motion volumes and printable solids out
+//!
+//! The library is a pipeline of stages, each a module that imports only the ones before it:
+//!
+//! ```text
+//! motion (BVH, forward kinematics, body parts)  mesh (triangle meshes, metrics, marching cubes)
+//!        \                                        /
+//!         body (limb capsules) -> sculpt (one motion) / volumes (a set of takes)
+//!                                   -> fab (print preparation) -> export (STL, 3MF, GLB)
+//! ```
+//!
+//! ## Conventions (stated once, linked from items)
+//! - World geometry is in **metres**, time in **seconds**, angles in **radians**.
+//! - **+Z is up** inside the library. BVH files (usually Y-up) are converted on read; glTF
+//!   (Y-up) is converted on write.
+//! - From [`fab`] on, a print job is in **millimetres**, and its type says so.
+//! - Signed distance fields are **negative inside**.
+//! - Triangles wind **counter-clockwise seen from outside** (outward normals).
+//! - Colours are linear RGBA in `[0, 1]`; writers convert to sRGB where a format asks for it.
+//! - `f64` throughout the geometry core; `f32` only at the GPU and glTF edges.
+#![warn(missing_docs)]
+
+pub mod body;
+pub mod cli;
+pub mod export;
+pub mod fab;
+pub mod mesh;
+pub mod motion;
+pub mod sculpt;
+pub mod volumes;

@@ -1,0 +1,113 @@
+//! Skeletons and motions: BVH reading and writing, forward kinematics, canonical body parts,
+//! frame ranges, resampling and length units.
+//!
+//! A [`Motion`] keeps the channel values exactly as the file had them (file units, file axes)
+//! and converts at the edge: [`Motion::joint_transforms`] and [`Motion::joint_positions`] give
+//! world poses in metres with +Z up (see the crate conventions).
+//!
+//! This module imports no other module of the crate.
+
+use nalgebra::{Isometry3, Point3, Vector3};
+
+/// One of the six BVH channel kinds; the order of a joint's channels is the file's order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Channel {
+    /// Translation along the file's X axis, in file length units.
+    Xposition,
+    /// Translation along the file's Y axis, in file length units.
+    Yposition,
+    /// Translation along the file's Z axis, in file length units.
+    Zposition,
+    /// Rotation about the file's X axis, in degrees (as BVH stores it).
+    Xrotation,
+    /// Rotation about the file's Y axis, in degrees.
+    Yrotation,
+    /// Rotation about the file's Z axis, in degrees.
+    Zrotation,
+}
+
+/// A joint of a skeleton. `End Site`s are joints too, with no channels and `is_end_site` set,
+/// so that bone tips (head top, finger tips, toes) can be reached like any joint.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    /// Name as written in the file (end sites get `"<parent> End"`).
+    pub name: String,
+    /// Index of the parent joint; `None` for the root. Always smaller than this joint's index.
+    pub parent: Option<usize>,
+    /// Offset from the parent in the parent's frame, in file units and file axes.
+    pub offset: Vector3<f64>,
+    /// Channels in file order; empty for end sites.
+    pub channels: Vec<Channel>,
+    /// Whether this joint came from an `End Site` block.
+    pub is_end_site: bool,
+}
+
+/// A joint hierarchy in topological order (parents before children).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Skeleton {
+    /// Joints, parents before children; index 0 is the root.
+    pub joints: Vec<Joint>,
+}
+
+/// Which file axis points up. BVH files are usually Y-up; the library is Z-up.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum UpAxis {
+    /// File +Y is up (the BVH convention; CMU, Mixamo). Mapped to world by (x, y, z) -> (x, -z, y).
+    #[default]
+    Y,
+    /// File +Z is up (some exporters). Mapped to world unchanged.
+    Z,
+}
+
+/// A length unit of a motion file, as a scale factor to metres.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LengthUnit {
+    /// Metres.
+    Metre,
+    /// Centimetres.
+    Centimetre,
+    /// Millimetres.
+    Millimetre,
+    /// Inches.
+    Inch,
+    /// CMU motion-capture units: 1/0.45 inch (= 0.056444 m), as CMU's ASF files declare.
+    Cmu,
+}
+
+impl LengthUnit {
+    /// Metres per file unit.
+    pub fn metres(self) -> f64 {
+        match self {
+            LengthUnit::Metre => 1.0,
+            LengthUnit::Centimetre => 0.01,
+            LengthUnit::Millimetre => 0.001,
+            LengthUnit::Inch => 0.0254,
+            LengthUnit::Cmu => 0.0254 / 0.45,
+        }
+    }
+}
+
+/// A skeletal motion: a skeleton, one row of channel values per frame, and how the file's
+/// units and axes map to the world.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Motion {
+    /// The joint hierarchy.
+    pub skeleton: Skeleton,
+    /// Channel values, one `Vec` per frame, in the order the joints and their channels appear.
+    /// Positions in file units, rotations in degrees, exactly as read.
+    pub frames: Vec<Vec<f64>>,
+    /// Seconds between frames (BVH `Frame Time`); always finite and positive.
+    pub frame_time: f64,
+    /// The file's length unit.
+    pub unit: LengthUnit,
+    /// The file's up axis.
+    pub up: UpAxis,
+    /// Where the motion came from (file name, or a description), for messages and metadata.
+    pub source: String,
+}
+
+/// World pose of one frame: one rigid transform per joint (metres, +Z up).
+pub type Pose = Vec<Isometry3<f64>>;
+
+/// Joint positions of one frame in world metres, +Z up, indexed like [`Skeleton::joints`].
+pub type JointPositions = Vec<Point3<f64>>;

@@ -1,0 +1,1 @@
+//! sculpt stage (in progress).

@@ -1,0 +1,1 @@
+//! volumes stage (in progress).
