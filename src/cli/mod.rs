@@ -1,3 +1,44 @@
-//! The `mosculp` command line (in progress).
-/// Entry point of the binary.
-pub fn main() -> std::process::ExitCode { std::process::ExitCode::SUCCESS }
+//! The `mosculp` command line: clap definitions ([`args`]), and one file per command that
+//! resolves its flags into library options, runs the library, and reports to people or as
+//! JSON. No geometry lives here.
+
+pub mod args;
+mod motion_input;
+mod progress;
+mod sculpt_cmd;
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+use args::{Cli, Command};
+
+/// Runs the binary: parses the command line, runs the command, prints errors with their
+/// causes, and returns the documented exit code ([`args::EXIT_CODES`]).
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    match run(&cli) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e}");
+            for cause in e.chain().skip(1) {
+                eprintln!("  caused by: {cause}");
+            }
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn run(cli: &Cli) -> anyhow::Result<ExitCode> {
+    match &cli.command {
+        Command::Sculpt(args) => sculpt_cmd::run(args)?,
+    }
+    Ok(ExitCode::SUCCESS)
+}

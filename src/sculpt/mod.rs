@@ -1,1 +1,253 @@
-//! sculpt stage (in progress).
+//! One motion in, one sculpture out (MoSculp, seed 000, chapter 3, for skeletal input).
+//!
+//! The flow: forward kinematics of every frame -> the limb model of the chosen parts ->
+//! poses sampled so no joint moves more than a voxel between two of them -> primitives
+//! (round cones for the swept style, thick contour strips for the ribbon style) written into
+//! one labelled distance field -> marching cubes -> vertex colours from the labels -> Taubin
+//! smoothing. Keyframe figures are meshed the same way, one field each.
+//!
+//! Imports `motion`, `mesh` and `body`.
+
+mod colors;
+mod labelled_field;
+mod options;
+mod primitive;
+mod time_samples;
+
+use nalgebra::{Point3, Vector3};
+use thiserror::Error;
+
+pub use colors::{part_color, time_color, NEUTRAL};
+pub use labelled_field::{Labelled, LabelledField};
+pub use options::{ColorMode, SculptOptions, Style, DEFAULT_VOXELS_ALONG_LONGEST_SIDE};
+pub use primitive::{closest_point_on_triangle, PreparedCone, Primitive, ThickTriangle};
+pub use time_samples::{sample_poses, TimeSample};
+
+use crate::body::{back_contour, view_direction, BodyModel};
+use crate::mesh::{taubin_smooth, Mesh, Part, Scene};
+use crate::motion::{BodyPart, Motion, MotionError};
+
+/// Largest grid a sculpture may sample (about 2.4 GB of labelled samples).
+pub const MAX_GRID_SAMPLES: usize = 200_000_000;
+
+/// Why a sculpture could not be made.
+#[derive(Debug, Error)]
+pub enum SculptError {
+    /// The motion or the part selection is unusable.
+    #[error(transparent)]
+    Motion(#[from] MotionError),
+    /// The motion has no frames.
+    #[error("the motion '{0}' has no frames to sculpt")]
+    EmptyMotion(String),
+    /// No body part was selected.
+    #[error("no body parts selected")]
+    NoParts,
+    /// An option is out of range.
+    #[error("option {name}: {message}")]
+    BadOption {
+        /// The option's name as the user sees it.
+        name: &'static str,
+        /// What is wrong.
+        message: String,
+    },
+    /// The voxel is too small for the sculpture's size.
+    #[error("a {voxel_mm:.2} mm voxel needs {samples} samples for this sculpture (limit {limit}); use a larger --voxel")]
+    GridTooLarge {
+        /// The voxel edge asked for, millimetres.
+        voxel_mm: f64,
+        /// Samples the grid would need.
+        samples: usize,
+        /// The limit, [`MAX_GRID_SAMPLES`].
+        limit: usize,
+    },
+}
+
+/// A sculpture and the facts of how it was made.
+#[derive(Clone, Debug)]
+pub struct Sculpture {
+    /// The sculpture part first, then one part per keyframe figure.
+    pub scene: Scene,
+    /// Voxel edge used, metres.
+    pub voxel: f64,
+    /// Frames of the motion used.
+    pub frames: usize,
+    /// Poses swept (after skipping still frames and filling fast ones).
+    pub samples: usize,
+}
+
+/// Sculpts `motion` with default options (whole body, swept, coloured by time).
+///
+/// # Errors
+/// See [`sculpt_with`].
+pub fn sculpt(motion: &Motion) -> Result<Sculpture, SculptError> {
+    sculpt_with(motion, &SculptOptions::default())
+}
+
+/// Sculpts `motion` with `options`.
+///
+/// ```no_run
+/// let motion = mosculp::motion::default_motion();
+/// let sculpture = mosculp::sculpt::sculpt(&motion).unwrap();
+/// assert!(sculpture.scene.parts[0].mesh.is_watertight());
+/// ```
+///
+/// # Errors
+/// [`SculptError`] for an empty motion, a part the skeleton lacks, a bad option, or a voxel
+/// too small for the sculpture's size.
+pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture, SculptError> {
+    validate(options)?;
+    if motion.frame_count() == 0 {
+        return Err(SculptError::EmptyMotion(motion.source.clone()));
+    }
+    let body = BodyModel::with(motion, &options.parts, &options.body)?;
+    let frames = motion.all_joint_positions();
+    let used_joints: Vec<usize> = body.limbs.iter().flat_map(|l| [l.bone.start, l.bone.end]).collect();
+    let margin = body.max_radius() * options.figure_scale.max(1.0);
+    let (lo, hi) = joint_bounds(&frames, &used_joints, margin);
+    let voxel = options.voxel.unwrap_or_else(|| (hi - lo).max() / DEFAULT_VOXELS_ALONG_LONGEST_SIDE);
+    let samples = sample_poses(&frames, motion.frame_time, &used_joints, voxel);
+    let duration = (motion.frame_count() - 1) as f64 * motion.frame_time;
+    let relative = |t: f64| if duration > 0.0 { t / duration } else { 0.0 };
+
+    let mut field = new_field(&lo, &hi, voxel)?;
+    match options.style {
+        Style::Swept => {
+            let cones: Vec<_> = samples
+                .iter()
+                .flat_map(|s| {
+                    body.shapes(&s.joints).enumerate().map(move |(part, cone)| Labelled { shape: PreparedCone::new(cone), time: s.time as f32, part: part as u16 })
+                })
+                .collect();
+            field.add(&cones);
+        }
+        Style::Ribbon => {
+            let thickness = options.ribbon_thickness.unwrap_or(3.0 * voxel);
+            let root_path: Vec<_> = frames.iter().map(|f| f[0]).collect();
+            let view = view_direction(&root_path, facing(motion, &frames[0]));
+            field.add(&ribbon_strips(&body, &samples, &view, thickness));
+        }
+    }
+    let colour_of = |time: f32, part: u16| match options.color {
+        ColorMode::Time => time_color(relative(time as f64)),
+        ColorMode::Part => part_color(body.limbs[part as usize].bone.part as usize),
+    };
+    let mut scene = Scene::default();
+    let sculpture = labelled_mesh(&field, &colour_of, options.smoothing);
+    scene.parts.push(Part { name: format!("sculpture ({})", parts_label(&options.parts)), mesh: sculpture, color: NEUTRAL });
+
+    for (k, frame) in figure_frames(motion.frame_count(), options.figures).into_iter().enumerate() {
+        let time = frame as f64 * motion.frame_time;
+        let cones: Vec<_> = body
+            .shapes(&frames[frame])
+            .enumerate()
+            .map(|(part, cone)| Labelled { shape: PreparedCone::new(cone.scaled_radii(options.figure_scale)), time: time as f32, part: part as u16 })
+            .collect();
+        let (flo, fhi) = joint_bounds(&frames[frame..=frame], &used_joints, margin);
+        let mut figure_field = new_field(&flo, &fhi, voxel)?;
+        figure_field.add(&cones);
+        let mesh = labelled_mesh(&figure_field, &colour_of, options.smoothing);
+        let color = time_color(relative(time));
+        scene.parts.push(Part { name: format!("figure {} (frame {frame}, {time:.2} s)", k + 1), mesh, color });
+    }
+    Ok(Sculpture { scene, voxel, frames: motion.frame_count(), samples: samples.len() })
+}
+
+fn validate(options: &SculptOptions) -> Result<(), SculptError> {
+    if options.parts.is_empty() {
+        return Err(SculptError::NoParts);
+    }
+    let positive = |name: &'static str, v: Option<f64>| match v {
+        Some(v) if !(v.is_finite() && v > 0.0) => Err(SculptError::BadOption { name, message: format!("must be a positive length, got {v}") }),
+        _ => Ok(()),
+    };
+    positive("--voxel", options.voxel)?;
+    positive("--thickness", options.ribbon_thickness)?;
+    positive("figure scale", Some(options.figure_scale))?;
+    positive("radius scale", Some(options.body.radius_scale))?;
+    Ok(())
+}
+
+/// Bounds of the used joints over `frames`, grown by `margin` metres.
+fn joint_bounds(frames: &[Vec<Point3<f64>>], joints: &[usize], margin: f64) -> (Point3<f64>, Point3<f64>) {
+    let mut lo = Point3::from(Vector3::repeat(f64::INFINITY));
+    let mut hi = Point3::from(Vector3::repeat(f64::NEG_INFINITY));
+    for frame in frames {
+        for &j in joints {
+            lo = lo.inf(&frame[j]);
+            hi = hi.sup(&frame[j]);
+        }
+    }
+    let m = Vector3::repeat(margin);
+    (lo - m, hi + m)
+}
+
+/// A field covering `[lo, hi]` with a margin of three voxels, so the surface is inside it.
+fn new_field(lo: &Point3<f64>, hi: &Point3<f64>, voxel: f64) -> Result<LabelledField, SculptError> {
+    let origin = lo - Vector3::repeat(3.0 * voxel);
+    let size = (hi - lo) + Vector3::repeat(6.0 * voxel);
+    let dims = [0, 1, 2].map(|a| (size[a] / voxel).ceil() as usize + 1);
+    let samples = dims.iter().try_fold(1usize, |acc, &d| acc.checked_mul(d)).unwrap_or(usize::MAX);
+    if samples > MAX_GRID_SAMPLES {
+        return Err(SculptError::GridTooLarge { voxel_mm: voxel * 1000.0, samples, limit: MAX_GRID_SAMPLES });
+    }
+    Ok(LabelledField::new(origin, voxel, dims))
+}
+
+/// Meshes a field, colours its vertices from the labels, and smooths it.
+fn labelled_mesh(field: &LabelledField, colour_of: &dyn Fn(f32, u16) -> crate::mesh::Rgba, smoothing: usize) -> Mesh {
+    let (surface, times, parts) = field.mesh();
+    let mut mesh = surface.mesh;
+    mesh.colors = Some(times.iter().zip(&parts).map(|(&t, &p)| colour_of(t, p)).collect());
+    if smoothing > 0 {
+        taubin_smooth(&mut mesh, smoothing, 0.5, -0.53);
+    }
+    mesh
+}
+
+/// Thick strips joining each limb's back contour at consecutive samples (two triangles per
+/// limb and pair of samples).
+fn ribbon_strips(body: &BodyModel, samples: &[TimeSample], view: &Vector3<f64>, thickness: f64) -> Vec<Labelled<ThickTriangle>> {
+    let contours: Vec<Vec<[Point3<f64>; 2]>> = samples.iter().map(|s| body.shapes(&s.joints).map(|c| back_contour(&c, view)).collect()).collect();
+    let half_thickness = thickness / 2.0;
+    let mut strips = Vec::new();
+    for (k, pair) in contours.windows(2).enumerate() {
+        let time = samples[k].time as f32;
+        for (part, (c0, c1)) in pair[0].iter().zip(&pair[1]).enumerate() {
+            for corners in [[c0[0], c0[1], c1[1]], [c0[0], c1[1], c1[0]]] {
+                strips.push(Labelled { shape: ThickTriangle { corners, half_thickness }, time, part: part as u16 });
+            }
+        }
+    }
+    if contours.len() == 1 {
+        // One pose: the contours themselves, as thin strips.
+        for (part, c) in contours[0].iter().enumerate() {
+            strips.push(Labelled { shape: ThickTriangle { corners: [c[0], c[1], c[1]], half_thickness }, time: 0.0, part: part as u16 });
+        }
+    }
+    strips
+}
+
+/// The body's forward direction at one pose, from its hips (left to right, turned about +Z).
+fn facing(motion: &Motion, joints: &[Point3<f64>]) -> Option<Vector3<f64>> {
+    let pelvis = motion.skeleton.bone(BodyPart::Pelvis).ok()?;
+    let right = joints[pelvis.end] - joints[pelvis.start];
+    Vector3::z().cross(&right).try_normalize(1e-9)
+}
+
+/// `count` frames evenly spaced over `frame_count`, first and last included.
+fn figure_frames(frame_count: usize, count: usize) -> Vec<usize> {
+    match count {
+        0 => Vec::new(),
+        1 => vec![frame_count / 2],
+        _ => (0..count).map(|k| ((k * (frame_count - 1)) as f64 / (count - 1) as f64).round() as usize).collect(),
+    }
+}
+
+/// A short label of the selected parts for the sculpture's name.
+fn parts_label(parts: &[BodyPart]) -> String {
+    if parts.len() == BodyPart::ALL.len() {
+        "whole body".to_owned()
+    } else {
+        parts.iter().map(|p| p.name()).collect::<Vec<_>>().join(", ")
+    }
+}

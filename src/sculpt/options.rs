@@ -1,0 +1,71 @@
+//! What a sculpture is made of and how finely: the options of [`super::sculpt_with`].
+
+use crate::body::BodyOptions;
+use crate::motion::BodyPart;
+
+/// How the motion becomes a solid.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Style {
+    /// The space swept by the chosen limbs (union of the moving round cones). Default.
+    #[default]
+    Swept,
+    /// MoSculp's ribbon: each limb's back contour swept over time into a surface, thickened
+    /// into a closed shell.
+    Ribbon,
+}
+
+/// How the sculpture is coloured (per vertex).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum ColorMode {
+    /// By the time each part of the surface was made, first to last frame on the viridis
+    /// map (perceptually uniform, readable in grey). Default.
+    #[default]
+    Time,
+    /// By body part, on a categorical palette.
+    Part,
+}
+
+/// Options of a sculpture; every field says its unit and default.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SculptOptions {
+    /// Body parts to sweep. Default: all sixteen.
+    pub parts: Vec<BodyPart>,
+    /// Swept or ribbon. Default swept.
+    pub style: Style,
+    /// Voxel edge, metres. Default `None`: the sculpture's longest side / 300, so a 150 mm
+    /// print keeps 0.5 mm detail.
+    pub voxel: Option<f64>,
+    /// Number of keyframe figures (the body at evenly spaced frames) added as parts. Default 0.
+    pub figures: usize,
+    /// Radius factor of the figures relative to the swept body, so they stand out of the
+    /// sweep they are part of. Default 1.15.
+    pub figure_scale: f64,
+    /// Colouring. Default by time.
+    pub color: ColorMode,
+    /// Limb radii. Default [`BodyOptions::default`].
+    pub body: BodyOptions,
+    /// Ribbon shell thickness, metres. Default `None`: three voxels.
+    pub ribbon_thickness: Option<f64>,
+    /// Taubin smoothing passes on the meshed surface (removes voxel facets, keeps volume).
+    /// Default 6.
+    pub smoothing: usize,
+}
+
+impl Default for SculptOptions {
+    fn default() -> Self {
+        SculptOptions {
+            parts: BodyPart::ALL.to_vec(),
+            style: Style::Swept,
+            voxel: None,
+            figures: 0,
+            figure_scale: 1.15,
+            color: ColorMode::Time,
+            body: BodyOptions::default(),
+            ribbon_thickness: None,
+            smoothing: 6,
+        }
+    }
+}
+
+/// Longest side of a sculpture divided by this gives the default voxel (150 mm / 0.5 mm).
+pub const DEFAULT_VOXELS_ALONG_LONGEST_SIDE: f64 = 300.0;
