@@ -111,3 +111,66 @@ pub type Pose = Vec<Isometry3<f64>>;
 
 /// Joint positions of one frame in world metres, +Z up, indexed like [`Skeleton::joints`].
 pub type JointPositions = Vec<Point3<f64>>;
+
+mod body_parts;
+mod bvh_read;
+mod bvh_write;
+mod error;
+mod frame_span;
+mod kinematics;
+mod resample;
+pub mod rotation;
+pub mod units;
+
+pub use body_parts::{
+    normalise_joint_name, parse_parts, part_words, BodyPart, Bone, JointKey, Side,
+};
+pub use bvh_read::{parse_bvh, read_bvh, read_bvh_with, BvhOptions};
+pub use bvh_write::{write_bvh, write_bvh_file};
+pub use error::MotionError;
+pub use frame_span::FrameSpan;
+pub use kinematics::FkPlan;
+
+/// The bundled default motion: about three seconds of CMU subject 1, trial 1 (one forward
+/// jump and landing), as BVH text. See `assets/SOURCE.md`.
+pub const DEFAULT_MOTION_BVH: &str = include_str!("../../assets/01_01_jump.bvh");
+
+/// Source name of [`default_motion`].
+pub const DEFAULT_MOTION_SOURCE: &str = "assets/01_01_jump.bvh";
+
+/// The bundled default motion ([`DEFAULT_MOTION_BVH`]), parsed with unit and up-axis
+/// detection (CMU units, Y-up); its source is `"assets/01_01_jump.bvh"`.
+pub fn default_motion() -> Motion {
+    // The bundled text is fixed at compile time and checked by the tests.
+    parse_bvh(
+        DEFAULT_MOTION_BVH,
+        DEFAULT_MOTION_SOURCE,
+        &BvhOptions::default(),
+    )
+    .expect("the bundled default motion is valid BVH")
+}
+
+impl Skeleton {
+    /// Index of the first channel of every joint within a frame row, and the total count.
+    pub fn channel_layout(&self) -> (Vec<usize>, usize) {
+        let mut starts = Vec::with_capacity(self.joints.len());
+        let mut n = 0;
+        for j in &self.joints {
+            starts.push(n);
+            n += j.channels.len();
+        }
+        (starts, n)
+    }
+
+    /// Total number of channels (values per frame row).
+    pub fn channel_count(&self) -> usize {
+        self.joints.iter().map(|j| j.channels.len()).sum()
+    }
+
+    /// Indices of the direct children of joint `j`, in file order.
+    pub fn children(&self, j: usize) -> Vec<usize> {
+        (j + 1..self.joints.len())
+            .filter(|&c| self.joints[c].parent == Some(j))
+            .collect()
+    }
+}
