@@ -4,11 +4,53 @@
 //! Conventions: metres (or millimetres once a mesh is a print job's), counter-clockwise
 //! winding seen from outside, distance fields negative inside. This module imports no other
 //! module of the crate.
+//!
+//! Files, one concept each:
+//! - [`metrics`](Mesh::signed_volume): volume, area, degenerate triangles, the [`MeshReport`];
+//! - `topology`: the shared edge map ([`EdgeTopology`]), Euler characteristic, genus,
+//!   connected components, watertight / manifold / orientation checks;
+//! - `winding`: generalized winding numbers, used to tell cavities from inverted shells;
+//! - `aabb`: [`Aabb`]; `solid`: the checked [`Solid`]; `grid`: [`ScalarGrid`];
+//! - `marching_cubes` and `marching_cubes_table`: [`marching_cubes`];
+//! - `smooth`: [`laplacian_smooth`], [`taubin_smooth`];
+//! - `weld`: vertex welding and compaction; `transform`: rigid and affine maps, `append`;
+//! - `error`: [`MeshError`].
+//!
+//! Invariant of a well-formed [`Mesh`]: every triangle index is `< positions.len()`, and
+//! `colors`, when present, has one entry per position ([`Mesh::validate`] checks it). The
+//! metrics never panic on a malformed mesh: triangles with out-of-range indices are skipped.
 
 use nalgebra::Point3;
 
+mod aabb;
+mod error;
+mod grid;
+mod marching_cubes;
+mod marching_cubes_table;
+mod metrics;
+mod smooth;
+mod solid;
+mod topology;
+mod transform;
+mod weld;
+mod winding;
+
+pub use aabb::Aabb;
+pub use error::MeshError;
+pub use grid::ScalarGrid;
+pub use marching_cubes::{marching_cubes, EdgeSample, IsoSurface};
+pub use metrics::MeshReport;
+pub use smooth::{laplacian_smooth, smooth_with, taubin_smooth, SmoothOptions};
+pub use solid::Solid;
+pub use topology::EdgeTopology;
+pub use winding::winding_number;
+
 /// A linear RGBA colour, each channel in `[0, 1]`.
 pub type Rgba = [f32; 4];
+
+/// Opaque white, the colour given to vertices that had none when meshes with and without
+/// colours are joined.
+pub const WHITE: Rgba = [1.0, 1.0, 1.0, 1.0];
 
 /// An indexed triangle mesh with optional per-vertex colours.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -19,6 +61,83 @@ pub struct Mesh {
     pub triangles: Vec<[u32; 3]>,
     /// Per-vertex colours (same length as `positions`), or `None`.
     pub colors: Option<Vec<Rgba>>,
+}
+
+impl Mesh {
+    /// A mesh without colours.
+    pub fn new(positions: Vec<Point3<f64>>, triangles: Vec<[u32; 3]>) -> Self {
+        Mesh {
+            positions,
+            triangles,
+            colors: None,
+        }
+    }
+
+    /// Number of vertex positions (referenced or not).
+    pub fn vertex_count(&self) -> usize {
+        self.positions.len()
+    }
+
+    /// Number of triangles.
+    pub fn triangle_count(&self) -> usize {
+        self.triangles.len()
+    }
+
+    /// Whether the mesh has no triangles.
+    pub fn is_empty(&self) -> bool {
+        self.triangles.is_empty()
+    }
+
+    /// The three corner positions of triangle `t`, or `None` when `t` or one of its indices is
+    /// out of range.
+    pub fn triangle_points(&self, t: usize) -> Option<[Point3<f64>; 3]> {
+        let tri = self.triangles.get(t)?;
+        Some([
+            *self.positions.get(tri[0] as usize)?,
+            *self.positions.get(tri[1] as usize)?,
+            *self.positions.get(tri[2] as usize)?,
+        ])
+    }
+
+    /// Checks the structural invariant: indices in range, finite coordinates, one colour per
+    /// vertex.
+    ///
+    /// # Errors
+    /// [`MeshError::IndexOutOfRange`] for the first bad index, [`MeshError::NonFinite`] when a
+    /// coordinate is NaN or infinite, [`MeshError::ColorCount`] for a colour list of the wrong
+    /// length.
+    pub fn validate(&self) -> Result<(), MeshError> {
+        let n = self.positions.len();
+        for (t, tri) in self.triangles.iter().enumerate() {
+            if let Some(&index) = tri.iter().find(|&&i| i as usize >= n) {
+                return Err(MeshError::IndexOutOfRange {
+                    triangle: t,
+                    index,
+                    vertex_count: n,
+                });
+            }
+        }
+        let mut bad = self
+            .positions
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| !p.coords.iter().all(|c| c.is_finite()));
+        if let Some((first, _)) = bad.next() {
+            return Err(MeshError::NonFinite {
+                count: 1 + bad.count(),
+                first,
+            });
+        }
+        if let Some(c) = &self.colors {
+            if c.len() != n {
+                return Err(MeshError::ColorCount {
+                    colors: c.len(),
+                    vertices: n,
+                });
+            }
+        }
+        Ok(())
+    }
 }
 
 /// A named, coloured piece of a scene (one body part's sweep, a keypose, a volume...).
@@ -32,9 +151,47 @@ pub struct Part {
     pub color: Rgba,
 }
 
+impl Part {
+    /// A part from its name, mesh and base colour.
+    pub fn new(name: impl Into<String>, mesh: Mesh, color: Rgba) -> Self {
+        Part {
+            name: name.into(),
+            mesh,
+            color,
+        }
+    }
+}
+
 /// Everything one command produces: the parts, in the order they were made.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Scene {
     /// The parts.
     pub parts: Vec<Part>,
+}
+
+impl Scene {
+    /// The box around all parts, or `None` when no part has triangles.
+    pub fn bounding_box(&self) -> Option<Aabb> {
+        self.parts
+            .iter()
+            .filter_map(|p| p.mesh.bounding_box())
+            .reduce(|a, b| a.union(&b))
+    }
+
+    /// All parts joined into one mesh with vertex colours; a part without vertex colours
+    /// gives its vertices the part's base colour.
+    pub fn merged(&self) -> Mesh {
+        let mut out = Mesh {
+            colors: Some(Vec::new()),
+            ..Mesh::default()
+        };
+        for p in &self.parts {
+            let mut m = p.mesh.clone();
+            if m.colors.is_none() {
+                m.colors = Some(vec![p.color; m.positions.len()]);
+            }
+            out.append(&m);
+        }
+        out
+    }
 }
