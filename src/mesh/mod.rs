@@ -5,6 +5,8 @@
 //! winding seen from outside, distance fields negative inside. This module imports no other
 //! module of the crate.
 
+mod normals;
+
 use nalgebra::Point3;
 
 /// A linear RGBA colour, each channel in `[0, 1]`.

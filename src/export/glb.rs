@@ -1,0 +1,575 @@
+//! glTF 2.0: binary GLB writer (built from `gltf-json` types) and a GLB / glTF reader (via
+//! `gltf`).
+//!
+//! Axes: the library is Z-up metres, glTF is Y-up metres. World `(x, y, z)` is written as
+//! glTF `(x, z, -y)` and read back by the inverse `(X, Y, Z) -> (X, -Z, Y)`; both are proper
+//! rotations (determinant +1), so counter-clockwise winding and outward normals are kept.
+
+use std::borrow::Cow;
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::Path;
+
+use gltf_json as json;
+use json::validation::{Checked::Valid, USize64};
+use nalgebra::{Matrix3, Matrix4, Point3, Vector3, Vector4};
+
+use super::validate::check_mesh;
+use super::{write_atomic, ExportError, STREAM_LABEL};
+use crate::mesh::{Mesh, Part, Rgba, Scene};
+
+/// Descriptive metadata stored in a GLB file (in the extras of its scene, under `"mosculp"`).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct GlbMetadata {
+    /// Title, also used as the glTF scene's name (`"forward jumps, swept limbs"`); may be empty.
+    pub title: String,
+    /// The motion the scene was made from (a file name, or a description of it); may be empty.
+    pub source: String,
+    /// Free text (the command and options that made it); may be empty.
+    pub description: String,
+}
+
+/// World Z-up -> glTF Y-up: `(x, y, z) -> (x, z, -y)`.
+fn to_gltf(v: Vector3<f64>) -> [f32; 3] {
+    [v.x as f32, v.z as f32, -v.y as f32]
+}
+
+/// glTF Y-up -> world Z-up: `(x, y, z) -> (x, -z, y)`.
+fn from_gltf(v: Vector3<f64>) -> Vector3<f64> {
+    Vector3::new(v.x, -v.z, v.y)
+}
+
+/// Writes `scene` as a binary glTF 2.0 file (GLB) to `path`, atomically.
+///
+/// One node and one mesh per part with triangles (node and mesh named after the part; parts
+/// without triangles are skipped), each with one triangle-list primitive: `POSITION` (`f32`,
+/// with the `min`/`max` the spec requires), `NORMAL` (area-weighted unit vertex normals,
+/// `f32`), `COLOR_0` (linear RGBA `f32`, clamped to `[0, 1]`) when the mesh has vertex
+/// colours, and `u32` indices. One material per part: metallic 0, roughness 0.6, base colour
+/// the part's colour, or white when the mesh has vertex colours so `COLOR_0` shows true (the
+/// part colour is then kept in the material's extras as `"partColor"`); blending when any
+/// alpha is below 1. Buffer views are 4-byte aligned. `asset.generator` is
+/// `"mosculp <version>"`; `meta` goes in the scene's extras.
+///
+/// # Errors
+/// [`ExportError::InvalidInput`] if no part has triangles, or a part has non-finite
+/// coordinates or colours, indices out of range, or coordinates beyond the `f32` range;
+/// [`ExportError::Io`] if the file cannot be written.
+pub fn write_glb(scene: &Scene, path: &Path, meta: &GlbMetadata) -> Result<(), ExportError> {
+    let bytes = encode(scene, meta, path)?;
+    write_atomic(path, |w| w.write_all(&bytes))
+}
+
+/// [`write_glb`] to any writer (errors name the file `<stream>`).
+///
+/// # Errors
+/// As [`write_glb`].
+pub fn write_glb_to(
+    scene: &Scene,
+    mut w: impl Write,
+    meta: &GlbMetadata,
+) -> Result<(), ExportError> {
+    let label = Path::new(STREAM_LABEL);
+    let bytes = encode(scene, meta, label)?;
+    w.write_all(&bytes)
+        .and_then(|()| w.flush())
+        .map_err(|e| ExportError::io(label, e))
+}
+
+/// Binary chunk under construction plus the JSON root that describes it.
+struct Builder {
+    root: json::Root,
+    bin: Vec<u8>,
+}
+
+impl Builder {
+    /// Appends `data` as a new 4-byte-aligned buffer view, and an accessor over all of it.
+    #[allow(clippy::too_many_arguments)]
+    fn accessor(
+        &mut self,
+        data: &[u8],
+        count: usize,
+        component: json::accessor::ComponentType,
+        type_: json::accessor::Type,
+        target: json::buffer::Target,
+        min_max: Option<(json::Value, json::Value)>,
+        name: String,
+    ) -> json::Index<json::Accessor> {
+        while self.bin.len() % 4 != 0 {
+            self.bin.push(0);
+        }
+        let offset = self.bin.len();
+        self.bin.extend_from_slice(data);
+        let view = self.root.push(json::buffer::View {
+            buffer: json::Index::new(0),
+            byte_length: USize64::from(data.len()),
+            byte_offset: Some(USize64::from(offset)),
+            byte_stride: None,
+            name: None,
+            target: Some(Valid(target)),
+            extensions: None,
+            extras: None,
+        });
+        let (min, max) = match min_max {
+            Some((a, b)) => (Some(a), Some(b)),
+            None => (None, None),
+        };
+        self.root.push(json::Accessor {
+            buffer_view: Some(view),
+            byte_offset: None,
+            count: USize64::from(count),
+            component_type: Valid(json::accessor::GenericComponentType(component)),
+            extensions: None,
+            extras: None,
+            type_: Valid(type_),
+            min,
+            max,
+            name: Some(name),
+            normalized: false,
+            sparse: None,
+        })
+    }
+}
+
+fn f32_bytes(values: impl IntoIterator<Item = f32>) -> Vec<u8> {
+    values.into_iter().flat_map(f32::to_le_bytes).collect()
+}
+
+fn raw_json(value: &serde_json::Value, path: &Path) -> Result<json::Extras, ExportError> {
+    serde_json::value::to_raw_value(value)
+        .map(Some)
+        .map_err(|e| ExportError::Internal {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })
+}
+
+fn encode(scene: &Scene, meta: &GlbMetadata, path: &Path) -> Result<Vec<u8>, ExportError> {
+    use json::accessor::{ComponentType, Type};
+    use json::buffer::Target;
+
+    let parts: Vec<&Part> = scene
+        .parts
+        .iter()
+        .filter(|p| !p.mesh.triangles.is_empty())
+        .collect();
+    if parts.is_empty() {
+        return Err(ExportError::invalid(
+            path,
+            "the scene has no part with triangles",
+        ));
+    }
+    for p in &parts {
+        let what = format!("part {:?}", p.name);
+        check_mesh(&p.mesh, path, &what)?;
+        if p.mesh
+            .positions
+            .iter()
+            .any(|q| q.coords.iter().any(|c| c.abs() > f64::from(f32::MAX)))
+        {
+            return Err(ExportError::invalid(
+                path,
+                format!("{what}: a vertex lies beyond the f32 range"),
+            ));
+        }
+        if !p.color.iter().all(|c| c.is_finite()) {
+            return Err(ExportError::invalid(
+                path,
+                format!("{what}: non-finite colour {:?}", p.color),
+            ));
+        }
+    }
+
+    let mut b = Builder {
+        root: json::Root::default(),
+        bin: Vec::new(),
+    };
+    b.root.asset = json::Asset {
+        copyright: None,
+        extensions: None,
+        extras: None,
+        generator: Some(format!("mosculp {}", env!("CARGO_PKG_VERSION"))),
+        min_version: None,
+        version: "2.0".to_owned(),
+    };
+    let clamp = |c: Rgba| c.map(|x| x.clamp(0.0, 1.0));
+    let mut nodes = Vec::with_capacity(parts.len());
+    for part in parts {
+        let mesh = &part.mesh;
+        let n = mesh.positions.len();
+
+        let positions: Vec<[f32; 3]> = mesh.positions.iter().map(|p| to_gltf(p.coords)).collect();
+        let mut min = [f32::INFINITY; 3];
+        let mut max = [f32::NEG_INFINITY; 3];
+        for p in &positions {
+            for k in 0..3 {
+                min[k] = min[k].min(p[k]);
+                max[k] = max[k].max(p[k]);
+            }
+        }
+        let pos = b.accessor(
+            &f32_bytes(positions.iter().flatten().copied()),
+            n,
+            ComponentType::F32,
+            Type::Vec3,
+            Target::ArrayBuffer,
+            Some((serde_json::json!(min), serde_json::json!(max))),
+            format!("{} positions", part.name),
+        );
+
+        // Vertices on no triangle of nonzero area have no normal; glTF wants unit vectors, so
+        // they get "up", which is harmless for vertices that draw nothing.
+        let normals = mesh.vertex_normals().into_iter().map(|v| {
+            if v == Vector3::zeros() {
+                [0.0, 1.0, 0.0]
+            } else {
+                to_gltf(v)
+            }
+        });
+        let nor = b.accessor(
+            &f32_bytes(normals.flatten()),
+            n,
+            ComponentType::F32,
+            Type::Vec3,
+            Target::ArrayBuffer,
+            None,
+            format!("{} normals", part.name),
+        );
+
+        let mut attributes = BTreeMap::new();
+        attributes.insert(Valid(json::mesh::Semantic::Positions), pos);
+        attributes.insert(Valid(json::mesh::Semantic::Normals), nor);
+        let mut translucent = part.color[3] < 1.0;
+        if let Some(colors) = &mesh.colors {
+            translucent = colors.iter().any(|c| c[3] < 1.0);
+            let col = b.accessor(
+                &f32_bytes(colors.iter().flat_map(|c| clamp(*c))),
+                n,
+                ComponentType::F32,
+                Type::Vec4,
+                Target::ArrayBuffer,
+                None,
+                format!("{} colours", part.name),
+            );
+            attributes.insert(Valid(json::mesh::Semantic::Colors(0)), col);
+        }
+
+        let indices: Vec<u8> = mesh
+            .triangles
+            .iter()
+            .flatten()
+            .flat_map(|i| i.to_le_bytes())
+            .collect();
+        let idx = b.accessor(
+            &indices,
+            mesh.triangles.len() * 3,
+            ComponentType::U32,
+            Type::Scalar,
+            Target::ElementArrayBuffer,
+            None,
+            format!("{} indices", part.name),
+        );
+
+        let (base, extras) = if mesh.colors.is_some() {
+            let extras = serde_json::json!({ "partColor": clamp(part.color) });
+            ([1.0, 1.0, 1.0, 1.0], raw_json(&extras, path)?)
+        } else {
+            (clamp(part.color), None)
+        };
+        let material = b.root.push(json::Material {
+            name: Some(part.name.clone()),
+            alpha_mode: Valid(if translucent {
+                json::material::AlphaMode::Blend
+            } else {
+                json::material::AlphaMode::Opaque
+            }),
+            pbr_metallic_roughness: json::material::PbrMetallicRoughness {
+                base_color_factor: json::material::PbrBaseColorFactor(base),
+                metallic_factor: json::material::StrengthFactor(0.0),
+                roughness_factor: json::material::StrengthFactor(0.6),
+                ..Default::default()
+            },
+            extras,
+            ..Default::default()
+        });
+
+        let gl_mesh = b.root.push(json::Mesh {
+            extensions: None,
+            extras: None,
+            name: Some(part.name.clone()),
+            primitives: vec![json::mesh::Primitive {
+                attributes,
+                extensions: None,
+                extras: None,
+                indices: Some(idx),
+                material: Some(material),
+                mode: Valid(json::mesh::Mode::Triangles),
+                targets: None,
+            }],
+            weights: None,
+        });
+        nodes.push(b.root.push(json::Node {
+            mesh: Some(gl_mesh),
+            name: Some(part.name.clone()),
+            ..Default::default()
+        }));
+    }
+
+    let extras = serde_json::json!({
+        "mosculp": { "title": meta.title, "source": meta.source, "description": meta.description }
+    });
+    let scene_index = b.root.push(json::Scene {
+        extensions: None,
+        extras: raw_json(&extras, path)?,
+        name: (!meta.title.is_empty()).then(|| meta.title.clone()),
+        nodes,
+    });
+    b.root.scene = Some(scene_index);
+    while b.bin.len() % 4 != 0 {
+        b.bin.push(0);
+    }
+    b.root.push(json::Buffer {
+        byte_length: USize64::from(b.bin.len()),
+        name: None,
+        uri: None,
+        extensions: None,
+        extras: None,
+    });
+
+    let json_bytes = b.root.to_vec().map_err(|e| ExportError::Internal {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    })?;
+    let glb = gltf::binary::Glb {
+        header: gltf::binary::Header {
+            magic: *b"glTF",
+            version: 2,
+            length: 0,
+        },
+        json: Cow::Owned(json_bytes),
+        bin: Some(Cow::Owned(b.bin)),
+    };
+    glb.to_vec().map_err(|e| ExportError::Internal {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    })
+}
+
+/// Reads a GLB file, or a `.gltf` JSON file with its buffers embedded as data URIs or in files
+/// beside it, into a scene in world metres, Z-up.
+///
+/// Walks the default scene (or the first, or every root node when there is none), applying
+/// node transforms; one part per node with a mesh, named after the node (or its mesh, or
+/// `"node <i>"`); the primitives of a mesh are merged. Vertex colours come from `COLOR_0`
+/// (float, or normalised `u8` / `u16`; RGB or RGBA) times the material's base colour; when
+/// no primitive has `COLOR_0` but their materials differ, vertices take their material's
+/// colour; otherwise the part takes the base colour (or the `"partColor"` this writer keeps
+/// in the material's extras). A transform that mirrors flips the winding back to
+/// counter-clockwise. Nodes whose meshes have no triangles give no part.
+///
+/// # Errors
+/// [`ExportError::Io`] if the file cannot be read; [`ExportError::Malformed`] if it is not
+/// valid glTF, a buffer is missing, a primitive is not a triangle list (naming the mesh and
+/// primitive), lacks `POSITION`, has data outside its buffer, or has indices out of range.
+pub fn read_glb(path: &Path) -> Result<Scene, ExportError> {
+    let bytes = std::fs::read(path).map_err(|e| ExportError::io(path, e))?;
+    let gltf::Gltf { document, blob } = gltf::Gltf::from_slice(&bytes)
+        .map_err(|e| ExportError::malformed(path, "document", e.to_string()))?;
+    let base = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let buffers = gltf::import_buffers(&document, Some(base), blob)
+        .map_err(|e| ExportError::malformed(path, "buffers", e.to_string()))?;
+
+    let roots: Vec<gltf::Node> = match document
+        .default_scene()
+        .or_else(|| document.scenes().next())
+    {
+        Some(s) => s.nodes().collect(),
+        None => {
+            let children: std::collections::HashSet<usize> = document
+                .nodes()
+                .flat_map(|n| n.children().map(|c| c.index()))
+                .collect();
+            document
+                .nodes()
+                .filter(|n| !children.contains(&n.index()))
+                .collect()
+        }
+    };
+    let mut parts = Vec::new();
+    // Explicit stack instead of recursion; the depth bound stops cyclic node graphs (which
+    // the spec forbids but a file may contain).
+    let mut stack: Vec<(gltf::Node, Matrix4<f64>, usize)> = roots
+        .into_iter()
+        .rev()
+        .map(|n| (n, Matrix4::identity(), 0))
+        .collect();
+    while let Some((node, parent, depth)) = stack.pop() {
+        if depth > 256 {
+            return Err(ExportError::malformed(
+                path,
+                format!("node {}", node.index()),
+                "node hierarchy deeper than 256 (a cycle?)",
+            ));
+        }
+        let m = node.transform().matrix();
+        let local = Matrix4::from_fn(|r, c| f64::from(m[c][r]));
+        let world = parent * local;
+        if let Some(mesh) = node.mesh() {
+            if let Some(part) = read_node_mesh(&node, &mesh, &world, &buffers, path)? {
+                parts.push(part);
+            }
+        }
+        let children: Vec<gltf::Node> = node.children().collect();
+        for c in children.into_iter().rev() {
+            stack.push((c, world, depth + 1));
+        }
+    }
+    Ok(Scene { parts })
+}
+
+fn read_node_mesh(
+    node: &gltf::Node,
+    mesh: &gltf::Mesh,
+    world: &Matrix4<f64>,
+    buffers: &[gltf::buffer::Data],
+    path: &Path,
+) -> Result<Option<Part>, ExportError> {
+    let linear: Matrix3<f64> = world.fixed_view::<3, 3>(0, 0).into_owned();
+    let mirrored = linear.determinant() < 0.0;
+    let mut out = Mesh::default();
+    let mut colors: Vec<Rgba> = Vec::new();
+    let mut any_color_attr = false;
+    let mut bases: Vec<Rgba> = Vec::new();
+    let mut part_color_extra: Option<Rgba> = None;
+    for prim in mesh.primitives() {
+        let place = || {
+            format!(
+                "mesh {} primitive {} (node {})",
+                mesh.index(),
+                prim.index(),
+                node.index()
+            )
+        };
+        let bad = |m: String| ExportError::malformed(path, place(), m);
+        if prim.mode() != gltf::mesh::Mode::Triangles {
+            return Err(bad(format!(
+                "mode {:?} is not supported, only triangle lists",
+                prim.mode()
+            )));
+        }
+        let reader = prim.reader(|b| buffers.get(b.index()).map(|d| &d.0[..]));
+        if prim.get(&gltf::Semantic::Positions).is_none() {
+            return Err(bad("no POSITION attribute".into()));
+        }
+        let positions: Vec<[f32; 3]> = reader
+            .read_positions()
+            .ok_or_else(|| bad("POSITION data lies outside its buffer".into()))?
+            .collect();
+        let n = positions.len();
+        let indices: Vec<u32> = match (prim.indices(), reader.read_indices()) {
+            (None, _) => (0..n as u32).collect(),
+            (Some(_), Some(i)) => i.into_u32().collect(),
+            (Some(_), None) => return Err(bad("index data lies outside its buffer".into())),
+        };
+        if indices.len() % 3 != 0 {
+            return Err(bad(format!(
+                "{} indices is not a whole number of triangles",
+                indices.len()
+            )));
+        }
+        if let Some(i) = indices.iter().find(|&&i| i as usize >= n) {
+            return Err(bad(format!("index {i} is out of range ({n} vertices)")));
+        }
+        let material = prim.material();
+        let base = material.pbr_metallic_roughness().base_color_factor();
+        bases.push(base);
+        if part_color_extra.is_none() {
+            part_color_extra = material.extras().as_ref().and_then(|raw| {
+                let v: serde_json::Value = serde_json::from_str(raw.get()).ok()?;
+                let c: Vec<f32> = serde_json::from_value(v.get("partColor")?.clone()).ok()?;
+                (c.len() == 4).then(|| [c[0], c[1], c[2], c[3]])
+            });
+        }
+        let prim_colors: Vec<Rgba> =
+            match (prim.get(&gltf::Semantic::Colors(0)), reader.read_colors(0)) {
+                (None, _) => vec![base; n],
+                (Some(_), Some(c)) => {
+                    any_color_attr = true;
+                    let c: Vec<Rgba> = c
+                        .into_rgba_f32()
+                        .map(|c| [0, 1, 2, 3].map(|k| c[k] * base[k]))
+                        .collect();
+                    if c.len() != n {
+                        return Err(bad(format!(
+                            "COLOR_0 has {} entries for {n} vertices",
+                            c.len()
+                        )));
+                    }
+                    c
+                }
+                (Some(_), None) => {
+                    return Err(bad(
+                        "COLOR_0 data lies outside its buffer or has an unsupported type".into(),
+                    ))
+                }
+            };
+
+        let offset = out.positions.len() as u32;
+        for p in positions {
+            let v = world * Vector4::new(f64::from(p[0]), f64::from(p[1]), f64::from(p[2]), 1.0);
+            let v = if v.w != 0.0 && v.w != 1.0 { v / v.w } else { v };
+            out.positions.push(Point3::from(from_gltf(v.xyz())));
+        }
+        colors.extend(prim_colors);
+        for t in indices.chunks_exact(3) {
+            let [a, b, c] = [t[0] + offset, t[1] + offset, t[2] + offset];
+            out.triangles
+                .push(if mirrored { [a, c, b] } else { [a, b, c] });
+        }
+    }
+    if out.triangles.is_empty() {
+        return Ok(None);
+    }
+    let first = bases.first().copied().unwrap_or([1.0; 4]);
+    if any_color_attr || bases.iter().any(|b| *b != first) {
+        out.colors = Some(colors);
+    }
+    let color = if any_color_attr {
+        part_color_extra.unwrap_or(first)
+    } else {
+        first
+    };
+    let name = node
+        .name()
+        .or_else(|| mesh.name())
+        .map(str::to_owned)
+        .unwrap_or_else(|| format!("node {}", node.index()));
+    Ok(Some(Part {
+        name,
+        mesh: out,
+        color,
+    }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn axis_change_is_a_proper_rotation_and_inverts() {
+        let m = Matrix3::from_columns(&[
+            Vector3::from(to_gltf(Vector3::x()).map(f64::from)),
+            Vector3::from(to_gltf(Vector3::y()).map(f64::from)),
+            Vector3::from(to_gltf(Vector3::z()).map(f64::from)),
+        ]);
+        assert_eq!(m.determinant(), 1.0);
+        // World up (+Z) is glTF up (+Y); world +Y (forward) is glTF -Z.
+        assert_eq!(to_gltf(Vector3::z()), [0.0, 1.0, 0.0]);
+        assert_eq!(to_gltf(Vector3::y()), [0.0, 0.0, -1.0]);
+        let v = Vector3::new(1.5, -2.0, 3.25);
+        assert_eq!(from_gltf(Vector3::from(to_gltf(v).map(f64::from))), v);
+    }
+}
