@@ -7,6 +7,7 @@
 //! ASCII errors without line numbers.
 
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 use std::io::{self, BufWriter, Write};
 use std::path::Path;
 
@@ -358,7 +359,31 @@ fn number(words: &mut Words, path: &Path, allow_non_finite: bool) -> Result<f32,
 #[derive(Default)]
 struct Welder {
     mesh: Mesh,
-    index: HashMap<[u32; 3], u32>,
+    index: HashMap<[u32; 3], u32, BuildHasherDefault<WeldHasher>>,
+}
+
+/// A multiply-rotate hash (as rustc's FxHash) for the welding map, about three times faster
+/// than the default SipHash on millions of corners. Its weakness against crafted collisions
+/// costs at worst time, never correctness, on a file the user chose to read.
+#[derive(Default)]
+struct WeldHasher(u64);
+
+impl Hasher for WeldHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for c in bytes.chunks(4) {
+            let mut w = [0u8; 4];
+            w[..c.len()].copy_from_slice(c);
+            self.write_u32(u32::from_le_bytes(w));
+        }
+    }
+
+    fn write_u32(&mut self, x: u32) {
+        self.0 = (self.0.rotate_left(5) ^ u64::from(x)).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
 }
 
 impl Welder {

@@ -9,7 +9,9 @@
 //! colours, referenced per vertex by each triangle's `p1`/`p2`/`p3` (one object `pid` /
 //! `pindex` as the default the specification requires).
 
+use std::borrow::Cow;
 use std::collections::HashMap;
+use std::fmt::Write as _;
 use std::io::{Cursor, Read, Write};
 use std::path::{Path, PathBuf};
 
@@ -17,6 +19,7 @@ use nalgebra::{Matrix4, Point3};
 use quick_xml::events::{BytesDecl, BytesStart, BytesText, Event};
 use quick_xml::name::ResolveResult;
 use quick_xml::writer::Writer;
+use rayon::prelude::*;
 
 use super::srgb::{hex_from_linear, linear_from_hex};
 use super::validate::{check_closed_manifold, check_mesh};
@@ -117,6 +120,9 @@ fn encode(mesh: &Mesh, meta: &ThreeMfMetadata, path: &Path) -> Result<Vec<u8>, E
     // Fixed timestamps (the zip default, 1980-01-01) keep the output deterministic.
     let options = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
+        // Level 3: on a million-triangle model about three times faster than the default
+        // level 6, for a file 5% larger (level 1 is faster still but twice the size).
+        .compression_level(Some(3))
         .large_file(model.len() >= u32::MAX as usize);
     for (name, data) in [
         ("[Content_Types].xml", content_types.as_bytes()),
@@ -208,37 +214,16 @@ fn model_xml(mesh: &Mesh, meta: &ThreeMfMetadata) -> std::io::Result<Vec<u8>> {
         }
         object.write_inner_content(|w| {
             w.create_element("mesh").write_inner_content(|w| {
+                // The bulk of the file: formatted in parallel chunks, written in order.
                 w.create_element("vertices").write_inner_content(|w| {
-                    for p in &mesh.positions {
-                        // Shortest decimal that reads back to the same f64.
-                        let (x, y, z) = (p.x.to_string(), p.y.to_string(), p.z.to_string());
-                        w.create_element("vertex")
-                            .with_attributes([
-                                ("x", x.as_str()),
-                                ("y", y.as_str()),
-                                ("z", z.as_str()),
-                            ])
-                            .write_empty()?;
+                    for chunk in vertex_lines(mesh) {
+                        w.get_mut().write_all(chunk.as_bytes())?;
                     }
                     Ok(())
                 })?;
                 w.create_element("triangles").write_inner_content(|w| {
-                    for t in &mesh.triangles {
-                        let v = t.map(|i| i.to_string());
-                        let mut e = BytesStart::new("triangle");
-                        e.push_attribute(("v1", v[0].as_str()));
-                        e.push_attribute(("v2", v[1].as_str()));
-                        e.push_attribute(("v3", v[2].as_str()));
-                        if coloured {
-                            let p = t.map(|i| vertex_pindex[i as usize]);
-                            e.push_attribute(("p1", p[0].to_string().as_str()));
-                            // Unspecified p2/p3 mean "p1 for the whole triangle".
-                            if p[1] != p[0] || p[2] != p[0] {
-                                e.push_attribute(("p2", p[1].to_string().as_str()));
-                                e.push_attribute(("p3", p[2].to_string().as_str()));
-                            }
-                        }
-                        w.write_event(Event::Empty(e))?;
+                    for chunk in triangle_lines(mesh, coloured.then_some(&vertex_pindex[..])) {
+                        w.get_mut().write_all(chunk.as_bytes())?;
                     }
                     Ok(())
                 })?;
@@ -258,6 +243,50 @@ fn model_xml(mesh: &Mesh, meta: &ThreeMfMetadata) -> std::io::Result<Vec<u8>> {
     let mut out = w.into_inner();
     out.push(b'\n');
     Ok(out)
+}
+
+/// Vertices per chunk of XML formatted in parallel.
+const CHUNK: usize = 8192;
+
+/// `<vertex>` elements, one per line, in chunks. Coordinates are written as the shortest
+/// decimal that reads back to the same `f64`, so a round trip is exact. (Numbers need no XML
+/// escaping, so these lines are formatted directly rather than through `quick-xml`.)
+fn vertex_lines(mesh: &Mesh) -> Vec<String> {
+    mesh.positions
+        .par_chunks(CHUNK)
+        .map(|chunk| {
+            let mut s = String::with_capacity(chunk.len() * 72);
+            for p in chunk {
+                let _ = write!(s, "\n<vertex x=\"{}\" y=\"{}\" z=\"{}\"/>", p.x, p.y, p.z);
+            }
+            s
+        })
+        .collect()
+}
+
+/// `<triangle>` elements, one per line, in chunks; with `pindex` (the colour-group index of
+/// each vertex) the corners' properties: `p1` alone when all three agree (unspecified `p2`
+/// and `p3` mean "p1 for the whole triangle"), else `p1`, `p2`, `p3`.
+fn triangle_lines(mesh: &Mesh, pindex: Option<&[u32]>) -> Vec<String> {
+    mesh.triangles
+        .par_chunks(CHUNK)
+        .map(|chunk| {
+            let mut s = String::with_capacity(chunk.len() * 64);
+            for &[a, b, c] in chunk {
+                let _ = write!(s, "\n<triangle v1=\"{a}\" v2=\"{b}\" v3=\"{c}\"");
+                if let Some(pi) = pindex {
+                    let p = [a, b, c].map(|i| pi[i as usize]);
+                    if p[1] == p[0] && p[2] == p[0] {
+                        let _ = write!(s, " p1=\"{}\"", p[0]);
+                    } else {
+                        let _ = write!(s, " p1=\"{}\" p2=\"{}\" p3=\"{}\"", p[0], p[1], p[2]);
+                    }
+                }
+                s.push_str("/>");
+            }
+            s
+        })
+        .collect()
 }
 
 /// Reads a 3MF file into one mesh in **millimetres** (converted from the model's unit): every
@@ -674,38 +703,44 @@ fn finish_object(
     Ok(())
 }
 
-/// The attributes of one element, by unprefixed name.
-struct Attrs {
-    values: Vec<(String, String)>,
+/// The unprefixed attributes of one element, borrowed from the XML text where they need no
+/// unescaping (numbers never do): the reader's hot path allocates one small vector per
+/// element and nothing per attribute.
+struct Attrs<'a> {
+    values: Vec<(&'a [u8], Cow<'a, str>)>,
     has_production_path: bool,
 }
 
-impl Attrs {
+impl<'a> Attrs<'a> {
     fn read(
-        e: &BytesStart,
+        e: &'a BytesStart<'_>,
         reader: &quick_xml::NsReader<&[u8]>,
         err: &dyn Fn(String) -> ExportError,
     ) -> Result<Self, ExportError> {
-        let mut values = Vec::new();
+        let mut values = Vec::with_capacity(6);
         let mut has_production_path = false;
         for a in e.attributes() {
             let a = a.map_err(|e| err(e.to_string()))?;
-            let (ns, local) = reader.resolve_attribute(a.key);
-            let v = a
-                .unescape_value()
-                .map_err(|e| err(e.to_string()))?
-                .into_owned();
-            match ns {
-                ResolveResult::Bound(n)
-                    if n.as_ref() == PRODUCTION_NS.as_bytes() && local.as_ref() == b"path" =>
-                {
-                    has_production_path = true;
+            let key = a.key.into_inner();
+            if key.contains(&b':') {
+                // Prefixed: only the production extension's p:path matters (to refuse it).
+                if a.key.local_name().as_ref() == b"path" {
+                    let (ns, _) = reader.resolve_attribute(a.key);
+                    has_production_path |= matches!(ns, ResolveResult::Bound(n) if n.as_ref() == PRODUCTION_NS.as_bytes());
                 }
-                ResolveResult::Unbound => {
-                    values.push((String::from_utf8_lossy(local.as_ref()).into_owned(), v));
-                }
-                _ => {}
+                continue;
             }
+            let value = match a.value {
+                Cow::Borrowed(v) if !v.contains(&b'&') => Cow::Borrowed(
+                    std::str::from_utf8(v).map_err(|e| err(format!("attribute value: {e}")))?,
+                ),
+                _ => Cow::Owned(
+                    a.unescape_value()
+                        .map_err(|e| err(e.to_string()))?
+                        .into_owned(),
+                ),
+            };
+            values.push((key, value));
         }
         Ok(Self {
             values,
@@ -716,8 +751,8 @@ impl Attrs {
     fn get(&self, name: &str) -> Option<&str> {
         self.values
             .iter()
-            .find(|(k, _)| k == name)
-            .map(|(_, v)| v.as_str())
+            .find(|(k, _)| *k == name.as_bytes())
+            .map(|(_, v)| v.as_ref())
     }
 
     fn opt_index(

@@ -1,0 +1,219 @@
+//! mosculp's 3MF and GLB output read by the official clients: lib3mf (Python) and the Khronos
+//! glTF-Validator (node). Each test skips with a printed notice when its client is not
+//! installed; with `MOSCULP_REQUIRE_CLIENTS=1` (as CI sets it) a missing client fails.
+//!
+//! Clients are found through:
+//! - `MOSCULP_PYTHON`: a Python with `lib3mf` installed (default `python3`);
+//! - `GLTF_VALIDATOR_DIR`: the folder given to `npm install --prefix` for `gltf-validator`
+//!   (default: node's own resolution); `node` on the PATH.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use mosculp::export::{write_3mf, write_glb, GlbMetadata, ThreeMfMetadata};
+use mosculp::mesh::{Mesh, Part, Scene};
+use nalgebra::Point3;
+
+fn clients_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/clients")
+}
+
+/// Skips (returns false) with a notice, or panics when clients are required.
+fn available(name: &str, probe: &mut Command) -> bool {
+    let ok = probe.output().map(|o| o.status.success()).unwrap_or(false);
+    if !ok {
+        if std::env::var("MOSCULP_REQUIRE_CLIENTS").as_deref() == Ok("1") {
+            panic!("{name} is not installed and MOSCULP_REQUIRE_CLIENTS=1");
+        }
+        // Straight to the process's stderr: the test harness captures eprintln! of passing
+        // tests, and this notice must be seen.
+        let _ = writeln!(
+            std::io::stderr(),
+            "SKIPPED: {name} is not installed (set MOSCULP_REQUIRE_CLIENTS=1 to fail instead)"
+        );
+    }
+    ok
+}
+
+fn python() -> String {
+    std::env::var("MOSCULP_PYTHON").unwrap_or_else(|_| "python3".to_owned())
+}
+
+fn run_json(cmd: &mut Command) -> (i32, serde_json::Value) {
+    let out = cmd.output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let json = serde_json::from_str(&stdout).unwrap_or_else(|e| {
+        panic!(
+            "client printed no JSON ({e}): {stdout}\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        )
+    });
+    (out.status.code().unwrap_or(-1), json)
+}
+
+/// A cube [0,s]^3 with outward winding, red at the bottom corners and blue at the top.
+fn coloured_cube(s: f64) -> Mesh {
+    let positions = (0..8)
+        .map(|i| {
+            Point3::new(
+                s * (i & 1) as f64,
+                s * ((i >> 1) & 1) as f64,
+                s * ((i >> 2) & 1) as f64,
+            )
+        })
+        .collect();
+    let triangles = vec![
+        [0, 2, 1],
+        [1, 2, 3],
+        [4, 5, 6],
+        [5, 7, 6],
+        [0, 1, 4],
+        [1, 5, 4],
+        [2, 6, 3],
+        [3, 6, 7],
+        [0, 4, 2],
+        [2, 4, 6],
+        [1, 3, 5],
+        [3, 7, 5],
+    ];
+    let colors = (0..8)
+        .map(|i| {
+            if i < 4 {
+                [1.0, 0.0, 0.0, 1.0]
+            } else {
+                [0.0, 0.0, 1.0, 1.0]
+            }
+        })
+        .collect();
+    Mesh {
+        positions,
+        triangles,
+        colors: Some(colors),
+    }
+}
+
+fn tetra() -> Mesh {
+    Mesh {
+        positions: vec![
+            Point3::new(0.2, 0.0, 0.0),
+            Point3::new(0.3, 0.0, 0.0),
+            Point3::new(0.2, 0.1, 0.0),
+            Point3::new(0.2, 0.0, 0.1),
+        ],
+        triangles: vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]],
+        colors: None,
+    }
+}
+
+#[test]
+fn lib3mf_reads_the_coloured_cube_without_warnings() {
+    let py = python();
+    if !available(
+        "python lib3mf",
+        Command::new(&py).args(["-c", "import lib3mf"]),
+    ) {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("cube.3mf");
+    let meta = ThreeMfMetadata {
+        title: "cube".into(),
+        source: "01_01.bvh".into(),
+        description: "test cube".into(),
+    };
+    write_3mf(&coloured_cube(10.0), &path, &meta).unwrap();
+    let (code, r) = run_json(
+        Command::new(&py)
+            .arg(clients_dir().join("check_3mf.py"))
+            .arg(&path),
+    );
+    assert_eq!(code, 0, "lib3mf warned or failed: {r}");
+    assert_eq!(r["warnings"], 0, "{r}");
+    assert_eq!(r["unit"], "MilliMeter", "{r}");
+    assert_eq!(r["language"], "en-US", "{r}");
+    assert_eq!(r["build_items"], 1);
+    assert_eq!(r["objects"].as_array().unwrap().len(), 1);
+    let o = &r["objects"][0];
+    assert_eq!(o["vertices"], 8);
+    assert_eq!(o["triangles"], 12);
+    // The volume lib3mf's vertices enclose: (10 mm)^3, positive = outward winding.
+    assert!((o["volume"].as_f64().unwrap() - 1000.0).abs() < 1e-6, "{r}");
+    assert_eq!(r["color_groups"], 1);
+    assert_eq!(r["color_group_sizes"], serde_json::json!([2]));
+    assert_eq!(
+        r["color_group_list"][0]["colors"],
+        serde_json::json!(["#FF0000", "#0000FF"])
+    );
+    // Triangle [0, 2, 1] lies at the bottom: red at every corner.
+    assert_eq!(
+        o["first_triangle_colors"],
+        serde_json::json!(["#FF0000", "#FF0000", "#FF0000"])
+    );
+    let md = &r["metadata"];
+    assert_eq!(md["Title"], "cube");
+    assert_eq!(md["Description"], "test cube");
+    assert_eq!(
+        md["Application"],
+        format!("mosculp {}", env!("CARGO_PKG_VERSION"))
+    );
+    // Vendor metadata is namespace-qualified (lib3mf reports the namespace URI).
+    let source = md
+        .as_object()
+        .unwrap()
+        .iter()
+        .find(|(k, _)| k.ends_with(":source"))
+        .map(|(_, v)| v.clone());
+    assert_eq!(source, Some(serde_json::json!("01_01.bvh")), "{md}");
+}
+
+#[test]
+fn gltf_validator_finds_no_errors_and_no_warnings() {
+    let script = clients_dir().join("validate_gltf.mjs");
+    if !available(
+        "node gltf-validator",
+        Command::new("node").arg(&script).arg("--probe"),
+    ) {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("scene.glb");
+    let scene = Scene {
+        parts: vec![
+            Part {
+                name: "cube".into(),
+                mesh: coloured_cube(0.1),
+                color: [0.2, 0.4, 0.6, 1.0],
+            },
+            Part {
+                name: "empty".into(),
+                mesh: Mesh::default(),
+                color: [1.0; 4],
+            },
+            Part {
+                name: "tetra".into(),
+                mesh: tetra(),
+                color: [0.9, 0.5, 0.1, 0.5],
+            },
+        ],
+    };
+    let meta = GlbMetadata {
+        title: "t".into(),
+        source: "01_01.bvh".into(),
+        description: "d".into(),
+    };
+    write_glb(&scene, &path, &meta).unwrap();
+    let (code, r) = run_json(Command::new("node").arg(&script).arg(&path));
+    assert_eq!(code, 0, "{r}");
+    let issues = &r["issues"];
+    assert_eq!(issues["numErrors"], 0, "{issues}");
+    assert_eq!(issues["numWarnings"], 0, "{issues}");
+    let info = &r["info"];
+    assert_eq!(
+        info["generator"],
+        format!("mosculp {}", env!("CARGO_PKG_VERSION"))
+    );
+    assert_eq!(info["drawCallCount"], 2, "{info}");
+    assert_eq!(info["totalTriangleCount"], 16, "{info}");
+    assert_eq!(info["totalVertexCount"], 12, "{info}");
+}
