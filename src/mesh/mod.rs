@@ -20,6 +20,8 @@
 //! `colors`, when present, has one entry per position ([`Mesh::validate`] checks it). The
 //! metrics never panic on a malformed mesh: triangles with out-of-range indices are skipped.
 
+mod normals;
+
 use nalgebra::Point3;
 
 mod aabb;
