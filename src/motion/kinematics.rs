@@ -14,10 +14,27 @@
 use nalgebra::{Isometry3, Matrix3, Point3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use rayon::prelude::*;
 
-use super::rotation::{axis_rotation, Axis};
+use super::rotation::Axis;
 use super::{JointPositions, Motion, Pose, Skeleton, UpAxis};
 
 const NONE: usize = usize::MAX;
+
+/// `m = m * R_axis(radians)`, touching only the two columns the rotation mixes.
+#[inline]
+fn post_rotate(m: &mut Matrix3<f64>, axis: Axis, radians: f64) {
+    let (s, c) = radians.sin_cos();
+    let (a, b) = match axis {
+        Axis::X => (1, 2),
+        Axis::Y => (2, 0),
+        Axis::Z => (0, 1),
+    };
+    // R_axis maps column a to (c, s) in the (a, b) plane and column b to (-s, c)
+    for row in 0..3 {
+        let (ma, mb) = (m[(row, a)], m[(row, b)]);
+        m[(row, a)] = ma * c + mb * s;
+        m[(row, b)] = mb * c - ma * s;
+    }
+}
 
 /// Per-joint recipe: where its channel values sit in a frame row.
 #[derive(Clone, Debug)]
@@ -99,18 +116,18 @@ impl FkPlan {
                     local_t[k] += row[idx];
                 }
             }
-            let mut local_r = Matrix3::identity();
-            for &(axis, idx) in &plan.rot[..plan.rot_count] {
-                local_r *= axis_rotation(axis, row[idx].to_radians());
-            }
-            if plan.parent == NONE {
-                rot[j] = local_r;
+            let mut r = if plan.parent == NONE {
                 pos[j] = local_t;
+                Matrix3::identity()
             } else {
                 let (pr, pt) = (rot[plan.parent], pos[plan.parent]);
                 pos[j] = pt + pr * local_t;
-                rot[j] = pr * local_r;
+                pr
+            };
+            for &(axis, idx) in &plan.rot[..plan.rot_count] {
+                post_rotate(&mut r, axis, row[idx].to_radians());
             }
+            rot[j] = r;
         }
     }
 
@@ -236,6 +253,20 @@ mod tests {
             unit: LengthUnit::Metre,
             up,
             source: "test".into(),
+        }
+    }
+
+    #[test]
+    fn post_rotation_matches_the_matrix_product() {
+        use crate::motion::rotation::axis_rotation;
+        let m0 = axis_rotation(Axis::X, 0.3) * axis_rotation(Axis::Y, -1.1);
+        for axis in [Axis::X, Axis::Y, Axis::Z] {
+            let mut m = m0;
+            post_rotate(&mut m, axis, 0.7);
+            assert!(
+                (m - m0 * axis_rotation(axis, 0.7)).norm() < 1e-14,
+                "{axis:?}"
+            );
         }
     }
 
