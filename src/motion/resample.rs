@@ -63,7 +63,8 @@ impl Motion {
     ///
     /// # Errors
     /// [`MotionError::BadRate`] when `fps` is not finite and positive;
-    /// [`MotionError::InvalidMotion`] when a frame row has the wrong number of values.
+    /// [`MotionError::InvalidMotion`] when the motion has no frames or a frame row has the wrong
+    /// number of values.
     pub fn resample(&self, fps: f64) -> Result<Motion, MotionError> {
         if !(fps.is_finite() && fps > 0.0) {
             return Err(MotionError::BadRate { fps });
@@ -101,9 +102,9 @@ impl Motion {
         }
         let n = self.frame_count();
         if n == 0 {
-            return Err(MotionError::EmptyMotion {
+            return Err(MotionError::InvalidMotion {
                 source_name: self.source.clone(),
-                line: 0,
+                message: "it has no frames to resample".into(),
             });
         }
         let step = self.frame_rate() / fps; // source frames per output frame
@@ -236,6 +237,36 @@ mod tests {
         // halfway is 180 degrees, not 0
         let tip = r.joint_positions(1)[1];
         assert!((tip - Point3::new(0.0, 0.0, -1.0)).norm() < 1e-9, "{tip:?}");
+    }
+
+    #[test]
+    fn blends_through_gimbal_lock_like_a_quaternion_slerp() {
+        // ZXY with the middle (X) angle passing through 90 degrees
+        let a = [20.0, 80.0, -30.0];
+        let b = [-40.0, 100.0, 50.0];
+        let row = |e: [f64; 3]| vec![0.0, 0.0, 0.0, e[0], e[1], e[2]];
+        let m = arm(vec![row(a), row(b)], 1.0);
+        let r = m.resample(8.0).unwrap();
+        assert_eq!(r.frame_count(), 9);
+        let q = |e: [f64; 3]| {
+            UnitQuaternion::from_axis_angle(&Vector3::z_axis(), e[0].to_radians())
+                * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), e[1].to_radians())
+                * UnitQuaternion::from_axis_angle(&Vector3::y_axis(), e[2].to_radians())
+        };
+        let (qa, qb) = (q(a), q(b));
+        for k in 0..9 {
+            let t = k as f64 / 8.0;
+            let expect = qa.try_slerp(&qb, t, 1e-12).unwrap();
+            let tip = expect * Vector3::new(0.0, 1.0, 0.0);
+            let got = r.joint_positions(k)[1];
+            let want = Point3::new(tip.x, -tip.z, tip.y);
+            assert!((got - want).norm() < 1e-9, "t = {t}: {got:?} vs {want:?}");
+            let angles = &r.frames[k][3..6];
+            assert!(angles.iter().all(|v| v.is_finite()));
+            // the full rotation, not just the tip, matches
+            let got_q = q([angles[0], angles[1], angles[2]]);
+            assert!(got_q.angle_to(&expect) < 1e-9, "t = {t}");
+        }
     }
 
     #[test]
