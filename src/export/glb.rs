@@ -12,7 +12,7 @@ use std::path::Path;
 
 use gltf_json as json;
 use json::validation::{Checked::Valid, USize64};
-use nalgebra::{Matrix3, Matrix4, Point3, Vector3, Vector4};
+use nalgebra::{Matrix3, Matrix4, Point3, Vector3};
 
 use super::validate::check_mesh;
 use super::{write_atomic, ExportError, STREAM_LABEL};
@@ -519,9 +519,13 @@ fn read_node_mesh(
 
         let offset = out.positions.len() as u32;
         for p in positions {
-            let v = world * Vector4::new(f64::from(p[0]), f64::from(p[1]), f64::from(p[2]), 1.0);
-            let v = if v.w != 0.0 && v.w != 1.0 { v / v.w } else { v };
-            out.positions.push(Point3::from(from_gltf(v.xyz())));
+            // Node matrices are affine (the spec forbids projective ones).
+            let v = world.transform_point(&Point3::new(
+                f64::from(p[0]),
+                f64::from(p[1]),
+                f64::from(p[2]),
+            ));
+            out.positions.push(Point3::from(from_gltf(v.coords)));
         }
         colors.extend(prim_colors);
         for t in indices.chunks_exact(3) {

@@ -377,14 +377,10 @@ fn start_part(
 
 /// Index of an entry by case-insensitive name (OPC part names are case-insensitive).
 fn find_ci(zip: &zip::ZipArchive<Cursor<Vec<u8>>>, name: &str) -> Option<usize> {
-    zip.file_names()
-        .position(|n| n.eq_ignore_ascii_case(name))
-        .and_then(|_| {
-            (0..zip.len()).find(|&i| {
-                zip.name_for_index(i)
-                    .is_some_and(|n| n.eq_ignore_ascii_case(name))
-            })
-        })
+    (0..zip.len()).find(|&i| {
+        zip.name_for_index(i)
+            .is_some_and(|n| n.eq_ignore_ascii_case(name))
+    })
 }
 
 fn read_entry(
