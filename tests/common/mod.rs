@@ -1,0 +1,16 @@
+//! Shared helpers for the integration tests.
+//!
+//! - [`corpus`]: the reference corpus in `reference/corpus` (written by
+//!   `reference/generate.py` with trimesh, libigl, manifold3d, scipy, scikit-image and lib3mf):
+//!   cases, their inputs read by a plain OBJ / grid / STL reader of the tests' own, and
+//!   tolerance checks that say why a tolerance is what it is.
+//! - [`facts`]: mesh facts computed here, independently of the crate (edge use, boundary,
+//!   orientation, signed volume, generalised winding number), and assertions on them.
+//! - [`cli`]: runs the `mosculp` binary in a fresh temporary folder.
+//!
+//! Each test binary uses a part of this, hence `allow(dead_code)`.
+#![allow(dead_code)]
+
+pub mod cli;
+pub mod corpus;
+pub mod facts;
