@@ -396,7 +396,8 @@ def manifold_of(V, F):
 
 
 def weld_exact(V, F):
-    """Merges vertices with bit-identical positions; new indices in first-occurrence order."""
+    """Merges vertices with bit-identical positions; new indices in first-occurrence order.
+    (Keeps every triangle and vertex: see weld_clean for the full weld.)"""
     _, first, inv = np.unique(V, axis=0, return_index=True, return_inverse=True)
     inv = inv.ravel()
     order = np.argsort(first, kind="stable")  # unique rows sorted by first occurrence
@@ -405,6 +406,18 @@ def weld_exact(V, F):
     newV = V[np.sort(first)]
     newF = rank[inv][F]
     return newV, newF
+
+
+def weld_clean(V, F):
+    """The full weld: merge exact duplicates (first occurrence kept), drop the triangles that
+    collapse (a repeated index), then drop unreferenced vertices keeping their order."""
+    import trimesh
+
+    Vw, Fw = weld_exact(V, F)
+    keep = (Fw[:, 0] != Fw[:, 1]) & (Fw[:, 1] != Fw[:, 2]) & (Fw[:, 0] != Fw[:, 2])
+    t = trimesh_of(Vw, Fw[keep])
+    t.remove_unreferenced_vertices()
+    return np.asarray(t.vertices, dtype=np.float64), np.asarray(t.faces, dtype=np.int64)
 
 
 def sample_points(name, V, F, count=48):
@@ -518,10 +531,11 @@ def mesh_facts(name, V, F, with_samples=True):
         facts["genus"] = None
         facts["genus_sum_of_components"] = None
 
-    Vw, Fw = weld_exact(V, F)
-    if len(Vw) != len(V):
+    Vw, Fw = weld_clean(V, F)
+    if len(Vw) != len(V) or len(Fw) != len(F):
         tw = trimesh_of(Vw, Fw)
         facts["welded"] = {
+            "what": "exact duplicates merged, collapsed triangles and unused vertices dropped",
             "vertex_count": len(Vw),
             "triangle_count": len(Fw),
             "euler_characteristic": int(tw.euler_number),
@@ -774,12 +788,12 @@ def build_grids():
         lambda x, y, z: np.sqrt(x * x + y * y + z * z) - 0.7, 0.0,
         "distance to a sphere r=0.7, 32^3 samples", 4.0 / 3.0 * math.pi * 0.7**3)
     R, rt = 0.7, 0.25
-    add("torus_sdf", [-1.04, -1.06, -0.41], [0.075, 0.075, 0.08], [29, 29, 11],
+    add("torus_sdf", [-1.04, -1.06, -0.41], [0.075] * 3, [29, 29, 12],
         lambda x, y, z: np.sqrt((np.sqrt(x * x + y * y) - R) ** 2 + z * z) - rt, 0.0,
-        "distance to a torus R=0.7 r=0.25, anisotropic spacing", 2 * math.pi**2 * R * rt**2)
-    add("ellipsoid_offset_iso", [0.3, -0.2, 1.0], [0.1, 0.07, 0.05], [14, 14, 14],
-        lambda x, y, z: ((x - 0.95) / 0.5) ** 2 + ((y - 0.255) / 0.35) ** 2
-        + ((z - 1.325) / 0.25) ** 2, 0.9,
+        "distance to a torus R=0.7 r=0.25", 2 * math.pi**2 * R * rt**2)
+    add("ellipsoid_offset_iso", [0.3, -0.2, 1.0], [0.07] * 3, [16, 12, 10],
+        lambda x, y, z: ((x - 0.8251) / 0.5) ** 2 + ((y - 0.1853) / 0.35) ** 2
+        + ((z - 1.3149) / 0.25) ** 2, 0.9,
         "ellipsoid implicit (quadratic, not a distance), iso 0.9, origin off zero",
         4.0 / 3.0 * math.pi * 0.5 * 0.35 * 0.25 * 0.9**1.5)
     add("two_blobs", [-1.5, -1.0, -1.0], [0.1, 0.1, 0.1], [31, 21, 21],
@@ -814,6 +828,7 @@ def gen_grids(corpus: Corpus):
     for name, (origin, spacing, dims, vals, iso, desc, analytic) in build_grids().items():
         nx, ny, nz = dims
         assert vals.shape == (nz, ny, nx)
+        assert spacing[0] == spacing[1] == spacing[2], "mosculp's ScalarGrid is isotropic"
         assert not np.any(vals == iso), f"{name}: a sample equals the iso value"
         flat = np.ascontiguousarray(vals, dtype="<f8").ravel()  # index x + nx*(y + ny*z)
         path = corpus.out / "grids" / f"{name}.f64"
@@ -827,8 +842,13 @@ def gen_grids(corpus: Corpus):
         # grid count as outside" changes nothing and both libraries see closed surfaces
         assert np.all(vals[[0, -1], :, :] > iso) and np.all(vals[:, [0, -1], :] > iso) \
             and np.all(vals[:, :, [0, -1]] > iso), name
-        V, F, _ = igl.marching_cubes(flat.astype(np.float64), GV, nx, ny, nz, iso)
+        V, F, E2V = igl.marching_cubes(flat.astype(np.float64), GV, nx, ny, nz, iso)
         tm = trimesh_of(V, F)
+        # libigl's edge map: key = i | j << 32 for the grid samples i, j of a vertex's edge
+        by_edge = sorted((min(k & 0xFFFFFFFF, k >> 32), max(k & 0xFFFFFFFF, k >> 32), v)
+                         for k, v in E2V.items())
+        assert len(by_edge) == len(V)
+        edge_vertices = [[a, b, *V[v].tolist()] for a, b, v in by_edge]
         # libigl orients the surface of {value < iso} outward (positive volume)
         vs, fs, _, _ = skm.marching_cubes(vals.transpose(2, 1, 0).astype(np.float64), iso,
                                           spacing=tuple(spacing), method="lewiner")
@@ -851,7 +871,6 @@ def gen_grids(corpus: Corpus):
         if len(vs) == len(V):
             back, _ = cKDTree(V).query(vs)
             assert back.max() < 1e-5 * h, (name, back.max())
-        order = np.lexsort((V[:, 2], V[:, 1], V[:, 0]))
         exp = {
             "libigl": {
                 "vertex_count": len(V),
@@ -863,7 +882,7 @@ def gen_grids(corpus: Corpus):
                 "is_watertight": bool(tm.is_watertight),
                 "is_winding_consistent": bool(tm.is_winding_consistent),
                 "components_by_edge": components(F, len(V), "edge"),
-                "vertices_sorted": V[order],
+                "edge_vertices": edge_vertices,
             },
             "skimage": {
                 "vertex_count": len(vs),
