@@ -357,6 +357,12 @@ def concat(*meshes):
 # --------------------------------------------------------------------------------------------
 
 
+def det_volume(V, F):
+    """Signed volume about the origin: sum of det(v0, v1, v2) / 6 (for open meshes too)."""
+    tri = V[F]
+    return float(np.einsum("ij,ij->i", tri[:, 0], np.cross(tri[:, 1], tri[:, 2])).sum() / 6)
+
+
 def undirected_edges(F):
     e = np.vstack([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
     e = np.sort(e, axis=1)
@@ -472,7 +478,7 @@ def mesh_facts(name, V, F, with_samples=True):
 
     # signed volume about the origin (divergence theorem): sum of det(v0, v1, v2) / 6; for an
     # open mesh it depends on the origin, and that is what it is defined as here
-    volume = float(np.einsum("ij,ij->i", tri[:, 0], np.cross(tri[:, 1], tri[:, 2])).sum() / 6)
+    volume = det_volume(V, F)
     if tm.is_watertight and tm.is_winding_consistent:  # trimesh (its own integral) agrees
         scale = float(np.abs(V).max()) ** 3 + 1e-300
         assert abs(volume - float(tm.volume)) <= 1e-12 * scale, (name, volume, tm.volume)
@@ -504,7 +510,10 @@ def mesh_facts(name, V, F, with_samples=True):
         "components_by_edge": c_edge,
         "is_watertight": bool(tm.is_watertight),
         "is_winding_consistent": bool(tm.is_winding_consistent),
-        "is_edge_manifold": bool(igl.is_edge_manifold(F)),
+        # no edge has more than two triangles (the usual meaning; libigl's is_edge_manifold
+        # also asks the two to be oppositely oriented, so it is stored apart)
+        "is_edge_manifold": bool(np.all(counts <= 2)),
+        "libigl_is_edge_manifold": bool(igl.is_edge_manifold(F)[0]),
         "is_vertex_manifold": bool(np.all(igl.is_vertex_manifold(F)[referenced])),
         "bbox_min": V[referenced].min(axis=0),
         "bbox_max": V[referenced].max(axis=0),
@@ -515,7 +524,7 @@ def mesh_facts(name, V, F, with_samples=True):
     status = str(man.status()).split(".")[-1]
     facts["manifold3d_status"] = status
     two_manifold = (facts["is_watertight"] and facts["is_winding_consistent"]
-                    and facts["is_edge_manifold"] and facts["is_vertex_manifold"])
+                    and facts["libigl_is_edge_manifold"] and facts["is_vertex_manifold"])
     # manifold3d also accepts meshes with non-manifold edges or vertices (it splits them), so
     # its genus is that of another surface there: record it for closed 2-manifolds only
     if two_manifold and status == "NoError" and not man.is_empty():
@@ -543,7 +552,7 @@ def mesh_facts(name, V, F, with_samples=True):
             "components_by_edge": components(Fw, len(Vw), "edge"),
             "is_watertight": bool(tw.is_watertight),
             "is_winding_consistent": bool(tw.is_winding_consistent),
-            "is_edge_manifold": bool(igl.is_edge_manifold(Fw)),
+            "is_edge_manifold": bool(np.all(undirected_edges(Fw)[1] <= 2)),
         }
     if with_samples:
         facts["samples"] = distance_samples(name, V, F)
@@ -978,7 +987,7 @@ def gen_smoothing(corpus: Corpus, meshes):
         corpus.add(f"smoothing/{name}.json", "smoothing",
                    f"{op} smoothing of {src}: uniform umbrella weights (libigl adjacency)",
                    params,
-                   {"positions": out, "signed_volume": float(to.volume), "area": float(to.area)})
+                   {"positions": out, "signed_volume": det_volume(out, F), "area": float(to.area)})
 
 
 # ---------------------------------------------------------------------------- swept capsules

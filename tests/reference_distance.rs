@@ -2,8 +2,9 @@
 //!
 //! The crate has no mesh distance query of its own yet: these check parry3d-f64's point
 //! projection (the engine the crate uses for distance queries) and the tests' own winding
-//! number (tests/common/facts.rs), which the other tests use as an oracle. When a crate
-//! function exists, it is compared here the same way.
+//! number (tests/common/facts.rs), which the other tests use as an oracle. The crate's
+//! `mesh::winding_number` is compared in tests/reference_mesh.rs; a crate distance function,
+//! once there is one, is compared here the same way.
 
 mod common;
 
