@@ -12,7 +12,10 @@ use common::corpus::{self, assert_close, Case, Tol};
 use mosculp::mesh::{marching_cubes, ScalarGrid};
 use nalgebra::Point3;
 
-fn frames(c: &Case) -> (f64, Vec<(Point3<f64>, Point3<f64>)>) {
+/// A capsule's segment at one frame.
+type Segment = (Point3<f64>, Point3<f64>);
+
+fn frames(c: &Case) -> (f64, Vec<Segment>) {
     let r = c.input["radius"].as_f64().expect("radius");
     let f = c.input["frames"]
         .as_array()
@@ -35,7 +38,7 @@ fn segment_distance(p: &Point3<f64>, a: &Point3<f64>, b: &Point3<f64>) -> f64 {
     (p - (a + t * ab)).norm()
 }
 
-fn union_distance(p: &Point3<f64>, r: f64, frames: &[(Point3<f64>, Point3<f64>)]) -> f64 {
+fn union_distance(p: &Point3<f64>, r: f64, frames: &[Segment]) -> f64 {
     frames
         .iter()
         .map(|(a, b)| segment_distance(p, a, b))
