@@ -807,8 +807,8 @@ def build_grids():
         4.0 / 3.0 * math.pi * 0.5 * 0.35 * 0.25 * 0.9**1.5)
     add("two_blobs", [-1.5, -1.0, -1.0], [0.1, 0.1, 0.1], [31, 21, 21],
         lambda x, y, z: -(np.exp(-((x + 0.5) ** 2 + y * y + z * z) / 0.15)
-                          + np.exp(-((x - 0.55) ** 2 + y * y + z * z) / 0.1)), -0.4,
-        "sum of two Gaussians, iso -0.4 (a neck between two blobs)")
+                          + np.exp(-((x - 0.55) ** 2 + y * y + z * z) / 0.1)), -0.2,
+        "sum of two Gaussians, iso -0.2: two blobs joined by a neck")
     add("single_vertex", [0.0, 0.0, 0.0], [1.0, 1.0, 1.0], [3, 3, 3],
         lambda x, y, z: np.where((x == 1) & (y == 1) & (z == 1), -1.0, 1.0), 0.0,
         "3^3 grid, only the centre inside: an octahedron with vertices at 1/2 spacing",
