@@ -42,10 +42,16 @@ fn bench(c: &mut Criterion) {
     g.bench_function("watertight_manifold_oriented_256", |b| {
         b.iter(|| {
             let t = black_box(&mesh).topology();
-            black_box((t.is_watertight(), t.is_edge_manifold(), t.is_consistently_oriented()))
+            black_box((
+                t.is_watertight(),
+                t.is_edge_manifold(),
+                t.is_consistently_oriented(),
+            ))
         })
     });
-    g.bench_function("report_sphere_256", |b| b.iter(|| black_box(black_box(&mesh).report())));
+    g.bench_function("report_sphere_256", |b| {
+        b.iter(|| black_box(black_box(&mesh).report()))
+    });
     g.finish();
 }
 
