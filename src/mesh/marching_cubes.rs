@@ -587,6 +587,9 @@ mod tests {
             })
             .count();
         let extra = m.positions.len() - on_edge;
+        if extra > 0 {
+            eprintln!("{what}: {extra} centre vertices of {}", m.positions.len());
+        }
         assert!(
             extra * 100 <= m.positions.len().max(100),
             "{what}: {extra} centre vertices"
@@ -688,6 +691,10 @@ mod tests {
         assert_solid_surface(&s, &g, "sphere");
         let exact = 4.0 / 3.0 * PI * r * r * r;
         let rel = (s.mesh.signed_volume() - exact).abs() / exact;
+        eprintln!(
+            "sphere 64^3: volume error {rel:.2e}, {} triangles",
+            s.mesh.triangle_count()
+        );
         assert!(rel < 0.01, "sphere volume error {rel}");
         assert_eq!(s.mesh.genus(), Some(0));
         let area = 4.0 * PI * r * r;
@@ -713,6 +720,7 @@ mod tests {
         assert_solid_surface(&s, &g, "torus");
         let exact = 2.0 * PI * PI * big * small * small;
         let rel = (s.mesh.signed_volume() - exact).abs() / exact;
+        eprintln!("torus 64^3: volume error {rel:.2e}");
         assert!(rel < 0.01, "torus volume error {rel}");
         assert_eq!(s.mesh.genus(), Some(1));
         assert_eq!(s.mesh.connected_components().len(), 1);
@@ -737,6 +745,7 @@ mod tests {
         let len = (b - a).norm();
         let exact = PI * r * r * len + 4.0 / 3.0 * PI * r * r * r;
         let rel = (s.mesh.signed_volume() - exact).abs() / exact;
+        eprintln!("capsule 64^3: volume error {rel:.2e}");
         assert!(rel < 0.01, "capsule volume error {rel}");
         assert_eq!(s.mesh.genus(), Some(0));
     }
@@ -771,6 +780,36 @@ mod tests {
         assert_eq!(s.mesh.genus(), Some(0));
         let exact = 4.0 / 3.0 * PI * (1.0 - 0.064);
         assert!((s.mesh.signed_volume() - exact).abs() / exact < 0.01);
+    }
+
+    #[test]
+    fn ambiguous_face_follows_the_saddle() {
+        // One slice of four samples, inside on a diagonal. Strong inside values put the
+        // bilinear saddle inside (one blob); strong outside values split it (two blobs).
+        let grid = |inside: f64, outside: f64| {
+            let mut g = ScalarGrid::new(Point3::origin(), 1.0, [2, 2, 1], outside);
+            g.values[0] = inside;
+            g.values[3] = inside;
+            g
+        };
+        let joined = grid(-1.0, 0.1);
+        let s = marching_cubes(&joined, 0.0);
+        assert_solid_surface(&s, &joined, "joined");
+        assert_eq!(s.mesh.connected_components().len(), 1);
+        assert_eq!(s.mesh.genus(), Some(0));
+        let split = grid(-0.1, 1.0);
+        let s = marching_cubes(&split, 0.0);
+        assert_solid_surface(&s, &split, "split");
+        assert_eq!(s.mesh.connected_components().len(), 2);
+        // The same saddle across a face shared by two real cubes.
+        let mut g = ScalarGrid::new(Point3::origin(), 1.0, [2, 2, 3], 1.0);
+        for (i, j) in [(0, 0), (1, 1)] {
+            let idx = g.index(i, j, 1);
+            g.values[idx] = -2.0;
+        }
+        let s = marching_cubes(&g, 0.0);
+        assert_solid_surface(&s, &g, "interior face");
+        assert_eq!(s.mesh.connected_components().len(), 1);
     }
 
     #[test]

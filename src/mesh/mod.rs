@@ -195,3 +195,31 @@ impl Scene {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::topology::tests::cube;
+    use super::*;
+
+    #[test]
+    fn scene_merges_parts_with_colours() {
+        let red = [1.0, 0.0, 0.0, 1.0];
+        let mut coloured = cube([2.0, 0.0, 0.0], 1.0);
+        coloured.colors = Some(vec![[0.0, 0.0, 1.0, 1.0]; 8]);
+        let scene = Scene {
+            parts: vec![
+                Part::new("a", cube([0.0; 3], 1.0), red),
+                Part::new("b", coloured, WHITE),
+            ],
+        };
+        let m = scene.merged();
+        assert_eq!(m.positions.len(), 16);
+        let c = m.colors.as_ref().unwrap();
+        assert_eq!(c[0], red);
+        assert_eq!(c[15], [0.0, 0.0, 1.0, 1.0]);
+        assert!(m.validate().is_ok());
+        let b = scene.bounding_box().unwrap();
+        assert_eq!(b.max, Point3::new(3.0, 1.0, 1.0));
+        assert!(Scene::default().bounding_box().is_none());
+    }
+}

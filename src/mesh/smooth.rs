@@ -171,6 +171,9 @@ mod tests {
         taubin_smooth(&mut tau, 50, 0.5, -0.53);
         let lap_loss = 1.0 - lap.signed_volume() / v0;
         let tau_loss = (1.0 - tau.signed_volume() / v0).abs();
+        eprintln!(
+            "50 iterations: laplacian volume loss {lap_loss:.4}, taubin change {tau_loss:.4}"
+        );
         assert!(lap_loss > 0.05, "laplacian lost only {lap_loss}");
         assert!(tau_loss < 0.02, "taubin changed volume by {tau_loss}");
         assert!(lap_loss > 5.0 * tau_loss);
