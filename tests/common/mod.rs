@@ -12,5 +12,6 @@
 #![allow(dead_code)]
 
 pub mod cli;
+pub mod clients;
 pub mod corpus;
 pub mod facts;
