@@ -26,12 +26,113 @@ pub enum Command {
     /// With no MOTION, sculpts the bundled default (a forward jump from CMU clip 01_01).
     #[command(after_help = EXIT_CODES)]
     Sculpt(SculptArgs),
+    /// Prepare a motion or a mesh for a printer: one solid, walls thick enough, floating
+    /// parts joined, placed on the tray; written as 3MF (with colour) or STL.
+    ///
+    /// INPUT is a BVH motion (sculpted first; the sculpt options apply) or a mesh (STL, 3MF,
+    /// GLB, glTF, OBJ). With no INPUT, prints the bundled default motion.
+    #[command(after_help = EXIT_CODES)]
+    Print(PrintArgs),
+    /// Check a mesh against a printer profile and print the report (exit 3 when unfit).
+    #[command(after_help = EXIT_CODES)]
+    Check(CheckArgs),
+    /// List the built-in printer profiles.
+    Profiles(ProfilesArgs),
+}
+
+/// Base under a print.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum BaseArg {
+    /// A plate only where the printer needs a flat base.
+    Auto,
+    /// No base; floating parts joined by struts.
+    None,
+    /// A rectangular plate with posts.
+    Plate,
+    /// A round disc with posts.
+    Disc,
+}
+
+/// Orientation on the tray.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum OrientArg {
+    /// Keep the sculpture's up.
+    AsIs,
+    /// Rest on the largest flat face of the hull.
+    LargestBase,
+    /// Least overhang needing support.
+    LeastSupport,
+}
+
+/// Options of print preparation.
+#[derive(Debug, Args, Clone)]
+pub struct PrepareArgs {
+    /// Printer profile: a built-in name (see `mosculp profiles`) or a TOML file.
+    #[arg(long, default_value = "j750", value_name = "NAME|FILE")]
+    pub profile: String,
+    /// Height of the print, e.g. 150mm or 12cm. Default: longest side 150 mm (within the tray).
+    #[arg(long, value_name = "LENGTH", conflicts_with = "scale")]
+    pub height: Option<String>,
+    /// Print size as a fraction of life size (0.1 = 1:10).
+    #[arg(long, value_name = "FACTOR")]
+    pub scale: Option<f64>,
+    /// Base under the print.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub base: BaseArg,
+    /// Orientation on the tray.
+    #[arg(long, value_enum, default_value = "as-is")]
+    pub orient: OrientArg,
+}
+
+/// Arguments of `mosculp print`.
+#[derive(Debug, Args)]
+pub struct PrintArgs {
+    /// The motion (or mesh) to read, and how.
+    #[command(flatten)]
+    pub input: MotionArgs,
+    /// How to sculpt a motion.
+    #[command(flatten)]
+    pub sculpture: SculptureArgs,
+    /// How to prepare the print.
+    #[command(flatten)]
+    pub prepare: PrepareArgs,
+    /// Output file (.3mf or .stl). Default: the input's name with .3mf (.stl with --stl).
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// Write STL (no colour) instead of 3MF.
+    #[arg(long)]
+    pub stl: bool,
+    /// Print the report as JSON on standard output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Arguments of `mosculp check`.
+#[derive(Debug, Args)]
+pub struct CheckArgs {
+    /// Mesh to check (STL, 3MF, GLB, glTF, OBJ); its lengths are taken as millimetres
+    /// (3MF: its own unit).
+    pub mesh: PathBuf,
+    /// Printer profile: a built-in name or a TOML file.
+    #[arg(long, default_value = "j750", value_name = "NAME|FILE")]
+    pub profile: String,
+    /// Print the report as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Arguments of `mosculp profiles`.
+#[derive(Debug, Args)]
+pub struct ProfilesArgs {
+    /// Print the profiles as JSON.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Options shared by every command that reads a motion.
 #[derive(Debug, Args, Clone)]
 pub struct MotionArgs {
-    /// BVH file to read (default: the bundled CMU 01_01 jump).
+    /// BVH file to read (default: the bundled CMU 01_01 jump). `print` also takes a mesh.
     pub motion: Option<PathBuf>,
     /// Length unit of the BVH file: m, cm, mm, in or cmu. Default: detected from the
     /// skeleton's height (the unit that makes it closest to 1.7 m).

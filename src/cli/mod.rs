@@ -4,6 +4,7 @@
 
 pub mod args;
 mod motion_input;
+mod print_cmd;
 mod progress;
 mod sculpt_cmd;
 
@@ -39,6 +40,13 @@ pub fn main() -> ExitCode {
 fn run(cli: &Cli) -> anyhow::Result<ExitCode> {
     match &cli.command {
         Command::Sculpt(args) => sculpt_cmd::run(args)?,
+        Command::Print(args) => print_cmd::run_print(args)?,
+        Command::Check(args) => {
+            if !print_cmd::run_check(args)? {
+                return Ok(ExitCode::from(3));
+            }
+        }
+        Command::Profiles(args) => print_cmd::run_profiles(args)?,
     }
     Ok(ExitCode::SUCCESS)
 }
