@@ -1,1 +1,48 @@
-//! fab stage (in progress).
+//! Print preparation: printer profiles, boolean union of a scene into one solid, scaling and
+//! placing it on the tray, minimum wall thickness, connecting floating parts, and the checks
+//! of the print report.
+//!
+//! A [`crate::mesh::Scene`] comes in in world **metres**; a [`PrintJob`] goes out in
+//! **millimetres** (see the crate conventions): every length here carries its unit in its
+//! name (`_mm`), and the job's solid is `solid_mm`.
+//!
+//! The pipeline ([`prepare`] / [`prepare_with`]):
+//! 1. every part is imported into the boolean engine (`manifold-rust`); non-manifold or
+//!    self-intersecting parts are rebuilt from their winding numbers, open ones rejected;
+//! 2. the parts are united as a balanced tree, in parallel ([`union_parts`]);
+//! 3. oriented ([`Orient`]) and scaled: an explicit `height_mm` or `scale`, or by default a
+//!    longest side of 150 mm reduced to fit the tray;
+//! 4. walls thinner than the profile's minimum are found by inward ray casts
+//!    ([`measure_wall_thickness`]) and their medial surface is dilated to the minimum;
+//! 5. floating components are joined along a minimum spanning tree of struts, or with posts
+//!    down to a base ([`Base`]);
+//! 6. the solid is placed on the tray (`min z = 0`, centred) and checked ([`check`]).
+//!
+//! Files: `profile.rs` (printer profiles), `manifold_io.rs` (engine bridge),
+//! `union_parts.rs`, `orient_place.rs`, `wall_thickness.rs`, `thicken_walls.rs`,
+//! `connect_parts.rs`, `self_intersections.rs`, `check.rs` (report), `prepare.rs`
+//! (pipeline), `error.rs`.
+
+#[allow(dead_code)] // Used by prepare.rs, wired in once mesh metrics land.
+mod connect_parts;
+mod error;
+#[allow(dead_code)] // Used by prepare.rs, wired in once mesh metrics land.
+mod manifold_io;
+#[allow(dead_code)] // Used by prepare.rs, wired in once mesh metrics land.
+mod orient_place;
+mod profile;
+mod self_intersections;
+#[cfg(test)]
+mod test_shapes;
+#[allow(dead_code)] // Used by prepare.rs, wired in once mesh metrics land.
+mod thicken_walls;
+#[allow(dead_code)] // Used by prepare.rs, wired in once mesh metrics land.
+mod union_parts;
+mod wall_thickness;
+
+pub use error::PrepareError;
+pub use orient_place::Orient;
+pub use profile::{ColourCapability, FileFormat, Profile, ProfileError, Technology};
+pub use self_intersections::{self_intersections, SelfIntersections};
+pub use union_parts::union_parts;
+pub use wall_thickness::{measure_wall_thickness, SampleSite, WallThickness};

@@ -1,0 +1,278 @@
+//! The print checks and the print report.
+//!
+//! [`check`] measures a mesh in millimetres against a printer profile: topology (watertight,
+//! edge-manifold, outward), self-intersections, degenerate triangles, fit in the tray,
+//! minimum wall and feature, components, volume. Each check carries the number it was
+//! decided on. The report is `serde::Serialize` (for `--json`) and `Display` (for people).
+
+use super::self_intersections::{self_intersections, SelfIntersections};
+use super::wall_thickness::{measure_wall_thickness, WallThickness};
+use super::Profile;
+use crate::mesh::Mesh;
+use serde::Serialize;
+use std::fmt;
+
+/// Triangles with less area than this (mm^2) count as degenerate.
+pub const DEGENERATE_AREA_MM2: f64 = 1e-8;
+
+/// Positions may stray this far (mm) outside the tray and still count as inside.
+const TRAY_TOLERANCE_MM: f64 = 1e-6;
+
+/// One check: what was measured, against what, and whether it passed.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Check {
+    /// Short name (`"watertight"`, `"min_wall"`...).
+    pub name: &'static str,
+    /// Whether the mesh passes.
+    pub pass: bool,
+    /// The measured value, in `unit`.
+    pub measured: f64,
+    /// The limit it was compared with, in `unit`, where there is one.
+    pub limit: Option<f64>,
+    /// Unit of `measured` and `limit` (`"mm"`, `"open edges"`...).
+    pub unit: &'static str,
+    /// A sentence for people (where it failed, what the limit means).
+    pub detail: String,
+}
+
+/// Everything measured about a print (lengths in mm, volumes in mm^3).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PrintReport {
+    /// Printer name from the profile.
+    pub printer: String,
+    /// The checks, in a fixed order: watertight, edge_manifold, outward, self_intersections,
+    /// degenerate_triangles, fits_tray, min_wall, min_feature, components.
+    pub checks: Vec<Check>,
+    /// Bounding-box size, mm.
+    pub size_mm: [f64; 3],
+    /// Bounding box minimum corner in the tray frame, mm.
+    pub min_mm: [f64; 3],
+    /// The tray, mm.
+    pub tray_mm: [f64; 3],
+    /// Enclosed volume, mm^3.
+    pub volume_mm3: f64,
+    /// Material for the solid, millilitres (= cm^3; support material not included).
+    pub material_ml: f64,
+    /// Surface area, mm^2.
+    pub area_mm2: f64,
+    /// Triangles.
+    pub triangles: usize,
+    /// Vertices.
+    pub vertices: usize,
+    /// Connected components.
+    pub components: usize,
+    /// Wall thickness as finally measured.
+    pub wall: WallThickness,
+    /// Wall thickness before thickening (set by `prepare`; `None` from `check`).
+    pub wall_before: Option<WallThickness>,
+    /// Crossing triangle pairs.
+    pub self_intersections: SelfIntersections,
+    /// Print size over life size (set by `prepare`; `None` from `check`).
+    pub scale: Option<f64>,
+    /// What `prepare` did (repairs, resizing, thickening, struts, base).
+    pub notes: Vec<String>,
+}
+
+impl PrintReport {
+    /// Whether every check passed.
+    pub fn passes(&self) -> bool {
+        self.checks.iter().all(|c| c.pass)
+    }
+
+    /// The check of that name, if any.
+    pub fn check(&self, name: &str) -> Option<&Check> {
+        self.checks.iter().find(|c| c.name == name)
+    }
+
+    /// The checks that failed.
+    pub fn failures(&self) -> impl Iterator<Item = &Check> {
+        self.checks.iter().filter(|c| !c.pass)
+    }
+}
+
+/// Checks `mesh_mm` (millimetres, in the tray frame) against `profile`.
+///
+/// This measures; it changes nothing. Wall thickness is measured by inward ray casts at
+/// every vertex and triangle ([`super::measure_wall_thickness`]).
+pub fn check(mesh_mm: &Mesh, profile: &Profile) -> PrintReport {
+    let wall = measure_wall_thickness(mesh_mm, profile.min_wall_mm);
+    check_with_wall(mesh_mm, profile, wall)
+}
+
+/// [`check`] with the wall thickness already measured.
+pub(crate) fn check_with_wall(mesh: &Mesh, profile: &Profile, wall: WallThickness) -> PrintReport {
+    let r = mesh.report();
+    let si = self_intersections(mesh);
+    let degenerate = mesh.degenerate_triangles(DEGENERATE_AREA_MM2).len();
+    let size = r.bbox_size.unwrap_or([0.0; 3]);
+    let lo = r.bbox_min.unwrap_or([0.0; 3]);
+    let hi = r.bbox_max.unwrap_or([0.0; 3]);
+    let tray = profile.tray_mm;
+    let overhang = (0..3)
+        .map(|k| (hi[k] - tray[k]).max(-lo[k]))
+        .fold(f64::NEG_INFINITY, f64::max);
+    let count = |name, n: usize, unit, detail: String| Check {
+        name,
+        pass: n == 0,
+        measured: n as f64,
+        limit: Some(0.0),
+        unit,
+        detail,
+    };
+    let min_wall = wall.min_mm.unwrap_or(0.0);
+    let where_thin = wall
+        .thin_at_mm
+        .first()
+        .map(|p| format!(", thinnest at ({:.1}, {:.1}, {:.1})", p[0], p[1], p[2]))
+        .unwrap_or_default();
+    let feature_below = wall.min_mm.is_some_and(|m| m < profile.min_feature_mm);
+    let checks = vec![
+        count(
+            "watertight",
+            r.boundary_edges,
+            "open edges",
+            format!("{} edges have one triangle", r.boundary_edges),
+        ),
+        count(
+            "edge_manifold",
+            r.non_manifold_edges,
+            "non-manifold edges",
+            format!("{} edges have more than two triangles", r.non_manifold_edges),
+        ),
+        Check {
+            name: "outward",
+            pass: r.outward && r.volume > 0.0,
+            measured: r.volume,
+            limit: Some(0.0),
+            unit: "mm^3 signed volume",
+            detail: format!(
+                "signed volume {:.3} mm^3, {} misoriented edges",
+                r.volume, r.misoriented_edges
+            ),
+        },
+        count(
+            "self_intersections",
+            si.pairs,
+            "crossing triangle pairs",
+            match si.examples.first() {
+                Some([a, b]) => format!("{} pairs cross, e.g. triangles {a} and {b}", si.pairs),
+                None => "no triangles cross".into(),
+            },
+        ),
+        count(
+            "degenerate_triangles",
+            degenerate,
+            "triangles",
+            format!("{degenerate} triangles under {DEGENERATE_AREA_MM2:e} mm^2"),
+        ),
+        Check {
+            name: "fits_tray",
+            pass: overhang <= TRAY_TOLERANCE_MM && !mesh.triangles.is_empty(),
+            measured: overhang,
+            limit: Some(0.0),
+            unit: "mm outside the tray",
+            detail: format!(
+                "size {:.1} x {:.1} x {:.1} mm from ({:.1}, {:.1}, {:.1}); tray {} x {} x {} mm",
+                size[0], size[1], size[2], lo[0], lo[1], lo[2], tray[0], tray[1], tray[2]
+            ),
+        },
+        Check {
+            name: "min_wall",
+            pass: wall.passes() && wall.min_mm.is_some(),
+            measured: min_wall,
+            limit: Some(profile.min_wall_mm),
+            unit: "mm",
+            detail: format!(
+                "{} of {} samples under {} mm{where_thin}",
+                wall.below, wall.samples, profile.min_wall_mm
+            ),
+        },
+        Check {
+            name: "min_feature",
+            pass: !feature_below && wall.min_mm.is_some(),
+            measured: min_wall,
+            limit: Some(profile.min_feature_mm),
+            unit: "mm",
+            detail: format!(
+                "thinnest detail {min_wall:.3} mm; the printer resolves {} mm",
+                profile.min_feature_mm
+            ),
+        },
+        Check {
+            name: "components",
+            pass: r.components == 1,
+            measured: r.components as f64,
+            limit: Some(1.0),
+            unit: "components",
+            detail: format!("{} connected pieces", r.components),
+        },
+    ];
+    PrintReport {
+        printer: profile.name.clone(),
+        checks,
+        size_mm: size,
+        min_mm: lo,
+        tray_mm: tray,
+        volume_mm3: r.volume,
+        material_ml: r.volume / 1000.0,
+        area_mm2: r.area,
+        triangles: r.triangles,
+        vertices: r.vertices,
+        components: r.components,
+        wall,
+        wall_before: None,
+        self_intersections: si,
+        scale: None,
+        notes: Vec::new(),
+    }
+}
+
+impl fmt::Display for PrintReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let [x, y, z] = self.size_mm;
+        let [tx, ty, tz] = self.tray_mm;
+        writeln!(f, "Print report for {}", self.printer)?;
+        write!(f, "  size {x:.1} x {y:.1} x {z:.1} mm (tray {tx} x {ty} x {tz} mm)")?;
+        if let Some(s) = self.scale {
+            if s > 0.0 {
+                write!(f, ", scale 1:{:.1}", 1.0 / s)?;
+            }
+        }
+        writeln!(f)?;
+        writeln!(
+            f,
+            "  volume {:.1} mm^3 ({:.2} ml of material), {} triangles, {} component{}",
+            self.volume_mm3,
+            self.material_ml,
+            self.triangles,
+            self.components,
+            if self.components == 1 { "" } else { "s" }
+        )?;
+        if let (Some(b), Some(bmin)) = (&self.wall_before, self.wall_before.as_ref().and_then(|b| b.min_mm)) {
+            writeln!(
+                f,
+                "  walls before thickening: thinnest {bmin:.3} mm, {} of {} samples under {} mm",
+                b.below, b.samples, b.threshold_mm
+            )?;
+        }
+        for c in &self.checks {
+            let limit = c.limit.map(|l| format!(" (limit {l})")).unwrap_or_default();
+            writeln!(
+                f,
+                "  [{}] {:<21} {:.4} {}{limit}: {}",
+                if c.pass { "pass" } else { "FAIL" },
+                c.name,
+                c.measured,
+                c.unit,
+                c.detail
+            )?;
+        }
+        if !self.notes.is_empty() {
+            writeln!(f, "  notes:")?;
+            for n in &self.notes {
+                writeln!(f, "   - {n}")?;
+            }
+        }
+        Ok(())
+    }
+}

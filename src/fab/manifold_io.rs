@@ -1,0 +1,147 @@
+//! Moving meshes in and out of the boolean engine (`manifold-rust`), with colour carried as
+//! vertex properties so that booleans interpolate it.
+//!
+//! Inside `fab` a solid in progress is a [`Manifold`] whose vertices carry seven properties:
+//! position `x, y, z` and linear colour `r, g, b, a`. The engine keeps properties through
+//! booleans (new vertices get interpolated values), so every piece added later (struts,
+//! thickening, a base) is given a colour first with [`with_colour`].
+
+use crate::mesh::{Mesh, Rgba};
+use manifold_rust::linalg::{Mat3x4, Vec3};
+use manifold_rust::manifold::Manifold;
+use manifold_rust::types::{Error as EngineError, MeshGLP};
+use nalgebra::{Matrix3, Point3, Vector3};
+
+/// Properties per vertex inside the engine: position then linear RGBA.
+pub(crate) const NUM_PROP: usize = 7;
+
+/// A nalgebra point as the engine's vector.
+pub(crate) fn vec3(p: &Point3<f64>) -> Vec3 {
+    Vec3::new(p.x, p.y, p.z)
+}
+
+/// The engine's vector as a nalgebra point.
+pub(crate) fn point(v: Vec3) -> Point3<f64> {
+    Point3::new(v.x, v.y, v.z)
+}
+
+/// The engine's status as text for error messages.
+pub(crate) fn status_text(e: EngineError) -> &'static str {
+    e.to_str()
+}
+
+/// Builds the engine's mesh from `mesh`, with per-vertex colours where the mesh has them and
+/// `colour` elsewhere. The result is not yet imported (see [`import_strict`]).
+pub(crate) fn to_mesh_glp(mesh: &Mesh, colour: Rgba) -> MeshGLP<f64, u32> {
+    let colours = mesh
+        .colors
+        .as_ref()
+        .filter(|c| c.len() == mesh.positions.len());
+    let mut vert_properties = Vec::with_capacity(mesh.positions.len() * NUM_PROP);
+    for (i, p) in mesh.positions.iter().enumerate() {
+        let c = colours.map_or(colour, |c| c[i]);
+        vert_properties.extend_from_slice(&[
+            p.x,
+            p.y,
+            p.z,
+            f64::from(c[0]),
+            f64::from(c[1]),
+            f64::from(c[2]),
+            f64::from(c[3]),
+        ]);
+    }
+    MeshGLP {
+        num_prop: NUM_PROP as u32,
+        vert_properties,
+        tri_verts: mesh.triangles.iter().flatten().copied().collect(),
+        ..MeshGLP::default()
+    }
+}
+
+/// Imports `mesh` into the engine, requiring a closed, oriented 2-manifold. The result's
+/// `status()` says whether it succeeded.
+pub(crate) fn import_strict(mesh: &Mesh, colour: Rgba) -> Manifold {
+    Manifold::from_mesh_glp(&to_mesh_glp(mesh, colour))
+}
+
+/// The engine's solid as an indexed mesh: vertices that the engine split only because their
+/// properties differ are merged back (first colour wins), so the mesh is edge-manifold by
+/// index.
+pub(crate) fn to_mesh(m: &Manifold) -> Mesh {
+    let gl: MeshGLP<f64, u32> = m.get_mesh_glp(-1);
+    let np = gl.num_prop as usize;
+    let nv = gl.vert_properties.len().checked_div(np).unwrap_or(0);
+    let mut canonical: Vec<usize> = (0..nv).collect();
+    for (&from, &to) in gl.merge_from_vert.iter().zip(&gl.merge_to_vert) {
+        if (from as usize) < nv && (to as usize) < nv {
+            canonical[from as usize] = to as usize;
+        }
+    }
+    let mut new_index = vec![u32::MAX; nv];
+    let mut positions = Vec::new();
+    let mut colors = Vec::new();
+    let mut take = |v: usize, positions: &mut Vec<Point3<f64>>, colors: &mut Vec<Rgba>| {
+        let c = canonical[v];
+        if new_index[c] == u32::MAX {
+            new_index[c] = positions.len() as u32;
+            let p = &gl.vert_properties[c * np..c * np + np];
+            positions.push(Point3::new(p[0], p[1], p[2]));
+            colors.push(if np >= NUM_PROP {
+                [p[3] as f32, p[4] as f32, p[5] as f32, p[6] as f32]
+            } else {
+                [0.8, 0.8, 0.8, 1.0]
+            });
+        }
+        new_index[c]
+    };
+    let triangles = gl
+        .tri_verts
+        .chunks_exact(3)
+        .map(|t| {
+            [
+                take(t[0] as usize, &mut positions, &mut colors),
+                take(t[1] as usize, &mut positions, &mut colors),
+                take(t[2] as usize, &mut positions, &mut colors),
+            ]
+        })
+        .collect();
+    let has_colour = np >= NUM_PROP;
+    Mesh {
+        positions,
+        triangles,
+        colors: has_colour.then_some(colors),
+    }
+}
+
+/// `m` with every vertex coloured `colour` (seven properties).
+pub(crate) fn with_colour(m: &Manifold, colour: Rgba) -> Manifold {
+    m.set_properties(NUM_PROP, |out, pos, _| {
+        out[0] = pos.x;
+        out[1] = pos.y;
+        out[2] = pos.z;
+        for k in 0..4 {
+            out[3 + k] = f64::from(colour[k]);
+        }
+    })
+}
+
+/// Applies `p -> linear * p + shift` (rotation/scale then translation) to a solid.
+pub(crate) fn transform(m: &Manifold, linear: &Matrix3<f64>, shift: &Vector3<f64>) -> Manifold {
+    let col = |j: usize| Vec3::new(linear[(0, j)], linear[(1, j)], linear[(2, j)]);
+    let t = Mat3x4 {
+        x: col(0),
+        y: col(1),
+        z: col(2),
+        w: Vec3::new(shift.x, shift.y, shift.z),
+    };
+    m.transform(&t)
+}
+
+/// The solid's axis-aligned bounds as `(min, max)`, or `None` when it is empty.
+pub(crate) fn bounds(m: &Manifold) -> Option<(Point3<f64>, Point3<f64>)> {
+    if m.is_empty() {
+        return None;
+    }
+    let b = m.bounding_box();
+    Some((point(b.min), point(b.max)))
+}

@@ -1,0 +1,419 @@
+//! The print-preparation pipeline: scene in metres to one placed, checked solid in mm.
+//!
+//! Steps, in order: import every part (repairing or rejecting bad ones) at life size in mm;
+//! union them (balanced tree); orient; scale (explicit height or scale, or a default longest
+//! side reduced to fit the tray); thicken walls below the printer's minimum; join floating
+//! components with struts or posts to a base; place on the tray; check.
+
+use super::check::{check_with_wall, PrintReport};
+use super::connect_parts::{strut, struts, Component};
+use super::manifold_io::{bounds, status_text, to_mesh, transform, with_colour};
+use super::orient_place::{fits, orientation, place, quarter_turn, shrink_to_fit, Orient};
+use super::thicken_walls::thicken;
+use super::union_parts::{import_part, union_all};
+use super::wall_thickness::{summarise, thickness_map, WallThickness};
+use super::{PrepareError, Profile};
+use crate::mesh::{Scene, Solid};
+use manifold_rust::linalg::Vec3;
+use manifold_rust::manifold::Manifold;
+use manifold_rust::types::Error as EngineError;
+use nalgebra::{Matrix3, Point3, Vector3};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+/// Millimetres per metre: scene geometry is in metres, print jobs in millimetres.
+pub const MM_PER_M: f64 = 1000.0;
+
+/// What to put under the sculpture.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Base {
+    /// No base where the printer does not need one (its profile's `needs_flat_base` is
+    /// false), otherwise a [`Base::Plate`] (default). Floating parts are joined by struts
+    /// either way.
+    #[default]
+    Auto,
+    /// No base: floating components are joined to the main body by struts.
+    None,
+    /// A rectangular plate under the footprint; every component gets a post down to it.
+    Plate,
+    /// A round disc under the footprint; every component gets a post down to it.
+    Disc,
+}
+
+/// Options of [`prepare_with`]; [`Default`] gives the documented defaults.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PrepareOptions {
+    /// Height of the print after orienting, mm. Default `None`. At most one of `height_mm`
+    /// and `scale` may be given.
+    pub height_mm: Option<f64>,
+    /// Print size as a fraction of life size (`0.1` is 1:10; a metre becomes 100 mm).
+    /// Default `None`.
+    pub scale: Option<f64>,
+    /// Longest side of the print when neither `height_mm` nor `scale` is given, mm; reduced
+    /// (with a note) if the tray is smaller. Default 150.
+    pub longest_side_mm: f64,
+    /// Orientation on the tray. Default [`Orient::AsIs`].
+    pub orient: Orient,
+    /// Base under the sculpture. Default [`Base::Auto`].
+    pub base: Base,
+    /// Thicken walls thinner than the profile's `min_wall_mm`. Default `true`.
+    pub thicken_walls: bool,
+    /// Thin walls are grown to `min_wall_mm * wall_margin` (>= 1), so that they stay above
+    /// the minimum after tessellation and printing tolerance. Default 1.1.
+    pub wall_margin: f64,
+    /// Thickening rounds at most (each re-measures and dilates what is still thin).
+    /// Default 3.
+    pub max_thicken_rounds: usize,
+    /// Join floating components (struts, or posts to a base). Default `true`.
+    pub connect_floating: bool,
+    /// Diameter of struts and posts, mm. Default `None`: 1.5 x max(min wall, min feature).
+    pub strut_diameter_mm: Option<f64>,
+}
+
+impl Default for PrepareOptions {
+    fn default() -> Self {
+        PrepareOptions {
+            height_mm: None,
+            scale: None,
+            longest_side_mm: 150.0,
+            orient: Orient::AsIs,
+            base: Base::Auto,
+            thicken_walls: true,
+            wall_margin: 1.1,
+            max_thicken_rounds: 3,
+            connect_floating: true,
+            strut_diameter_mm: None,
+        }
+    }
+}
+
+/// A solid ready to print, in **millimetres**, placed in the tray frame (origin at a tray
+/// corner, `min z = 0`, centred in x and y), with its checks.
+#[derive(Clone, Debug)]
+pub struct PrintJob {
+    /// The solid, in millimetres (closed, outward, edge-manifold; vertex colours carried
+    /// from the scene's parts).
+    pub solid_mm: Solid,
+    /// The checks and measurements.
+    pub report: PrintReport,
+    /// The printer profile's name.
+    pub profile_name: String,
+}
+
+/// Prepares `scene` for `profile` with the default [`PrepareOptions`].
+///
+/// # Errors
+/// See [`prepare_with`].
+///
+/// # Example
+/// ```no_run
+/// # fn demo(scene: &mosculp::mesh::Scene) -> Result<(), Box<dyn std::error::Error>> {
+/// let profile = mosculp::fab::Profile::load("j750")?;
+/// let job = mosculp::fab::prepare(scene, &profile)?;
+/// println!("{}", job.report);
+/// # Ok(()) }
+/// ```
+pub fn prepare(scene: &Scene, profile: &Profile) -> Result<PrintJob, PrepareError> {
+    prepare_with(scene, profile, &PrepareOptions::default())
+}
+
+fn engine_ok(m: &Manifold, stage: &'static str) -> Result<(), PrepareError> {
+    if m.status() == EngineError::NoError {
+        Ok(())
+    } else {
+        Err(PrepareError::Engine {
+            stage,
+            status: status_text(m.status()).to_string(),
+        })
+    }
+}
+
+fn check_options(o: &PrepareOptions) -> Result<(), PrepareError> {
+    let positive = |option: &'static str, v: f64| {
+        if v.is_finite() && v > 0.0 {
+            Ok(())
+        } else {
+            Err(PrepareError::InvalidOption {
+                option,
+                reason: format!("must be positive, got {v}"),
+            })
+        }
+    };
+    if o.height_mm.is_some() && o.scale.is_some() {
+        return Err(PrepareError::InvalidOption {
+            option: "height_mm",
+            reason: "and `scale` cannot both be given".into(),
+        });
+    }
+    if let Some(h) = o.height_mm {
+        positive("height_mm", h)?;
+    }
+    if let Some(s) = o.scale {
+        positive("scale", s)?;
+    }
+    positive("longest_side_mm", o.longest_side_mm)?;
+    if !(o.wall_margin.is_finite() && o.wall_margin >= 1.0) {
+        return Err(PrepareError::InvalidOption {
+            option: "wall_margin",
+            reason: format!("must be at least 1, got {}", o.wall_margin),
+        });
+    }
+    if let Some(d) = o.strut_diameter_mm {
+        positive("strut_diameter_mm", d)?;
+    }
+    Ok(())
+}
+
+/// The base actually used.
+fn resolve_base(base: Base, profile: &Profile) -> Base {
+    match base {
+        Base::Auto if profile.needs_flat_base => Base::Plate,
+        Base::Auto => Base::None,
+        b => b,
+    }
+}
+
+/// Plate thickness and margin around the footprint, mm.
+fn base_dims(profile: &Profile) -> (f64, f64) {
+    (
+        (2.0 * profile.min_wall_mm).max(2.0),
+        (2.0 * profile.min_wall_mm).max(3.0),
+    )
+}
+
+/// Prepares `scene` (metres) for `profile`: one closed solid in mm on the tray, with walls at
+/// least the printer's minimum, floating parts joined, and a report of every check.
+///
+/// # Errors
+/// [`PrepareError::EmptyScene`]; [`PrepareError::BadPart`] for a part with holes (parts that
+/// are non-manifold or self-intersecting are repaired, with a note in the report);
+/// [`PrepareError::InvalidOption`]; [`PrepareError::DoesNotFit`] when an explicit
+/// `height_mm` or `scale` makes the print larger than the tray (the message says by how
+/// much); [`PrepareError::Engine`] / [`PrepareError::NotSolid`] for internal failures.
+pub fn prepare_with(
+    scene: &Scene,
+    profile: &Profile,
+    options: &PrepareOptions,
+) -> Result<PrintJob, PrepareError> {
+    check_options(options)?;
+    if scene.parts.is_empty() {
+        return Err(PrepareError::EmptyScene);
+    }
+    let mut notes = Vec::new();
+    // 1. Import at life size in mm and unite.
+    let imported = scene
+        .parts
+        .par_iter()
+        .map(|p| import_part(p, MM_PER_M))
+        .collect::<Result<Vec<_>, _>>()?;
+    for (part, imp) in scene.parts.iter().zip(&imported) {
+        if let Some(r) = &imp.repair {
+            notes.push(format!("part `{}`: {r}", part.name));
+        }
+    }
+    let life = union_all(imported.into_iter().map(|i| i.solid).collect());
+    engine_ok(&life, "union")?;
+    let Some((lo, hi)) = bounds(&life) else {
+        return Err(PrepareError::EmptyScene);
+    };
+    // 2. Orient.
+    let band = 0.002 * (hi - lo).norm();
+    let rot = orientation(&life, options.orient, band).into_inner();
+    let turned = transform(&life, &rot, &Vector3::zeros());
+    let Some((tlo, thi)) = bounds(&turned) else {
+        return Err(PrepareError::EmptyScene);
+    };
+    let life_size = thi - tlo;
+    // 3. Scale. Room is kept for the base and for thickening.
+    let base = resolve_base(options.base, profile);
+    let (plate_t, plate_margin) = base_dims(profile);
+    let target_wall = profile.min_wall_mm * options.wall_margin;
+    let tray = profile.tray();
+    let reserve = match base {
+        Base::Plate | Base::Disc => Vector3::new(2.0 * plate_margin, 2.0 * plate_margin, plate_t),
+        _ => Vector3::from_element(target_wall),
+    };
+    let room = (tray - reserve).map(|v| v.max(0.0));
+    let k = if let Some(s) = options.scale {
+        s
+    } else if let Some(h) = options.height_mm {
+        h / life_size.z.max(f64::MIN_POSITIVE)
+    } else {
+        let k = options.longest_side_mm / life_size.max().max(f64::MIN_POSITIVE);
+        let shrink = shrink_to_fit(&(life_size * k), &room);
+        if shrink < 1.0 {
+            notes.push(format!(
+                "reduced from a longest side of {:.1} mm to {:.1} mm to fit the {} tray",
+                options.longest_side_mm,
+                options.longest_side_mm * shrink,
+                profile.name
+            ));
+        }
+        k * shrink
+    };
+    let size = life_size * k;
+    let quarter = match fits(&size, &room) {
+        Some(q) => q,
+        None => return Err(PrepareError::DoesNotFit(too_big(&size, &room, &tray, options))),
+    };
+    let mut linear = rot * k;
+    if quarter {
+        linear = quarter_turn() * linear;
+        notes.push("turned a quarter about z to fit the tray".into());
+    }
+    let mut solid = transform(&life, &linear, &Vector3::zeros());
+    engine_ok(&solid, "scaling")?;
+    // 4. Thicken thin walls.
+    let mut wall_before: Option<WallThickness> = None;
+    if options.thicken_walls {
+        for round in 0..options.max_thicken_rounds {
+            let mesh = to_mesh(&solid);
+            let map = thickness_map(&mesh);
+            let summary = summarise(&map, profile.min_wall_mm);
+            if round == 0 {
+                wall_before = Some(summary.clone());
+            }
+            if summary.passes() {
+                break;
+            }
+            let Some(t) = thicken(&solid, &mesh, &map, profile.min_wall_mm, target_wall) else {
+                break;
+            };
+            engine_ok(&t.solid, "thickening")?;
+            notes.push(format!(
+                "round {}: thickened {} thin samples (thinnest {:.3} mm) with {} pieces to {:.2} mm",
+                round + 1,
+                summary.below,
+                summary.min_mm.unwrap_or(0.0),
+                t.pieces,
+                target_wall
+            ));
+            solid = t.solid;
+        }
+    }
+    // 5. Join floating components.
+    let strut_d = options
+        .strut_diameter_mm
+        .unwrap_or(1.5 * profile.min_wall_mm.max(profile.min_feature_mm));
+    let mut parts = solid.decompose();
+    if parts.len() > 1 {
+        parts.sort_by(|a, b| b.volume().total_cmp(&a.volume()));
+    }
+    match base {
+        Base::Plate | Base::Disc => {
+            let comps: Vec<Component> = parts.into_iter().map(Component::new).collect();
+            solid = add_base(&solid, &comps, base, plate_t, plate_margin, strut_d, options.connect_floating);
+            engine_ok(&solid, "base")?;
+            notes.push(format!(
+                "added a {} base {plate_t:.1} mm thick{}",
+                if base == Base::Plate { "plate" } else { "disc" },
+                if comps.len() > 1 && options.connect_floating {
+                    format!(" with {} posts", comps.len())
+                } else {
+                    String::new()
+                }
+            ));
+        }
+        _ if parts.len() > 1 && options.connect_floating => {
+            let n = parts.len();
+            let comps: Vec<Component> = parts.into_iter().map(Component::new).collect();
+            let (bars, links) = struts(&comps, strut_d);
+            let longest = links.iter().map(|l| l.gap).fold(0.0, f64::max);
+            let mut all = vec![solid];
+            all.extend(bars);
+            solid = union_all(all);
+            engine_ok(&solid, "struts")?;
+            notes.push(format!(
+                "joined {} floating components with {} struts {strut_d:.2} mm thick (longest gap {longest:.1} mm)",
+                n - 1,
+                links.len()
+            ));
+        }
+        _ => {}
+    }
+    // 6. Place on the tray.
+    let (placed, _) = place(&solid, &Matrix3::identity(), &tray);
+    engine_ok(&placed, "placement")?;
+    let mesh = to_mesh(&placed);
+    let wall_after = summarise(&thickness_map(&mesh), profile.min_wall_mm);
+    let mut report = check_with_wall(&mesh, profile, wall_after);
+    report.wall_before = wall_before;
+    report.scale = Some(k);
+    report.notes.extend(notes);
+    let solid_mm = Solid::new(mesh)?;
+    Ok(PrintJob {
+        solid_mm,
+        report,
+        profile_name: profile.name.clone(),
+    })
+}
+
+/// The "does not fit" message: size against room, by how much in each direction.
+fn too_big(size: &Vector3<f64>, room: &Vector3<f64>, tray: &Vector3<f64>, o: &PrepareOptions) -> String {
+    let what = match (o.height_mm, o.scale) {
+        (Some(h), _) => format!("at a height of {h} mm"),
+        (_, Some(s)) => format!("at scale {s}"),
+        _ => "at the requested size".into(),
+    };
+    let over: Vec<String> = [("wide (x)", 0), ("deep (y)", 1), ("tall (z)", 2)]
+        .iter()
+        .filter(|(_, k)| size[*k] > room[*k])
+        .map(|(name, k)| format!("{:.1} mm too {name}", size[*k] - room[*k]))
+        .collect();
+    format!(
+        "{what} the print is {:.1} x {:.1} x {:.1} mm, but the tray ({:.0} x {:.0} x {:.0} mm, less room for the base and walls) holds {:.1} x {:.1} x {:.1} mm: {}",
+        size.x, size.y, size.z, tray.x, tray.y, tray.z, room.x, room.y, room.z,
+        if over.is_empty() { "too large even turned a quarter".to_string() } else { over.join(", ") }
+    )
+}
+
+/// Adds a plate or disc under `solid` and, when `posts`, a vertical post from every
+/// component's lowest point down into it.
+fn add_base(
+    solid: &Manifold,
+    comps: &[Component],
+    base: Base,
+    thickness: f64,
+    margin: f64,
+    post_d: f64,
+    posts: bool,
+) -> Manifold {
+    let Some((lo, hi)) = bounds(solid) else {
+        return solid.clone();
+    };
+    // The sculpture's lowest point sinks a little into the plate so they weld.
+    let sink = 0.25 * thickness;
+    let top = lo.z + sink;
+    let bottom = top - thickness;
+    let colour = comps
+        .first()
+        .map_or([0.8, 0.8, 0.8, 1.0], |c| c.colour_near(&c.lowest()));
+    let plate = match base {
+        Base::Disc => {
+            let centre = Point3::from((lo.coords + hi.coords) * 0.5);
+            let r = 0.5 * ((hi.x - lo.x).hypot(hi.y - lo.y)) + margin;
+            strut(
+                &Point3::new(centre.x, centre.y, bottom),
+                &Point3::new(centre.x, centre.y, top),
+                2.0 * r,
+                0.0,
+            )
+        }
+        _ => Manifold::cube(
+            Vec3::new(hi.x - lo.x + 2.0 * margin, hi.y - lo.y + 2.0 * margin, thickness),
+            false,
+        )
+        .translate(Vec3::new(lo.x - margin, lo.y - margin, bottom)),
+    };
+    let mut all = vec![solid.clone(), with_colour(&plate, colour)];
+    if posts && comps.len() > 1 {
+        for c in comps {
+            let p = c.lowest();
+            if p.z - top > 1e-6 {
+                let bar = strut(&Point3::new(p.x, p.y, top - sink), &p, post_d, 0.5 * post_d);
+                all.push(with_colour(&bar, c.colour_near(&p)));
+            }
+        }
+    }
+    union_all(all)
+}

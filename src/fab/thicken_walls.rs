@@ -1,0 +1,241 @@
+//! Thickening walls that are thinner than the printer's minimum.
+//!
+//! Thin regions are found by [`super::wall_thickness`]'s inward rays; each thin sample gives a
+//! point of the medial surface (half way through the wall). The medial surface of the thin
+//! regions is dilated by a ball of radius `target / 2`: for every triangle with thin samples,
+//! the convex hull of balls around its medial points (a rounded slab piece; for a rod whose
+//! medial points fall on the axis, a capsule piece). The pieces are united with the solid in
+//! one balanced boolean tree, so the wall there becomes at least `target` thick while thick
+//! regions are untouched. Lengths are in the solid's units (mm).
+
+use super::manifold_io::{vec3, with_colour};
+use super::union_parts::union_all;
+use super::wall_thickness::{Sample, SampleSite, ThicknessMap};
+use crate::mesh::{Mesh, Rgba};
+use manifold_rust::linalg::Vec3;
+use manifold_rust::manifold::Manifold;
+use nalgebra::{Point3, Vector3};
+use rayon::prelude::*;
+use std::collections::HashSet;
+
+/// Unit directions of a once-subdivided icosahedron (42 points) and the inradius of their
+/// hull, so that a ball of radius `r` is covered by the hull of `dirs * r / inradius`.
+fn ball_directions() -> (Vec<Vector3<f64>>, f64) {
+    let g = (1.0 + 5f64.sqrt()) / 2.0;
+    let mut v: Vec<Vector3<f64>> = [
+        [-1.0, g, 0.0],
+        [1.0, g, 0.0],
+        [-1.0, -g, 0.0],
+        [1.0, -g, 0.0],
+        [0.0, -1.0, g],
+        [0.0, 1.0, g],
+        [0.0, -1.0, -g],
+        [0.0, 1.0, -g],
+        [g, 0.0, -1.0],
+        [g, 0.0, 1.0],
+        [-g, 0.0, -1.0],
+        [-g, 0.0, 1.0],
+    ]
+    .iter()
+    .map(|p| Vector3::from(*p).normalize())
+    .collect();
+    let faces: [[usize; 3]; 20] = [
+        [0, 11, 5],
+        [0, 5, 1],
+        [0, 1, 7],
+        [0, 7, 10],
+        [0, 10, 11],
+        [1, 5, 9],
+        [5, 11, 4],
+        [11, 10, 2],
+        [10, 7, 6],
+        [7, 1, 8],
+        [3, 9, 4],
+        [3, 4, 2],
+        [3, 2, 6],
+        [3, 6, 8],
+        [3, 8, 9],
+        [4, 9, 5],
+        [2, 4, 11],
+        [6, 2, 10],
+        [8, 6, 7],
+        [9, 8, 1],
+    ];
+    let mut mid = std::collections::BTreeMap::new();
+    let mut sub = Vec::new();
+    for f in faces {
+        let mut m = [0usize; 3];
+        for k in 0..3 {
+            let (a, b) = (f[k].min(f[(k + 1) % 3]), f[k].max(f[(k + 1) % 3]));
+            m[k] = *mid.entry((a, b)).or_insert_with(|| {
+                v.push((v[a] + v[b]).normalize());
+                v.len() - 1
+            });
+        }
+        sub.extend([
+            [f[0], m[0], m[2]],
+            [f[1], m[1], m[0]],
+            [f[2], m[2], m[1]],
+            [m[0], m[1], m[2]],
+        ]);
+    }
+    let inradius = sub
+        .iter()
+        .map(|t| {
+            let n = (v[t[1]] - v[t[0]]).cross(&(v[t[2]] - v[t[0]])).normalize();
+            n.dot(&v[t[0]]).abs()
+        })
+        .fold(1.0, f64::min);
+    (v, inradius)
+}
+
+/// One dilation piece: hull of balls around up to four medial points, with a colour.
+struct Piece {
+    medial: Vec<Point3<f64>>,
+    colour: Rgba,
+}
+
+/// Builds the pieces that dilate the thin regions of `mesh` (whose thickness samples are
+/// `map`) to `target` thickness. Returns `None` when nothing is thinner than `threshold`.
+///
+/// `colours` gives each vertex's colour (pieces take the colour of their triangle's first
+/// vertex).
+fn pieces(mesh: &Mesh, map: &ThicknessMap, threshold: f64, grid: f64) -> Vec<Piece> {
+    let thin = |s: &Sample| s.thickness < threshold && s.thickness.is_finite();
+    let colour_of = |v: u32| {
+        mesh.colors
+            .as_ref()
+            .and_then(|c| c.get(v as usize).copied())
+            .unwrap_or([0.8, 0.8, 0.8, 1.0])
+    };
+    let mut seen = HashSet::new();
+    let mut out = Vec::new();
+    for (t, tri) in mesh.triangles.iter().enumerate() {
+        let mut medial: Vec<Point3<f64>> = tri
+            .iter()
+            .map(|&v| &map.vertices[v as usize])
+            .filter(|s| thin(s))
+            .map(|s| s.medial)
+            .collect();
+        let face = &map.faces[t];
+        debug_assert_eq!(face.site, SampleSite::Face(t as u32));
+        if thin(face) {
+            medial.push(face.medial);
+        }
+        if medial.is_empty() {
+            continue;
+        }
+        // Pieces whose medial points snap to the same grid cells are duplicates.
+        let mut key: Vec<[i64; 3]> = medial
+            .iter()
+            .map(|p| [p.x, p.y, p.z].map(|c| (c / grid).round() as i64))
+            .collect();
+        key.sort_unstable();
+        key.dedup();
+        if !seen.insert(key) {
+            continue;
+        }
+        out.push(Piece {
+            medial,
+            colour: colour_of(tri[0]),
+        });
+    }
+    out
+}
+
+/// What [`thicken`] did.
+#[derive(Clone)]
+pub(crate) struct Thickened {
+    /// The solid with the thin regions dilated.
+    pub solid: Manifold,
+    /// Dilation pieces united.
+    pub pieces: usize,
+}
+
+/// Dilates the thin regions of `solid` (given also as `mesh`, with thickness samples `map`):
+/// every sample thinner than `threshold` gets the wall around its medial point grown to
+/// `target` (>= threshold). Returns `None` when nothing is thin.
+pub(crate) fn thicken(
+    solid: &Manifold,
+    mesh: &Mesh,
+    map: &ThicknessMap,
+    threshold: f64,
+    target: f64,
+) -> Option<Thickened> {
+    let (dirs, inradius) = ball_directions();
+    let radius = 0.5 * target / inradius;
+    let pieces = pieces(mesh, map, threshold, 0.1 * target);
+    if pieces.is_empty() {
+        return None;
+    }
+    let hulls: Vec<Manifold> = pieces
+        .par_iter()
+        .map(|p| {
+            let pts: Vec<Vec3> = p
+                .medial
+                .iter()
+                .flat_map(|m| dirs.iter().map(move |d| vec3(&(m + d * radius))))
+                .collect();
+            with_colour(&Manifold::hull(&pts), p.colour)
+        })
+        .filter(|h| !h.is_empty())
+        .collect();
+    let n = hulls.len();
+    let mut all = Vec::with_capacity(n + 1);
+    all.push(solid.clone());
+    all.extend(hulls);
+    Some(Thickened {
+        solid: union_all(all),
+        pieces: n,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_ball_hull_covers_the_unit_ball() {
+        let (dirs, inradius) = ball_directions();
+        assert_eq!(dirs.len(), 42);
+        // A once-subdivided icosahedron's faces lie between 0.93 and 1 from the centre.
+        assert!(inradius > 0.9 && inradius < 0.99, "{inradius}");
+        let pts: Vec<Vec3> = dirs
+            .iter()
+            .map(|d| Vec3::new(d.x, d.y, d.z) * (1.0 / inradius))
+            .collect();
+        let hull = Manifold::hull(&pts);
+        // Volume at least the unit ball's.
+        assert!(
+            hull.volume() >= 4.0 / 3.0 * std::f64::consts::PI,
+            "{}",
+            hull.volume()
+        );
+    }
+}
+
+#[cfg(test)]
+mod sheet_tests {
+    use super::*;
+    use crate::fab::manifold_io::{import_strict, to_mesh};
+    use crate::fab::test_shapes::box_mesh;
+    use crate::fab::wall_thickness::{summarise, thickness_map};
+
+    #[test]
+    fn a_thin_sheet_is_grown_to_the_target_and_thick_parts_are_kept() {
+        let sheet = box_mesh([0.0, 0.0, 0.0], [20.0, 20.0, 0.3]);
+        let solid = import_strict(&sheet, [1.0; 4]);
+        let map = thickness_map(&sheet);
+        let t = thicken(&solid, &sheet, &map, 1.0, 1.1).expect("the sheet is thin");
+        let out = to_mesh(&t.solid);
+        let after = summarise(&thickness_map(&out), 1.0);
+        assert!(after.passes(), "{after:?}");
+        // The slab is about 1.1 thick over 20 x 20 (plus rounded rims).
+        let v = t.solid.volume();
+        assert!(v > 20.0 * 20.0 * 1.1 && v < 22.0 * 22.0 * 1.2, "{v}");
+        // A thick cube is left alone.
+        let cube = box_mesh([0.0; 3], [5.0; 3]);
+        let map = thickness_map(&cube);
+        assert!(thicken(&import_strict(&cube, [1.0; 4]), &cube, &map, 1.0, 1.1).is_none());
+    }
+}

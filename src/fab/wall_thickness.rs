@@ -1,0 +1,243 @@
+//! Local wall thickness by inward ray casts against the surface.
+//!
+//! At every vertex (along the angle-weighted vertex normal) and at every triangle centroid
+//! (along the face normal) a ray is cast into the solid; the distance to the first surface it
+//! leaves through is the local thickness there, and the point half way is a sample of the
+//! medial surface, which [`super::thicken_walls`] dilates. Units are those of the mesh
+//! (millimetres for a print job).
+
+use crate::mesh::Mesh;
+use nalgebra::{Point3, Vector3};
+use parry3d_f64::query::{Ray, RayCullingMode};
+use parry3d_f64::shape::TriMesh;
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// Where one thickness sample was taken.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum SampleSite {
+    /// At a vertex, along its normal.
+    Vertex(u32),
+    /// At a triangle's centroid, along its normal.
+    Face(u32),
+}
+
+/// One inward ray cast.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Sample {
+    /// Where it was taken.
+    pub site: SampleSite,
+    /// The surface point the ray started from.
+    pub surface: Point3<f64>,
+    /// Thickness along the inward normal (mesh units); infinite if the ray left nowhere.
+    pub thickness: f64,
+    /// The medial point: half way along the ray.
+    pub medial: Point3<f64>,
+}
+
+/// All thickness samples of a mesh: `vertices.len() == positions.len()`, `faces.len() ==
+/// triangles.len()`.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct ThicknessMap {
+    /// One per vertex.
+    pub vertices: Vec<Sample>,
+    /// One per triangle.
+    pub faces: Vec<Sample>,
+}
+
+impl ThicknessMap {
+    /// Every sample, vertices first.
+    pub fn samples(&self) -> impl Iterator<Item = &Sample> {
+        self.vertices.iter().chain(&self.faces)
+    }
+}
+
+/// The minimum-wall measurement of a mesh, for the print report (lengths in mm).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WallThickness {
+    /// Rays cast (vertices plus triangles).
+    pub samples: usize,
+    /// The smallest thickness measured, mm (`None` for an empty mesh).
+    pub min_mm: Option<f64>,
+    /// Where the smallest was measured (surface point, mm).
+    pub min_at_mm: Option<[f64; 3]>,
+    /// The threshold compared against, mm.
+    pub threshold_mm: f64,
+    /// Samples thinner than the threshold.
+    pub below: usize,
+    /// Up to ten surface points (mm) of thin samples, thinnest first.
+    pub thin_at_mm: Vec<[f64; 3]>,
+}
+
+impl WallThickness {
+    /// Whether no sample is thinner than the threshold.
+    pub fn passes(&self) -> bool {
+        self.below == 0
+    }
+}
+
+/// Measures the local wall thickness of a closed, outward mesh by inward ray casts (see the
+/// module doc) and compares it with `threshold_mm`.
+pub fn measure_wall_thickness(mesh: &Mesh, threshold_mm: f64) -> WallThickness {
+    summarise(&thickness_map(mesh), threshold_mm)
+}
+
+/// Summarises a map against a threshold.
+pub(crate) fn summarise(map: &ThicknessMap, threshold: f64) -> WallThickness {
+    let mut thin: Vec<&Sample> = map.samples().filter(|s| s.thickness < threshold).collect();
+    thin.sort_by(|a, b| a.thickness.total_cmp(&b.thickness));
+    let min = map
+        .samples()
+        .filter(|s| s.thickness.is_finite())
+        .min_by(|a, b| a.thickness.total_cmp(&b.thickness));
+    WallThickness {
+        samples: map.vertices.len() + map.faces.len(),
+        min_mm: min.map(|s| s.thickness),
+        min_at_mm: min.map(|s| s.surface.coords.into()),
+        threshold_mm: threshold,
+        below: thin.len(),
+        thin_at_mm: thin
+            .iter()
+            .take(10)
+            .map(|s| s.surface.coords.into())
+            .collect(),
+    }
+}
+
+/// Angle-weighted vertex normals and unit face normals (zero for degenerate triangles).
+pub(crate) fn normals(mesh: &Mesh) -> (Vec<Vector3<f64>>, Vec<Vector3<f64>>) {
+    let p = &mesh.positions;
+    let mut vn = vec![Vector3::zeros(); p.len()];
+    let mut fnrm = Vec::with_capacity(mesh.triangles.len());
+    for t in &mesh.triangles {
+        let [a, b, c] = t.map(|i| p[i as usize]);
+        let n = (b - a).cross(&(c - a));
+        let n = n.try_normalize(0.0).unwrap_or_else(Vector3::zeros);
+        fnrm.push(n);
+        for (k, &v) in t.iter().enumerate() {
+            let here = p[v as usize];
+            let e1 = p[t[(k + 1) % 3] as usize] - here;
+            let e2 = p[t[(k + 2) % 3] as usize] - here;
+            let angle = e1.angle(&e2);
+            if angle.is_finite() {
+                vn[v as usize] += n * angle;
+            }
+        }
+    }
+    for n in &mut vn {
+        *n = n.try_normalize(0.0).unwrap_or_else(Vector3::zeros);
+    }
+    (vn, fnrm)
+}
+
+/// Casts the inward rays; see the module doc.
+pub(crate) fn thickness_map(mesh: &Mesh) -> ThicknessMap {
+    if mesh.triangles.is_empty() || mesh.positions.is_empty() {
+        return ThicknessMap::default();
+    }
+    let Ok(tri) = TriMesh::new(mesh.positions.clone(), mesh.triangles.clone()) else {
+        return ThicknessMap::default();
+    };
+    let aabb = tri.local_aabb();
+    let diag = (aabb.maxs - aabb.mins).norm();
+    let eps = 1e-7 * diag.max(1e-12);
+    let (vn, fnrm) = normals(mesh);
+    let cast = |site: SampleSite, surface: Point3<f64>, n: Vector3<f64>| {
+        if n == Vector3::zeros() {
+            return Sample {
+                site,
+                surface,
+                thickness: f64::INFINITY,
+                medial: surface,
+            };
+        }
+        let ray = Ray::new(surface - n * eps, -n);
+        let t = tri
+            .cast_local_ray_with_culling(&ray, 2.0 * diag, RayCullingMode::IgnoreFrontfaces)
+            .map(|hit| hit.time_of_impact + eps)
+            .unwrap_or(f64::INFINITY);
+        let medial = if t.is_finite() {
+            surface - n * (0.5 * t)
+        } else {
+            surface
+        };
+        Sample {
+            site,
+            surface,
+            thickness: t,
+            medial,
+        }
+    };
+    let vertices = (0..mesh.positions.len())
+        .into_par_iter()
+        .map(|i| cast(SampleSite::Vertex(i as u32), mesh.positions[i], vn[i]))
+        .collect();
+    let faces = (0..mesh.triangles.len())
+        .into_par_iter()
+        .map(|i| {
+            let [a, b, c] = mesh.triangles[i].map(|v| mesh.positions[v as usize].coords);
+            cast(
+                SampleSite::Face(i as u32),
+                Point3::from((a + b + c) / 3.0),
+                fnrm[i],
+            )
+        })
+        .collect();
+    ThicknessMap { vertices, faces }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fab::test_shapes::{box_mesh, cylinder};
+
+    #[test]
+    fn a_slab_measures_its_thickness_at_every_face() {
+        let m = box_mesh([0.0, 0.0, 0.0], [20.0, 10.0, 0.3]);
+        let map = thickness_map(&m);
+        for s in &map.faces {
+            // Faces on the big sides see 0.3; on the rims they see the width or length.
+            assert!(s.thickness.is_finite());
+            assert!(s.thickness > 0.3 - 1e-6, "{s:?}");
+        }
+        let w = summarise(&map, 1.0);
+        assert!((w.min_mm.unwrap() - 0.3).abs() < 1e-6, "{w:?}");
+        // The four big-face triangles are thin, and every corner vertex too.
+        assert!(w.below >= 4 + 8, "{w:?}");
+        assert!(!w.passes());
+        let medial_z: Vec<f64> = map
+            .faces
+            .iter()
+            .filter(|s| s.thickness < 1.0)
+            .map(|s| s.medial.z)
+            .collect();
+        for z in medial_z {
+            assert!(
+                (z - 0.15).abs() < 1e-6,
+                "medial point off the mid-plane: {z}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_cube_is_as_thick_as_its_side() {
+        let m = box_mesh([0.0; 3], [2.0; 3]);
+        let w = measure_wall_thickness(&m, 1.0);
+        assert!((w.min_mm.unwrap() - 2.0).abs() < 1e-6, "{w:?}");
+        assert!(w.passes());
+        assert_eq!(w.samples, 8 + 12);
+    }
+
+    #[test]
+    fn a_rod_measures_twice_its_apothem_with_medial_points_on_the_axis() {
+        let m = cylinder(0.2, 0.0, 20.0, 16);
+        let map = thickness_map(&m);
+        let apothem = 0.2 * (std::f64::consts::PI / 16.0).cos();
+        let w = summarise(&map, 1.0);
+        assert!((w.min_mm.unwrap() - 2.0 * apothem).abs() < 1e-6, "{w:?}");
+        for s in map.samples().filter(|s| s.thickness < 1.0) {
+            // Triangle centroids sit off the middle of their side: near the axis, not on it.
+            assert!(s.medial.x.hypot(s.medial.y) < 0.1 * 0.2, "{s:?}");
+        }
+    }
+}
