@@ -137,7 +137,10 @@ pub(crate) fn check_with_wall(mesh: &Mesh, profile: &Profile, wall: WallThicknes
             "edge_manifold",
             r.non_manifold_edges,
             "non-manifold edges",
-            format!("{} edges have more than two triangles", r.non_manifold_edges),
+            format!(
+                "{} edges have more than two triangles",
+                r.non_manifold_edges
+            ),
         ),
         Check {
             name: "outward",
@@ -168,7 +171,7 @@ pub(crate) fn check_with_wall(mesh: &Mesh, profile: &Profile, wall: WallThicknes
         Check {
             name: "fits_tray",
             pass: overhang <= TRAY_TOLERANCE_MM && !mesh.triangles.is_empty(),
-            measured: overhang,
+            measured: overhang.max(0.0),
             limit: Some(0.0),
             unit: "mm outside the tray",
             detail: format!(
@@ -232,7 +235,10 @@ impl fmt::Display for PrintReport {
         let [x, y, z] = self.size_mm;
         let [tx, ty, tz] = self.tray_mm;
         writeln!(f, "Print report for {}", self.printer)?;
-        write!(f, "  size {x:.1} x {y:.1} x {z:.1} mm (tray {tx} x {ty} x {tz} mm)")?;
+        write!(
+            f,
+            "  size {x:.1} x {y:.1} x {z:.1} mm (tray {tx} x {ty} x {tz} mm)"
+        )?;
         if let Some(s) = self.scale {
             if s > 0.0 {
                 write!(f, ", scale 1:{:.1}", 1.0 / s)?;
@@ -248,7 +254,10 @@ impl fmt::Display for PrintReport {
             self.components,
             if self.components == 1 { "" } else { "s" }
         )?;
-        if let (Some(b), Some(bmin)) = (&self.wall_before, self.wall_before.as_ref().and_then(|b| b.min_mm)) {
+        if let (Some(b), Some(bmin)) = (
+            &self.wall_before,
+            self.wall_before.as_ref().and_then(|b| b.min_mm),
+        ) {
             writeln!(
                 f,
                 "  walls before thickening: thinnest {bmin:.3} mm, {} of {} samples under {} mm",
@@ -257,12 +266,16 @@ impl fmt::Display for PrintReport {
         }
         for c in &self.checks {
             let limit = c.limit.map(|l| format!(" (limit {l})")).unwrap_or_default();
+            let measured = if c.measured.fract() == 0.0 && c.measured.abs() < 1e15 {
+                format!("{}", c.measured as i64)
+            } else {
+                format!("{:.3}", c.measured)
+            };
             writeln!(
                 f,
-                "  [{}] {:<21} {:.4} {}{limit}: {}",
+                "  [{}] {:<21} {measured} {}{limit}: {}",
                 if c.pass { "pass" } else { "FAIL" },
                 c.name,
-                c.measured,
                 c.unit,
                 c.detail
             )?;

@@ -23,8 +23,6 @@ const STRUT_SEGMENTS: usize = 16;
 
 /// One component prepared for distance queries.
 pub(crate) struct Component {
-    /// The component as a solid.
-    pub solid: Manifold,
     /// Its surface as a mesh (with colours).
     pub mesh: Mesh,
     /// The same surface with a BVH for point projection.
@@ -45,7 +43,6 @@ impl Component {
             tri,
             lo: point(b.min),
             hi: point(b.max),
-            solid,
         }
     }
 
@@ -113,14 +110,12 @@ fn closest(a: &Component, b: &Component) -> (Point3<f64>, Point3<f64>, f64) {
     }
 }
 
-/// An edge of the spanning tree: component `from` (already connected) to `to`.
+/// An edge of the spanning tree: a component already connected to component `to`.
 #[derive(Clone, Debug)]
 pub(crate) struct Link {
-    /// The component already in the tree.
-    pub from: usize,
     /// The component joined by this link.
     pub to: usize,
-    /// Closest point on `from`.
+    /// Closest point on the component already connected.
     pub at_from: Point3<f64>,
     /// Closest point on `to`.
     pub at_to: Point3<f64>,
@@ -152,7 +147,6 @@ pub(crate) fn spanning_tree(comps: &[Component]) -> Vec<Link> {
             let (p, q, d) = closest(&comps[newest], &comps[j]);
             if d < bound {
                 best[j] = Some(Link {
-                    from: newest,
                     to: j,
                     at_from: p,
                     at_to: q,

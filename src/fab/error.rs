@@ -1,5 +1,7 @@
 //! The error type of print preparation.
 
+use crate::mesh::MeshError;
+
 /// Why a scene could not be prepared.
 #[derive(Debug, thiserror::Error)]
 pub enum PrepareError {
@@ -33,4 +35,7 @@ pub enum PrepareError {
         /// The engine's status.
         status: String,
     },
+    /// The finished mesh is not a valid solid (internal).
+    #[error("the prepared mesh is not a valid solid: {0}")]
+    NotSolid(#[from] MeshError),
 }

@@ -23,25 +23,24 @@
 //! `connect_parts.rs`, `self_intersections.rs`, `check.rs` (report), `prepare.rs`
 //! (pipeline), `error.rs`.
 
-#[allow(dead_code)] // Used by prepare.rs, wired in once mesh metrics land.
+mod check;
 mod connect_parts;
 mod error;
-#[allow(dead_code)] // Used by prepare.rs, wired in once mesh metrics land.
 mod manifold_io;
-#[allow(dead_code)] // Used by prepare.rs, wired in once mesh metrics land.
 mod orient_place;
+mod prepare;
 mod profile;
 mod self_intersections;
 #[cfg(test)]
 mod test_shapes;
-#[allow(dead_code)] // Used by prepare.rs, wired in once mesh metrics land.
 mod thicken_walls;
-#[allow(dead_code)] // Used by prepare.rs, wired in once mesh metrics land.
 mod union_parts;
 mod wall_thickness;
 
+pub use check::{check, Check, PrintReport, DEGENERATE_AREA_MM2};
 pub use error::PrepareError;
 pub use orient_place::Orient;
+pub use prepare::{prepare, prepare_with, Base, PrepareOptions, PrintJob, MM_PER_M};
 pub use profile::{ColourCapability, FileFormat, Profile, ProfileError, Technology};
 pub use self_intersections::{self_intersections, SelfIntersections};
 pub use union_parts::union_parts;

@@ -199,4 +199,44 @@ mod tests {
             assert!((r * d + Vector3::z()).norm() < 1e-12, "{d:?}");
         }
     }
+
+    fn solid(boxes: &[([f64; 3], [f64; 3])]) -> Manifold {
+        use crate::fab::manifold_io::import_strict;
+        use crate::fab::test_shapes::box_mesh;
+        crate::fab::union_parts::union_all(
+            boxes
+                .iter()
+                .map(|(lo, hi)| import_strict(&box_mesh(*lo, *hi), [1.0; 4]))
+                .collect(),
+        )
+    }
+
+    #[test]
+    fn largest_base_lies_a_brick_on_its_broadest_face() {
+        let brick = solid(&[([0.0; 3], [1.0, 2.0, 3.0])]);
+        let r = orientation(&brick, Orient::LargestBase, 1e-3);
+        let (placed, size) = place(&brick, r.matrix(), &Vector3::new(100.0, 100.0, 100.0));
+        assert!((size.z - 1.0).abs() < 1e-9, "{size:?}");
+        let (lo, _) = bounds(&placed).unwrap();
+        assert!(lo.z.abs() < 1e-12);
+        assert_eq!(
+            orientation(&brick, Orient::AsIs, 1e-3),
+            Rotation3::identity()
+        );
+    }
+
+    #[test]
+    fn least_support_turns_a_mushroom_onto_its_cap() {
+        // A stem standing on the tray carrying a broad cap: as is, the cap's underside
+        // overhangs; upside down nothing does.
+        let mushroom = solid(&[
+            ([-0.5, -0.5, 0.0], [0.5, 0.5, 4.5]),
+            ([-3.0, -3.0, 4.0], [3.0, 3.0, 5.0]),
+        ]);
+        let m = to_mesh(&mushroom);
+        assert!(support_area(&m, &-Vector3::z(), 1e-3) > 34.0);
+        assert!(support_area(&m, &Vector3::z(), 1e-3) < 1e-9);
+        let r = orientation(&mushroom, Orient::LeastSupport, 1e-3);
+        assert!((r * Vector3::z() + Vector3::z()).norm() < 1e-9, "{r:?}");
+    }
 }

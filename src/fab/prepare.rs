@@ -254,7 +254,11 @@ pub fn prepare_with(
     let size = life_size * k;
     let quarter = match fits(&size, &room) {
         Some(q) => q,
-        None => return Err(PrepareError::DoesNotFit(too_big(&size, &room, &tray, options))),
+        None => {
+            return Err(PrepareError::DoesNotFit(too_big(
+                &size, &room, &tray, options,
+            )))
+        }
     };
     let mut linear = rot * k;
     if quarter {
@@ -302,13 +306,21 @@ pub fn prepare_with(
     match base {
         Base::Plate | Base::Disc => {
             let comps: Vec<Component> = parts.into_iter().map(Component::new).collect();
-            solid = add_base(&solid, &comps, base, plate_t, plate_margin, strut_d, options.connect_floating);
+            let (with_base, posts) = add_base(
+                &solid,
+                &comps,
+                base,
+                (plate_t, plate_margin),
+                strut_d,
+                options.connect_floating,
+            );
+            solid = with_base;
             engine_ok(&solid, "base")?;
             notes.push(format!(
                 "added a {} base {plate_t:.1} mm thick{}",
                 if base == Base::Plate { "plate" } else { "disc" },
-                if comps.len() > 1 && options.connect_floating {
-                    format!(" with {} posts", comps.len())
+                if posts > 0 {
+                    format!(" with {posts} posts {strut_d:.2} mm thick")
                 } else {
                     String::new()
                 }
@@ -349,7 +361,12 @@ pub fn prepare_with(
 }
 
 /// The "does not fit" message: size against room, by how much in each direction.
-fn too_big(size: &Vector3<f64>, room: &Vector3<f64>, tray: &Vector3<f64>, o: &PrepareOptions) -> String {
+fn too_big(
+    size: &Vector3<f64>,
+    room: &Vector3<f64>,
+    tray: &Vector3<f64>,
+    o: &PrepareOptions,
+) -> String {
     let what = match (o.height_mm, o.scale) {
         (Some(h), _) => format!("at a height of {h} mm"),
         (_, Some(s)) => format!("at scale {s}"),
@@ -367,19 +384,19 @@ fn too_big(size: &Vector3<f64>, room: &Vector3<f64>, tray: &Vector3<f64>, o: &Pr
     )
 }
 
-/// Adds a plate or disc under `solid` and, when `posts`, a vertical post from every
-/// component's lowest point down into it.
+/// Adds a plate or disc (`(thickness, margin)` in mm) under `solid` and, when `posts`, a
+/// vertical post from the lowest point of every component that does not reach the plate.
+/// Returns the solid and the number of posts.
 fn add_base(
     solid: &Manifold,
     comps: &[Component],
     base: Base,
-    thickness: f64,
-    margin: f64,
+    (thickness, margin): (f64, f64),
     post_d: f64,
     posts: bool,
-) -> Manifold {
+) -> (Manifold, usize) {
     let Some((lo, hi)) = bounds(solid) else {
-        return solid.clone();
+        return (solid.clone(), 0);
     };
     // The sculpture's lowest point sinks a little into the plate so they weld.
     let sink = 0.25 * thickness;
@@ -400,20 +417,26 @@ fn add_base(
             )
         }
         _ => Manifold::cube(
-            Vec3::new(hi.x - lo.x + 2.0 * margin, hi.y - lo.y + 2.0 * margin, thickness),
+            Vec3::new(
+                hi.x - lo.x + 2.0 * margin,
+                hi.y - lo.y + 2.0 * margin,
+                thickness,
+            ),
             false,
         )
         .translate(Vec3::new(lo.x - margin, lo.y - margin, bottom)),
     };
     let mut all = vec![solid.clone(), with_colour(&plate, colour)];
+    let mut count = 0;
     if posts && comps.len() > 1 {
         for c in comps {
             let p = c.lowest();
             if p.z - top > 1e-6 {
                 let bar = strut(&Point3::new(p.x, p.y, top - sink), &p, post_d, 0.5 * post_d);
                 all.push(with_colour(&bar, c.colour_near(&p)));
+                count += 1;
             }
         }
     }
-    union_all(all)
+    (union_all(all), count)
 }

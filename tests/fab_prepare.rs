@@ -1,0 +1,563 @@
+//! Print preparation end to end: union volumes against closed forms, floating parts joined,
+//! thin walls thickened (measured independently: brute-force distance to the surface and
+//! winding numbers, where `fab` uses ray casts), placement, and bad input.
+//!
+//! The helpers here measure meshes without the crate's own mesh metrics, so that a bug there
+//! cannot hide one here.
+
+use mosculp::fab::{prepare_with, union_parts, Base, PrepareError, PrepareOptions, Profile};
+use mosculp::mesh::{Mesh, Part, Scene};
+use nalgebra::{Point3, Vector3};
+use std::f64::consts::PI;
+
+// ---------- shapes (metres unless said) ----------
+
+fn box_mesh(lo: [f64; 3], hi: [f64; 3]) -> Mesh {
+    let p = |i: usize| {
+        Point3::new(
+            if i & 1 == 0 { lo[0] } else { hi[0] },
+            if i & 2 == 0 { lo[1] } else { hi[1] },
+            if i & 4 == 0 { lo[2] } else { hi[2] },
+        )
+    };
+    let quads = [
+        [0, 2, 3, 1],
+        [4, 5, 7, 6],
+        [0, 1, 5, 4],
+        [2, 6, 7, 3],
+        [0, 4, 6, 2],
+        [1, 3, 7, 5],
+    ];
+    Mesh {
+        positions: (0..8).map(p).collect(),
+        triangles: quads
+            .iter()
+            .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
+            .collect(),
+        colors: None,
+    }
+}
+
+fn sphere(c: [f64; 3], r: f64, rings: usize, segments: usize) -> Mesh {
+    let c = Point3::from(c);
+    let mut positions = vec![c + Vector3::z() * r];
+    for i in 1..rings {
+        let th = PI * i as f64 / rings as f64;
+        for j in 0..segments {
+            let ph = 2.0 * PI * j as f64 / segments as f64;
+            positions
+                .push(c + Vector3::new(th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()) * r);
+        }
+    }
+    positions.push(c - Vector3::z() * r);
+    let s = positions.len() as u32 - 1;
+    let ring = |i: usize, j: usize| (1 + (i - 1) * segments + j % segments) as u32;
+    let mut triangles = Vec::new();
+    for j in 0..segments {
+        triangles.push([0, ring(1, j), ring(1, j + 1)]);
+        triangles.push([s, ring(rings - 1, j + 1), ring(rings - 1, j)]);
+    }
+    for i in 1..rings - 1 {
+        for j in 0..segments {
+            let (a, b, c2, d) = (
+                ring(i, j),
+                ring(i, j + 1),
+                ring(i + 1, j),
+                ring(i + 1, j + 1),
+            );
+            triangles.push([a, c2, d]);
+            triangles.push([a, d, b]);
+        }
+    }
+    Mesh {
+        positions,
+        triangles,
+        colors: None,
+    }
+}
+
+fn cylinder(r: f64, z0: f64, z1: f64, n: usize) -> Mesh {
+    let mut positions = vec![Point3::new(0.0, 0.0, z0), Point3::new(0.0, 0.0, z1)];
+    for j in 0..n {
+        let ph = 2.0 * PI * j as f64 / n as f64;
+        positions.push(Point3::new(r * ph.cos(), r * ph.sin(), z0));
+        positions.push(Point3::new(r * ph.cos(), r * ph.sin(), z1));
+    }
+    let lo = |j: usize| (2 + 2 * (j % n)) as u32;
+    let hi = |j: usize| (3 + 2 * (j % n)) as u32;
+    let mut triangles = Vec::new();
+    for j in 0..n {
+        triangles.push([0, lo(j + 1), lo(j)]);
+        triangles.push([1, hi(j), hi(j + 1)]);
+        triangles.push([lo(j), lo(j + 1), hi(j + 1)]);
+        triangles.push([lo(j), hi(j + 1), hi(j)]);
+    }
+    Mesh {
+        positions,
+        triangles,
+        colors: None,
+    }
+}
+
+fn part(name: &str, mesh: Mesh) -> Part {
+    Part {
+        name: name.into(),
+        mesh,
+        color: [0.7, 0.3, 0.2, 1.0],
+    }
+}
+
+fn scene(meshes: Vec<Mesh>) -> Scene {
+    Scene {
+        parts: meshes
+            .into_iter()
+            .enumerate()
+            .map(|(i, m)| part(&format!("part {i}"), m))
+            .collect(),
+    }
+}
+
+fn life_size() -> PrepareOptions {
+    PrepareOptions {
+        scale: Some(1.0),
+        ..PrepareOptions::default()
+    }
+}
+
+// ---------- independent measures ----------
+
+fn volume(m: &Mesh) -> f64 {
+    m.triangles
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|i| m.positions[i as usize].coords);
+            a.dot(&b.cross(&c)) / 6.0
+        })
+        .sum()
+}
+
+/// Components through shared vertex indices (union-find).
+fn components(m: &Mesh) -> usize {
+    let mut parent: Vec<usize> = (0..m.positions.len()).collect();
+    fn find(p: &mut [usize], mut i: usize) -> usize {
+        while p[i] != i {
+            p[i] = p[p[i]];
+            i = p[i];
+        }
+        i
+    }
+    for t in &m.triangles {
+        let a = find(&mut parent, t[0] as usize);
+        for &v in &t[1..] {
+            let b = find(&mut parent, v as usize);
+            parent[b] = a;
+        }
+    }
+    let mut roots: Vec<usize> = m
+        .triangles
+        .iter()
+        .map(|t| find(&mut parent, t[0] as usize))
+        .collect();
+    roots.sort_unstable();
+    roots.dedup();
+    roots.len()
+}
+
+/// Every undirected edge used exactly twice, once each way.
+fn closed_and_consistent(m: &Mesh) -> bool {
+    use std::collections::HashMap;
+    let mut directed: HashMap<(u32, u32), usize> = HashMap::new();
+    for t in &m.triangles {
+        for k in 0..3 {
+            *directed.entry((t[k], t[(k + 1) % 3])).or_default() += 1;
+        }
+    }
+    directed
+        .iter()
+        .all(|(&(a, b), &n)| n == 1 && directed.get(&(b, a)) == Some(&1))
+}
+
+fn point_triangle_distance(
+    p: &Point3<f64>,
+    a: &Point3<f64>,
+    b: &Point3<f64>,
+    c: &Point3<f64>,
+) -> f64 {
+    // Minimum over the plane projection (if inside) and the three edges.
+    let n = (b - a).cross(&(c - a));
+    let mut best = f64::INFINITY;
+    if let Some(nu) = n.try_normalize(1e-300) {
+        let d = (p - a).dot(&nu);
+        let q = p - nu * d;
+        let inside = [(a, b), (b, c), (c, a)]
+            .iter()
+            .all(|(u, v)| (*v - *u).cross(&(q - *u)).dot(&n) >= 0.0);
+        if inside {
+            best = d.abs();
+        }
+    }
+    for (u, v) in [(a, b), (b, c), (c, a)] {
+        let e = v - u;
+        let t = ((p - u).dot(&e) / e.norm_squared().max(1e-300)).clamp(0.0, 1.0);
+        best = best.min((p - (u + e * t)).norm());
+    }
+    best
+}
+
+fn distance_to_surface(m: &Mesh, p: &Point3<f64>) -> f64 {
+    m.triangles
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|i| m.positions[i as usize]);
+            point_triangle_distance(p, &a, &b, &c)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Generalised winding number (solid angles, Van Oosterom-Strackee).
+fn winding(m: &Mesh, p: &Point3<f64>) -> f64 {
+    let mut total = 0.0;
+    for t in &m.triangles {
+        let [a, b, c] = t.map(|i| m.positions[i as usize] - p);
+        let (la, lb, lc) = (a.norm(), b.norm(), c.norm());
+        let num = a.dot(&b.cross(&c));
+        let den = la * lb * lc + a.dot(&b) * lc + b.dot(&c) * la + c.dot(&a) * lb;
+        total += 2.0 * num.atan2(den);
+    }
+    total / (4.0 * PI)
+}
+
+fn bounds(m: &Mesh) -> (Point3<f64>, Point3<f64>) {
+    let mut lo = Point3::from([f64::INFINITY; 3]);
+    let mut hi = Point3::from([f64::NEG_INFINITY; 3]);
+    for p in &m.positions {
+        lo = lo.inf(p);
+        hi = hi.sup(p);
+    }
+    (lo, hi)
+}
+
+// ---------- union ----------
+
+#[test]
+fn union_of_overlapping_boxes_has_the_closed_form_volume() {
+    // [0,2]^3 + [1,3]x[0.5,1.5]^2 + [-1,0.5]x[0,2]x[0,1]:
+    // 8 + 2 + 3 - (1 * 1 * 1) - (0.5 * 2 * 1) - 0 (the last two do not meet) = 11.
+    let parts = scene(vec![
+        box_mesh([0.0; 3], [2.0; 3]),
+        box_mesh([1.0, 0.5, 0.5], [3.0, 1.5, 1.5]),
+        box_mesh([-1.0, 0.0, 0.0], [0.5, 2.0, 1.0]),
+    ]);
+    let u = union_parts(&parts.parts).unwrap();
+    assert!((volume(&u) - 11.0).abs() < 1e-9, "{}", volume(&u));
+    assert!(closed_and_consistent(&u));
+    assert_eq!(components(&u), 1);
+}
+
+#[test]
+fn union_of_overlapping_spheres_matches_the_lens_formula() {
+    // Two spheres of radius 1 with centres 1 apart overlap in a lens of
+    // pi (4 r + d)(2 r - d)^2 / 12. The tessellated spheres are smaller than the true ones;
+    // the lens is scaled by the same ratio.
+    let (r, d) = (1.0, 1.0);
+    let a = sphere([0.0; 3], r, 48, 96);
+    let b = sphere([d, 0.0, 0.0], r, 48, 96);
+    let poly = volume(&a);
+    let ratio = poly / (4.0 / 3.0 * PI * r * r * r);
+    let lens = PI * (4.0 * r + d) * (2.0 * r - d).powi(2) / 12.0 * ratio;
+    let u = union_parts(&scene(vec![a, b]).parts).unwrap();
+    let expected = 2.0 * poly - lens;
+    assert!(
+        (volume(&u) - expected).abs() / expected < 2e-3,
+        "{} vs {expected}",
+        volume(&u)
+    );
+    assert!(closed_and_consistent(&u));
+}
+
+#[test]
+fn disjoint_parts_union_to_separate_components_with_summed_volume() {
+    let u = union_parts(
+        &scene(vec![
+            box_mesh([0.0; 3], [1.0; 3]),
+            box_mesh([2.0, 0.0, 0.0], [3.0, 2.0, 1.0]),
+        ])
+        .parts,
+    )
+    .unwrap();
+    assert!((volume(&u) - 3.0).abs() < 1e-12);
+    assert_eq!(components(&u), 2);
+}
+
+// ---------- floating parts ----------
+
+fn lcg(state: &mut u64) -> f64 {
+    *state = state
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
+    (*state >> 11) as f64 / (1u64 << 53) as f64
+}
+
+#[test]
+fn twenty_disjoint_spheres_come_out_as_one_component() {
+    let mut s = 7u64;
+    let mut centres: Vec<[f64; 3]> = Vec::new();
+    let r = 0.01;
+    while centres.len() < 20 {
+        let c = [0.0, 0.0, 0.0].map(|_: f64| 0.2 * lcg(&mut s));
+        let ok = centres.iter().all(|o| {
+            let d = ((c[0] - o[0]).powi(2) + (c[1] - o[1]).powi(2) + (c[2] - o[2]).powi(2)).sqrt();
+            d > 2.0 * r + 0.004
+        });
+        if ok {
+            centres.push(c);
+        }
+    }
+    let sc = scene(centres.iter().map(|c| sphere(*c, r, 12, 24)).collect());
+    let j750 = Profile::load("j750").unwrap();
+    let job = prepare_with(&sc, &j750, &PrepareOptions::default()).unwrap();
+    let m = job.solid_mm.mesh();
+    assert_eq!(components(m), 1, "{}", job.report);
+    assert_eq!(job.report.components, 1);
+    assert!(closed_and_consistent(m));
+    assert!(volume(m) > 0.0);
+    // Default size: longest side 150 mm.
+    let (lo, hi) = bounds(m);
+    let longest = (hi - lo).max();
+    assert!(longest > 140.0 && longest < 160.0, "{longest}");
+    assert!(
+        job.report.notes.iter().any(|n| n.contains("struts")),
+        "{:?}",
+        job.report.notes
+    );
+}
+
+/// A hand: a palm and five fingers, each a box overlapping the palm.
+fn hand(x0: f64) -> Vec<Mesh> {
+    let mut parts = vec![box_mesh([x0, 0.0, 0.0], [x0 + 0.08, 0.02, 0.09])];
+    for k in 0..4 {
+        let x = x0 + 0.004 + 0.019 * k as f64;
+        parts.push(box_mesh([x, 0.002, 0.085], [x + 0.015, 0.018, 0.16]));
+    }
+    parts.push(box_mesh(
+        [x0 - 0.04, 0.003, 0.02],
+        [x0 + 0.005, 0.017, 0.04],
+    ));
+    parts
+}
+
+#[test]
+fn a_sculpture_of_two_separate_hands_comes_out_as_one_component() {
+    let mut meshes = hand(0.0);
+    meshes.extend(hand(0.3));
+    let sc = scene(meshes);
+    assert_eq!(components(&union_parts(&sc.parts).unwrap()), 2);
+    for profile in ["j750", "prusa_mk4"] {
+        let p = Profile::load(profile).unwrap();
+        let job = prepare_with(&sc, &p, &PrepareOptions::default()).unwrap();
+        let m = job.solid_mm.mesh();
+        assert_eq!(components(m), 1, "{profile}: {}", job.report);
+        assert!(closed_and_consistent(m), "{profile}");
+        let (lo, _) = bounds(m);
+        assert!(lo.z.abs() < 1e-9, "{profile}: min z {}", lo.z);
+    }
+}
+
+// ---------- thin walls ----------
+
+#[test]
+fn a_thin_sheet_is_thickened_to_the_minimum_wall() {
+    // 0.3 mm x 20 mm x 20 mm at life size, centred on the origin.
+    let t = 0.0003;
+    let sheet = box_mesh([-0.01, -0.01, -t / 2.0], [0.01, 0.01, t / 2.0]);
+    let j750 = Profile::load("j750").unwrap();
+    let job = prepare_with(&scene(vec![sheet]), &j750, &life_size()).unwrap();
+    let m = job.solid_mm.mesh();
+    assert!(closed_and_consistent(m));
+    let before = job.report.wall_before.as_ref().unwrap();
+    assert!((before.min_mm.unwrap() - 0.3).abs() < 1e-6, "{before:?}");
+    assert!(job.report.check("min_wall").unwrap().pass, "{}", job.report);
+    // Independent: every point of the original mid-plane is inside and at least 0.5 mm from
+    // the surface, so a 1.0 mm ball fits there.
+    let (lo, hi) = bounds(m);
+    let centre = Point3::from((lo.coords + hi.coords) / 2.0);
+    let mut worst = f64::INFINITY;
+    for i in 0..=10 {
+        for j in 0..=10 {
+            let p = centre + Vector3::new(-9.5 + 1.9 * i as f64, -9.5 + 1.9 * j as f64, 0.0);
+            assert!(winding(m, &p) > 0.5, "{p} is outside");
+            worst = worst.min(distance_to_surface(m, &p));
+        }
+    }
+    assert!(worst >= 0.5 - 1e-9, "half-thickness {worst} mm");
+    // Thickness measured through the middle along z.
+    assert!(hi.z - lo.z >= 1.0, "{}", hi.z - lo.z);
+}
+
+#[test]
+fn a_thin_rod_is_thickened_to_the_minimum_wall() {
+    // A 0.4 mm rod, 20 mm long, along z.
+    let rod = cylinder(0.0002, -0.01, 0.01, 16);
+    let j750 = Profile::load("j750").unwrap();
+    let job = prepare_with(&scene(vec![rod]), &j750, &life_size()).unwrap();
+    let m = job.solid_mm.mesh();
+    assert!(closed_and_consistent(m));
+    let before = job.report.wall_before.as_ref().unwrap();
+    assert!(before.min_mm.unwrap() < 0.41, "{before:?}");
+    assert!(job.report.check("min_wall").unwrap().pass, "{}", job.report);
+    let (lo, hi) = bounds(m);
+    let centre = Point3::from((lo.coords + hi.coords) / 2.0);
+    let mut worst = f64::INFINITY;
+    for k in 0..=20 {
+        let p = centre + Vector3::new(0.0, 0.0, -9.5 + 0.95 * k as f64);
+        assert!(winding(m, &p) > 0.5, "{p} is outside");
+        worst = worst.min(distance_to_surface(m, &p));
+    }
+    assert!(worst >= 0.5 - 1e-9, "radius {worst} mm");
+    assert!(hi.x - lo.x >= 1.0 && hi.y - lo.y >= 1.0);
+}
+
+// ---------- placement and size ----------
+
+#[test]
+fn placed_on_the_tray_centred_and_inside() {
+    let sc = scene(vec![
+        sphere([0.3, -0.2, 1.0], 0.2, 16, 32),
+        box_mesh([0.1, -0.3, 0.6], [0.5, -0.1, 1.1]),
+    ]);
+    for name in Profile::builtin_names() {
+        let p = Profile::load(name).unwrap();
+        let job = prepare_with(&sc, &p, &PrepareOptions::default()).unwrap();
+        let m = job.solid_mm.mesh();
+        let (lo, hi) = bounds(m);
+        assert!(lo.z.abs() < 1e-9, "{name}: min z {}", lo.z);
+        for k in 0..3 {
+            assert!(
+                lo[k] >= -1e-9 && hi[k] <= p.tray_mm[k] + 1e-9,
+                "{name}: axis {k}"
+            );
+        }
+        assert!(
+            (0.5 * (lo.x + hi.x) - p.tray_mm[0] / 2.0).abs() < 1e-6,
+            "{name}"
+        );
+        assert!(
+            (0.5 * (lo.y + hi.y) - p.tray_mm[1] / 2.0).abs() < 1e-6,
+            "{name}"
+        );
+        assert!(closed_and_consistent(m), "{name}");
+        assert!(volume(m) > 0.0, "{name}: outward");
+        assert!(job.report.check("fits_tray").unwrap().pass, "{name}");
+    }
+}
+
+#[test]
+fn a_height_is_honoured_and_a_too_large_one_is_refused_by_how_much() {
+    let sc = scene(vec![box_mesh([0.0; 3], [0.5, 0.5, 1.0])]);
+    let j750 = Profile::load("j750").unwrap();
+    let o = PrepareOptions {
+        height_mm: Some(120.0),
+        base: Base::None,
+        ..PrepareOptions::default()
+    };
+    let job = prepare_with(&sc, &j750, &o).unwrap();
+    let (lo, hi) = bounds(job.solid_mm.mesh());
+    assert!((hi.z - lo.z - 120.0).abs() < 1e-6, "{}", hi.z - lo.z);
+    assert!((job.report.scale.unwrap() - 0.12).abs() < 1e-12);
+    let o = PrepareOptions {
+        height_mm: Some(250.0),
+        ..PrepareOptions::default()
+    };
+    match prepare_with(&sc, &j750, &o) {
+        Err(PrepareError::DoesNotFit(msg)) => {
+            assert!(msg.contains("too tall"), "{msg}");
+            // 250 mm against 200 mm less the 1.1 mm kept for walls.
+            assert!(msg.contains("51.1 mm"), "{msg}");
+        }
+        other => panic!("expected DoesNotFit, got {other:?}"),
+    }
+}
+
+#[test]
+fn a_default_size_larger_than_the_tray_is_reduced_with_a_note() {
+    let sc = scene(vec![box_mesh([0.0; 3], [0.2, 0.2, 1.0])]);
+    let form3 = Profile::load("form3").unwrap();
+    let o = PrepareOptions {
+        longest_side_mm: 400.0,
+        ..PrepareOptions::default()
+    };
+    let job = prepare_with(&sc, &form3, &o).unwrap();
+    let (lo, hi) = bounds(job.solid_mm.mesh());
+    assert!(hi.z - lo.z <= 185.0 + 1e-9);
+    assert!(
+        job.report.notes.iter().any(|n| n.contains("reduced")),
+        "{:?}",
+        job.report.notes
+    );
+}
+
+// ---------- bad input ----------
+
+#[test]
+fn a_self_intersecting_part_is_repaired() {
+    // Two overlapping boxes in one part: a closed, consistently wound mesh that crosses
+    // itself. The repaired solid is their union.
+    let mut m = box_mesh([0.0; 3], [0.02; 3]);
+    let b = box_mesh([0.01, 0.005, 0.005], [0.03, 0.015, 0.015]);
+    let n = m.positions.len() as u32;
+    m.positions.extend(b.positions);
+    m.triangles
+        .extend(b.triangles.iter().map(|t| t.map(|v| v + n)));
+    let j750 = Profile::load("j750").unwrap();
+    let job = prepare_with(&scene(vec![m]), &j750, &life_size()).unwrap();
+    let out = job.solid_mm.mesh();
+    // 20^3 + 20*10*10 - 10*10*10 mm^3.
+    assert!((volume(out) - 9000.0).abs() < 1e-6, "{}", volume(out));
+    assert_eq!(job.report.self_intersections.pairs, 0);
+    assert!(
+        job.report.notes.iter().any(|n| n.contains("part 0")),
+        "{:?}",
+        job.report.notes
+    );
+}
+
+#[test]
+fn an_open_part_is_rejected_with_the_reason() {
+    let mut m = box_mesh([0.0; 3], [0.02; 3]);
+    m.triangles.truncate(10);
+    let j750 = Profile::load("j750").unwrap();
+    match prepare_with(&scene(vec![m]), &j750, &life_size()) {
+        Err(PrepareError::BadPart { part, reason }) => {
+            assert_eq!(part, "part 0");
+            assert!(reason.contains("closed"), "{reason}");
+        }
+        other => panic!("expected BadPart, got {other:?}"),
+    }
+}
+
+#[test]
+fn bad_options_and_empty_scenes_are_errors() {
+    let j750 = Profile::load("j750").unwrap();
+    let sc = scene(vec![box_mesh([0.0; 3], [0.1; 3])]);
+    let o = PrepareOptions {
+        scale: Some(-1.0),
+        ..PrepareOptions::default()
+    };
+    assert!(matches!(
+        prepare_with(&sc, &j750, &o),
+        Err(PrepareError::InvalidOption {
+            option: "scale",
+            ..
+        })
+    ));
+    let o = PrepareOptions {
+        scale: Some(0.1),
+        height_mm: Some(10.0),
+        ..PrepareOptions::default()
+    };
+    assert!(prepare_with(&sc, &j750, &o).is_err());
+    assert!(matches!(
+        prepare_with(&Scene::default(), &j750, &PrepareOptions::default()),
+        Err(PrepareError::EmptyScene)
+    ));
+}
