@@ -276,6 +276,28 @@ fn union_of_overlapping_spheres_matches_the_lens_formula() {
 }
 
 #[test]
+fn part_colours_survive_the_union() {
+    let mut sc = scene(vec![
+        box_mesh([0.0; 3], [2.0; 3]),
+        box_mesh([1.0, 0.5, 0.5], [3.0, 1.5, 1.5]),
+    ]);
+    sc.parts[0].color = [1.0, 0.0, 0.0, 1.0];
+    sc.parts[1].color = [0.0, 0.0, 1.0, 1.0];
+    let u = union_parts(&sc.parts).unwrap();
+    let colours = u.colors.as_ref().expect("colours carried");
+    assert_eq!(colours.len(), u.positions.len());
+    // Vertices of the first box's far corner are red, of the second's far end blue.
+    for (p, c) in u.positions.iter().zip(colours) {
+        if p.x < 0.5 {
+            assert_eq!(*c, [1.0, 0.0, 0.0, 1.0], "{p}");
+        }
+        if p.x > 2.5 {
+            assert_eq!(*c, [0.0, 0.0, 1.0, 1.0], "{p}");
+        }
+    }
+}
+
+#[test]
 fn disjoint_parts_union_to_separate_components_with_summed_volume() {
     let u = union_parts(
         &scene(vec![
@@ -560,4 +582,84 @@ fn bad_options_and_empty_scenes_are_errors() {
         prepare_with(&Scene::default(), &j750, &PrepareOptions::default()),
         Err(PrepareError::EmptyScene)
     ));
+}
+
+#[test]
+fn the_two_hands_of_the_bundled_jump_come_out_as_one_component() {
+    use mosculp::motion::{default_motion, BodyPart};
+    // A motion sculpture of the two hands alone: spheres along each hand bone (wrist to
+    // finger tip), every 6th frame of the CMU jump. The hands never meet.
+    let motion = default_motion();
+    let frames = motion.all_joint_positions();
+    let mut meshes = Vec::new();
+    for part in [BodyPart::LeftHand, BodyPart::RightHand] {
+        let bone = motion.skeleton.bone(part).unwrap();
+        for pose in frames.iter().step_by(6) {
+            let (a, b) = (pose[bone.start], pose[bone.end]);
+            for k in 0..3 {
+                let c = a + (b - a) * (k as f64 / 2.0);
+                meshes.push(sphere([c.x, c.y, c.z], 0.03, 8, 16));
+            }
+        }
+    }
+    let sc = scene(meshes);
+    let before = components(&union_parts(&sc.parts).unwrap());
+    assert!(before >= 2, "the hands' trails are apart: {before}");
+    let j750 = Profile::load("j750").unwrap();
+    let job = prepare_with(&sc, &j750, &PrepareOptions::default()).unwrap();
+    let m = job.solid_mm.mesh();
+    assert_eq!(components(m), 1, "{}", job.report);
+    assert!(closed_and_consistent(m));
+    assert!(job.report.passes(), "{}", job.report);
+}
+
+#[test]
+fn a_triangle_soup_part_is_welded() {
+    // An STL-like soup: every triangle has its own three vertices.
+    let b = box_mesh([0.0; 3], [0.02, 0.01, 0.01]);
+    let mut soup = Mesh::default();
+    for t in &b.triangles {
+        let n = soup.positions.len() as u32;
+        soup.positions
+            .extend(t.iter().map(|&v| b.positions[v as usize]));
+        soup.triangles.push([n, n + 1, n + 2]);
+    }
+    let j750 = Profile::load("j750").unwrap();
+    let job = prepare_with(&scene(vec![soup]), &j750, &life_size()).unwrap();
+    let m = job.solid_mm.mesh();
+    assert!((volume(m) - 2000.0).abs() < 1e-6, "{}", volume(m));
+    assert!(closed_and_consistent(m));
+    assert!(
+        job.report.notes.iter().any(|n| n.contains("merged")),
+        "{:?}",
+        job.report.notes
+    );
+}
+
+#[test]
+fn a_part_with_an_edge_of_four_triangles_comes_out_as_one_printable_piece() {
+    // Two cubes sharing one edge, with shared vertex indices: that edge has four triangles.
+    let a = box_mesh([0.0; 3], [0.01; 3]);
+    let b = box_mesh([0.01, 0.01, 0.0], [0.02, 0.02, 0.01]);
+    let mut m = a.clone();
+    let mut map = Vec::new();
+    for p in &b.positions {
+        match m.positions.iter().position(|q| (q - p).norm() < 1e-15) {
+            Some(i) => map.push(i as u32),
+            None => {
+                m.positions.push(*p);
+                map.push(m.positions.len() as u32 - 1);
+            }
+        }
+    }
+    m.triangles
+        .extend(b.triangles.iter().map(|t| t.map(|v| map[v as usize])));
+    assert_eq!(m.positions.len(), 14, "two vertices shared");
+    let j750 = Profile::load("j750").unwrap();
+    let job = prepare_with(&scene(vec![m]), &j750, &life_size()).unwrap();
+    let out = job.solid_mm.mesh();
+    assert!(closed_and_consistent(out));
+    assert_eq!(components(out), 1, "{}", job.report);
+    assert!(volume(out) >= 2000.0 - 1e-6, "{}", volume(out));
+    assert!(job.report.passes(), "{}", job.report);
 }

@@ -93,7 +93,9 @@ impl PrintReport {
 /// Checks `mesh_mm` (millimetres, in the tray frame) against `profile`.
 ///
 /// This measures; it changes nothing. Wall thickness is measured by inward ray casts at
-/// every vertex and triangle ([`super::measure_wall_thickness`]).
+/// every vertex and triangle ([`super::measure_wall_thickness`]). Topology is read from the
+/// indices, so a triangle soup (STL as read) should be welded first
+/// ([`Mesh::weld_vertices`]).
 pub fn check(mesh_mm: &Mesh, profile: &Profile) -> PrintReport {
     let wall = measure_wall_thickness(mesh_mm, profile.min_wall_mm);
     check_with_wall(mesh_mm, profile, wall)
@@ -207,7 +209,10 @@ pub(crate) fn check_with_wall(mesh: &Mesh, profile: &Profile, wall: WallThicknes
             measured: r.components as f64,
             limit: Some(1.0),
             unit: "components",
-            detail: format!("{} connected pieces", r.components),
+            detail: match r.components {
+                1 => "one connected piece".to_string(),
+                n => format!("{n} separate pieces"),
+            },
         },
     ];
     PrintReport {
@@ -287,5 +292,74 @@ impl fmt::Display for PrintReport {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fab::test_shapes::box_mesh;
+
+    fn j750() -> Profile {
+        Profile::builtin("j750").unwrap()
+    }
+
+    #[test]
+    fn a_good_box_on_the_tray_passes_every_check_with_its_numbers() {
+        let m = box_mesh([10.0, 10.0, 0.0], [30.0, 20.0, 5.0]);
+        let r = check(&m, &j750());
+        assert!(r.passes(), "{r}");
+        assert_eq!(r.size_mm, [20.0, 10.0, 5.0]);
+        assert!((r.volume_mm3 - 1000.0).abs() < 1e-9);
+        assert!((r.material_ml - 1.0).abs() < 1e-12);
+        assert_eq!(r.check("min_wall").unwrap().measured, 5.0);
+        assert_eq!(r.triangles, 12);
+        let text = r.to_string();
+        assert!(
+            text.contains("[pass] min_wall") && text.contains("1.00 ml"),
+            "{text}"
+        );
+        let json = serde_json::to_value(&r).unwrap();
+        assert_eq!(json["checks"][0]["name"], "watertight");
+    }
+
+    #[test]
+    fn each_defect_fails_its_own_check() {
+        let p = j750();
+        // One triangle missing: its three edges are open.
+        let mut open = box_mesh([0.0; 3], [10.0; 3]);
+        open.triangles.pop();
+        let r = check(&open, &p);
+        assert!(!r.check("watertight").unwrap().pass);
+        assert_eq!(r.check("watertight").unwrap().measured, 3.0);
+        // Inside out.
+        let mut inv = box_mesh([0.0; 3], [10.0; 3]);
+        for t in &mut inv.triangles {
+            t.swap(1, 2);
+        }
+        let r = check(&inv, &p);
+        assert!(!r.check("outward").unwrap().pass, "{r}");
+        assert!(r.check("watertight").unwrap().pass);
+        // Outside the tray, by 10 mm below it.
+        let low = box_mesh([0.0, 0.0, -10.0], [10.0, 10.0, 0.0]);
+        let r = check(&low, &p);
+        let fit = r.check("fits_tray").unwrap();
+        assert!(!fit.pass && (fit.measured - 10.0).abs() < 1e-12, "{fit:?}");
+        // Too thin for the wall, not for the feature.
+        let thin = box_mesh([0.0; 3], [10.0, 10.0, 0.8]);
+        let r = check(&thin, &p);
+        assert!(!r.check("min_wall").unwrap().pass);
+        assert!(r.check("min_feature").unwrap().pass);
+        // Two boxes crossing in one mesh: self-intersections and two components.
+        let mut two = box_mesh([0.0; 3], [10.0; 3]);
+        let b = box_mesh([5.0, 2.0, 2.0], [15.0, 8.0, 8.0]);
+        let n = two.positions.len() as u32;
+        two.positions.extend(b.positions);
+        two.triangles
+            .extend(b.triangles.iter().map(|t| t.map(|v| v + n)));
+        let r = check(&two, &p);
+        assert!(r.check("self_intersections").unwrap().measured > 0.0);
+        assert_eq!(r.check("components").unwrap().measured, 2.0);
+        assert!(!r.passes());
     }
 }

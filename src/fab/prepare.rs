@@ -320,7 +320,7 @@ pub fn prepare_with(
                 "added a {} base {plate_t:.1} mm thick{}",
                 if base == Base::Plate { "plate" } else { "disc" },
                 if posts > 0 {
-                    format!(" with {posts} posts {strut_d:.2} mm thick")
+                    format!(" with {posts} post{} {strut_d:.2} mm thick", plural(posts))
                 } else {
                     String::new()
                 }
@@ -336,9 +336,11 @@ pub fn prepare_with(
             solid = union_all(all);
             engine_ok(&solid, "struts")?;
             notes.push(format!(
-                "joined {} floating components with {} struts {strut_d:.2} mm thick (longest gap {longest:.1} mm)",
+                "joined {} floating component{} with {} strut{} {strut_d:.2} mm thick (longest gap {longest:.1} mm)",
                 n - 1,
-                links.len()
+                plural(n - 1),
+                links.len(),
+                plural(links.len())
             ));
         }
         _ => {}
@@ -358,6 +360,14 @@ pub fn prepare_with(
         report,
         profile_name: profile.name.clone(),
     })
+}
+
+fn plural(n: usize) -> &'static str {
+    if n == 1 {
+        ""
+    } else {
+        "s"
+    }
 }
 
 /// The "does not fit" message: size against room, by how much in each direction.
