@@ -7,7 +7,9 @@ mod common;
 use std::path::Path;
 
 use common::cli::TestDir;
-use common::clients::{admesh_number, admesh_output, clients_required, gltf_validator_report, trimesh_facts};
+use common::clients::{
+    admesh_number, admesh_output, clients_required, gltf_validator_report, trimesh_facts,
+};
 use common::facts::assert_solid;
 use mosculp::export::read_glb;
 
@@ -19,8 +21,15 @@ fn cmu_clip(name: &str) -> Option<std::path::PathBuf> {
     if path.exists() {
         return Some(path);
     }
-    assert!(!clients_required(), "{} missing and MOSCULP_REQUIRE_CLIENTS=1 (apt-get install assimp-testmodels)", path.display());
-    eprintln!("SKIPPED: {} is missing (apt-get install assimp-testmodels)", path.display());
+    assert!(
+        !clients_required(),
+        "{} missing and MOSCULP_REQUIRE_CLIENTS=1 (apt-get install assimp-testmodels)",
+        path.display()
+    );
+    eprintln!(
+        "SKIPPED: {} is missing (apt-get install assimp-testmodels)",
+        path.display()
+    );
     None
 }
 
@@ -42,7 +51,10 @@ fn default_sculpt_writes_a_valid_watertight_glb() {
     assert_solid(mesh, "default sculpture");
     assert!(mesh.colors.is_some(), "coloured by time");
     let volume_l = mesh.signed_volume() * 1000.0;
-    assert!((volume_l - summary["volume_l"].as_f64().unwrap()).abs() < 0.01 * volume_l, "{volume_l} vs {summary}");
+    assert!(
+        (volume_l - summary["volume_l"].as_f64().unwrap()).abs() < 0.01 * volume_l,
+        "{volume_l} vs {summary}"
+    );
     // A human body is about 70 litres; a second of sweep is several times that.
     assert!(volume_l > 70.0 && volume_l < 3000.0, "{volume_l}");
 
@@ -61,7 +73,8 @@ fn default_sculpt_writes_a_valid_watertight_glb() {
 #[test]
 fn stl_output_is_watertight_for_admesh_and_trimesh() {
     let dir = TestDir::new();
-    dir.run(&["sculpt", "--parts", "arms", "-o", "arms.stl"]).assert_success();
+    dir.run(&["sculpt", "--parts", "arms", "-o", "arms.stl"])
+        .assert_success();
     let stl = dir.join("arms.stl");
     // stl_io as an independent reader: a soup of triangles with unit normals.
     let mut file = std::fs::File::open(&stl).unwrap();
@@ -84,17 +97,34 @@ fn stl_output_is_watertight_for_admesh_and_trimesh() {
 #[test]
 fn ribbon_style_with_figures_gives_closed_parts() {
     let dir = TestDir::new();
-    dir.run(&["sculpt", "--style", "ribbon", "--figures", "3", "--frames", "0..240", "--color", "part", "-o", "ribbon.glb"]).assert_success();
+    dir.run(&[
+        "sculpt",
+        "--style",
+        "ribbon",
+        "--figures",
+        "3",
+        "--frames",
+        "0..240",
+        "--color",
+        "part",
+        "-o",
+        "ribbon.glb",
+    ])
+    .assert_success();
     let scene = read_glb(&dir.join("ribbon.glb")).unwrap();
     assert_eq!(scene.parts.len(), 4, "sculpture + 3 figures");
     for part in &scene.parts {
         assert_solid(&part.mesh, &part.name);
     }
     // A ribbon is a thin shell: far less volume than the swept body over the same frames.
-    dir.run(&["sculpt", "--frames", "0..240", "-o", "swept.glb"]).assert_success();
+    dir.run(&["sculpt", "--frames", "0..240", "-o", "swept.glb"])
+        .assert_success();
     let swept = read_glb(&dir.join("swept.glb")).unwrap();
     let ribbon_volume = scene.parts[0].mesh.signed_volume();
-    assert!(ribbon_volume < 0.5 * swept.parts[0].mesh.signed_volume(), "{ribbon_volume}");
+    assert!(
+        ribbon_volume < 0.5 * swept.parts[0].mesh.signed_volume(),
+        "{ribbon_volume}"
+    );
 }
 
 #[test]
@@ -104,15 +134,24 @@ fn full_cmu_clips_sculpt_whole_body_and_every_part() {
         let dir = TestDir::new();
         let path = path.to_str().unwrap();
         let mut parts = vec!["all".to_owned()];
-        parts.extend(mosculp::motion::BodyPart::ALL.iter().map(|p| p.slug().to_owned()));
+        parts.extend(
+            mosculp::motion::BodyPart::ALL
+                .iter()
+                .map(|p| p.slug().to_owned()),
+        );
         for part in &parts {
-            let run = dir.run(&["sculpt", path, "--parts", part, "--smooth", "2", "--json", "-o", "out.glb"]);
+            let run = dir.run(&[
+                "sculpt", path, "--parts", part, "--smooth", "2", "--json", "-o", "out.glb",
+            ]);
             run.assert_success();
             let summary: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
             assert_eq!(summary["watertight"], true, "{clip} {part}: {summary}");
             let scene = read_glb(&dir.join("out.glb")).unwrap();
             for p in &scene.parts {
-                assert!(p.mesh.is_watertight() && p.mesh.is_edge_manifold(), "{clip} {part}");
+                assert!(
+                    p.mesh.is_watertight() && p.mesh.is_edge_manifold(),
+                    "{clip} {part}"
+                );
                 assert!(p.mesh.signed_volume() > 0.0, "{clip} {part}");
             }
         }
@@ -122,25 +161,48 @@ fn full_cmu_clips_sculpt_whole_body_and_every_part() {
 #[test]
 fn bad_input_is_refused_with_a_message_and_no_output() {
     let dir = TestDir::new();
-    std::fs::write(dir.join("truncated.bvh"), &mosculp::motion::DEFAULT_MOTION_BVH[..2000]).unwrap();
+    std::fs::write(
+        dir.join("truncated.bvh"),
+        &mosculp::motion::DEFAULT_MOTION_BVH[..2000],
+    )
+    .unwrap();
     let cases: Vec<(Vec<&str>, &str)> = vec![
-        (vec!["sculpt", "truncated.bvh", "-o", "a.glb"], "truncated.bvh"),
+        (
+            vec!["sculpt", "truncated.bvh", "-o", "a.glb"],
+            "truncated.bvh",
+        ),
         (vec!["sculpt", "missing.bvh", "-o", "a.glb"], "missing.bvh"),
         (vec!["sculpt", "--parts", "tail", "-o", "a.glb"], "tail"),
-        (vec!["sculpt", "--frames", "100..5000", "-o", "a.glb"], "--frames"),
+        (
+            vec!["sculpt", "--frames", "100..5000", "-o", "a.glb"],
+            "--frames",
+        ),
         (vec!["sculpt", "--time", "9s..12s", "-o", "a.glb"], "--time"),
         (vec!["sculpt", "--voxel", "-3", "-o", "a.glb"], "--voxel"),
         (vec!["sculpt", "-o", "a.obj"], "a.obj"),
-        (vec!["sculpt", "truncated.bvh", "-o", "truncated.bvh"], "truncated.bvh"),
+        (
+            vec!["sculpt", "truncated.bvh", "-o", "truncated.bvh"],
+            "truncated.bvh",
+        ),
     ];
     for (args, named) in cases {
         let run = dir.run(&args);
         assert_eq!(run.code, Some(1), "{args:?}: {}", run.stderr);
-        assert!(run.stderr.contains(named), "{args:?} should name {named}: {}", run.stderr);
+        assert!(
+            run.stderr.contains(named),
+            "{args:?} should name {named}: {}",
+            run.stderr
+        );
         assert!(!run.stderr.contains("panicked"), "{}", run.stderr);
-        assert!(!dir.join("a.glb").exists(), "{args:?} left an output behind");
+        assert!(
+            !dir.join("a.glb").exists(),
+            "{args:?} left an output behind"
+        );
     }
     // The input given as output is untouched.
-    assert_eq!(std::fs::read(dir.join("truncated.bvh")).unwrap().len(), 2000);
+    assert_eq!(
+        std::fs::read(dir.join("truncated.bvh")).unwrap().len(),
+        2000
+    );
     assert_eq!(dir.run(&["sculpt", "--no-such-flag"]).code, Some(2));
 }

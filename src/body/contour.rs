@@ -25,7 +25,10 @@ pub fn view_direction(root_path: &[Point3<f64>], facing: Option<Vector3<f64>>) -
         return front_view();
     }
     // Principal horizontal axis of the root's path (2x2 covariance, closed-form eigenvector).
-    let mean = root_path.iter().fold(Vector3::zeros(), |acc, p| acc + p.coords) / n as f64;
+    let mean = root_path
+        .iter()
+        .fold(Vector3::zeros(), |acc, p| acc + p.coords)
+        / n as f64;
     let (mut sxx, mut sxy, mut syy) = (0.0, 0.0, 0.0);
     for p in root_path {
         let (dx, dy) = (p.x - mean.x, p.y - mean.y);
@@ -39,7 +42,12 @@ pub fn view_direction(root_path: &[Point3<f64>], facing: Option<Vector3<f64>>) -
     if travel.dot(&net) < 0.0 {
         travel = -travel;
     }
-    let extent = root_path.iter().map(|p| (p.coords - mean).dot(&travel)).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| (lo.min(x), hi.max(x)));
+    let extent = root_path
+        .iter()
+        .map(|p| (p.coords - mean).dot(&travel))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+            (lo.min(x), hi.max(x))
+        });
     if extent.1 - extent.0 < 0.3 {
         return front_view();
     }
@@ -60,8 +68,15 @@ pub fn back_contour(shape: &RoundCone, view: &Vector3<f64>) -> [Point3<f64>; 2] 
             // along the view, any perpendicular does.
             let across = (view - u * u.dot(view))
                 .try_normalize(1e-6)
-                .unwrap_or_else(|| u.cross(&Vector3::x()).try_normalize(1e-6).unwrap_or_else(|| u.cross(&Vector3::y()).normalize()));
-            [shape.a + across * shape.radius_a, shape.b + across * shape.radius_b]
+                .unwrap_or_else(|| {
+                    u.cross(&Vector3::x())
+                        .try_normalize(1e-6)
+                        .unwrap_or_else(|| u.cross(&Vector3::y()).normalize())
+                });
+            [
+                shape.a + across * shape.radius_a,
+                shape.b + across * shape.radius_b,
+            ]
         }
     }
 }
@@ -72,21 +87,30 @@ mod tests {
 
     #[test]
     fn travel_along_x_is_seen_from_the_side() {
-        let path: Vec<_> = (0..10).map(|i| Point3::new(i as f64 * 0.2, 0.01 * (i % 2) as f64, 1.0)).collect();
+        let path: Vec<_> = (0..10)
+            .map(|i| Point3::new(i as f64 * 0.2, 0.01 * (i % 2) as f64, 1.0))
+            .collect();
         let v = view_direction(&path, None);
         assert!((v - Vector3::new(0.0, -1.0, 0.0)).norm() < 0.05, "{v}");
     }
 
     #[test]
     fn motion_in_place_is_seen_from_the_front() {
-        let path: Vec<_> = (0..10).map(|i| Point3::new(0.01 * i as f64, 0.0, 1.0)).collect();
+        let path: Vec<_> = (0..10)
+            .map(|i| Point3::new(0.01 * i as f64, 0.0, 1.0))
+            .collect();
         let v = view_direction(&path, Some(Vector3::new(1.0, 0.0, 0.0)));
         assert!((v - Vector3::new(-1.0, 0.0, 0.0)).norm() < 1e-9);
     }
 
     #[test]
     fn contour_lies_on_the_far_side_of_the_limb() {
-        let limb = RoundCone { a: Point3::origin(), b: Point3::new(0.0, 0.0, 1.0), radius_a: 0.1, radius_b: 0.05 };
+        let limb = RoundCone {
+            a: Point3::origin(),
+            b: Point3::new(0.0, 0.0, 1.0),
+            radius_a: 0.1,
+            radius_b: 0.05,
+        };
         let [p, q] = back_contour(&limb, &Vector3::new(0.0, 1.0, 0.5).normalize());
         assert!((p - Point3::new(0.0, 0.1, 0.0)).norm() < 1e-12);
         assert!((q - Point3::new(0.0, 0.05, 1.0)).norm() < 1e-12);

@@ -42,7 +42,10 @@ pub struct BodyOptions {
 
 impl Default for BodyOptions {
     fn default() -> Self {
-        BodyOptions { radius_scale: 1.0, ratio_overrides: BTreeMap::new() }
+        BodyOptions {
+            radius_scale: 1.0,
+            ratio_overrides: BTreeMap::new(),
+        }
     }
 }
 
@@ -65,7 +68,12 @@ impl Limb {
         if self.bone.part == BodyPart::Head {
             RoundCone::sphere(nalgebra::center(&a, &b), self.radius_start)
         } else {
-            RoundCone { a, b, radius_a: self.radius_start, radius_b: self.radius_end }
+            RoundCone {
+                a,
+                b,
+                radius_a: self.radius_start,
+                radius_b: self.radius_end,
+            }
         }
     }
 }
@@ -90,7 +98,11 @@ impl BodyModel {
     ///
     /// # Errors
     /// As [`BodyModel::new`].
-    pub fn with(motion: &Motion, parts: &[BodyPart], options: &BodyOptions) -> Result<Self, MotionError> {
+    pub fn with(
+        motion: &Motion,
+        parts: &[BodyPart],
+        options: &BodyOptions,
+    ) -> Result<Self, MotionError> {
         let rest = motion.rest_positions();
         let bone_length = |bone: &Bone| (rest[bone.end] - rest[bone.start]).norm();
         let torso = motion.skeleton.bone(BodyPart::Torso).ok();
@@ -100,8 +112,11 @@ impl BodyModel {
             .bones(parts)?
             .into_iter()
             .map(|bone| {
-                let (ratio_start, ratio_end) =
-                    options.ratio_overrides.get(&bone.part).copied().unwrap_or_else(|| default_radius_ratios(bone.part));
+                let (ratio_start, ratio_end) = options
+                    .ratio_overrides
+                    .get(&bone.part)
+                    .copied()
+                    .unwrap_or_else(|| default_radius_ratios(bone.part));
                 let length = match bone.part {
                     // A head is scaled from the torso; lacking one, from its own bone.
                     BodyPart::Head => torso_length.unwrap_or_else(|| 2.5 * bone_length(&bone)),
@@ -124,11 +139,17 @@ impl BodyModel {
 
     /// The largest radius of any limb, metres.
     pub fn max_radius(&self) -> f64 {
-        self.limbs.iter().map(|l| l.radius_start.max(l.radius_end)).fold(0.0, f64::max)
+        self.limbs
+            .iter()
+            .map(|l| l.radius_start.max(l.radius_end))
+            .fold(0.0, f64::max)
     }
 
     /// The smallest radius of any limb, metres.
     pub fn min_radius(&self) -> f64 {
-        self.limbs.iter().map(|l| l.radius_start.min(l.radius_end)).fold(f64::INFINITY, f64::min)
+        self.limbs
+            .iter()
+            .map(|l| l.radius_start.min(l.radius_end))
+            .fold(f64::INFINITY, f64::min)
     }
 }

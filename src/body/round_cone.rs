@@ -20,7 +20,12 @@ pub struct RoundCone {
 impl RoundCone {
     /// A sphere of `radius` at `centre`.
     pub fn sphere(centre: Point3<f64>, radius: f64) -> Self {
-        RoundCone { a: centre, b: centre, radius_a: radius, radius_b: radius }
+        RoundCone {
+            a: centre,
+            b: centre,
+            radius_a: radius,
+            radius_b: radius,
+        }
     }
 
     /// Signed distance from `p` to the surface (negative inside). Exact outside; inside it is
@@ -32,7 +37,11 @@ impl RoundCone {
         let (ra, rb) = (self.radius_a, self.radius_b);
         // One sphere contains the other (or no length): the shape is the bigger sphere.
         if length <= (ra - rb).abs() || length < 1e-12 {
-            return if ra >= rb { (p - self.a).norm() - ra } else { (p - self.b).norm() - rb };
+            return if ra >= rb {
+                (p - self.a).norm() - ra
+            } else {
+                (p - self.b).norm() - rb
+            };
         }
         let u = axis / length;
         let pa = p - self.a;
@@ -63,7 +72,11 @@ impl RoundCone {
 
     /// The same shape with both radii multiplied by `factor`.
     pub fn scaled_radii(&self, factor: f64) -> Self {
-        RoundCone { radius_a: self.radius_a * factor, radius_b: self.radius_b * factor, ..*self }
+        RoundCone {
+            radius_a: self.radius_a * factor,
+            radius_b: self.radius_b * factor,
+            ..*self
+        }
     }
 }
 
@@ -73,7 +86,12 @@ mod tests {
 
     #[test]
     fn capsule_distance_matches_segment_distance() {
-        let c = RoundCone { a: Point3::origin(), b: Point3::new(0.0, 0.0, 2.0), radius_a: 0.5, radius_b: 0.5 };
+        let c = RoundCone {
+            a: Point3::origin(),
+            b: Point3::new(0.0, 0.0, 2.0),
+            radius_a: 0.5,
+            radius_b: 0.5,
+        };
         assert!((c.signed_distance(&Point3::new(1.0, 0.0, 1.0)) - 0.5).abs() < 1e-12);
         assert!((c.signed_distance(&Point3::new(0.0, 0.0, 3.0)) - 0.5).abs() < 1e-12);
         assert!((c.signed_distance(&Point3::new(0.0, 0.0, -1.0)) - 0.5).abs() < 1e-12);
@@ -84,7 +102,12 @@ mod tests {
     fn round_cone_surface_points_have_zero_distance() {
         // Cone from radius 1 at the origin to radius 0.5 at x = 4: the side is tangent to both
         // circles; its tangent points lie on the surface.
-        let c = RoundCone { a: Point3::origin(), b: Point3::new(4.0, 0.0, 0.0), radius_a: 1.0, radius_b: 0.5 };
+        let c = RoundCone {
+            a: Point3::origin(),
+            b: Point3::new(4.0, 0.0, 0.0),
+            radius_a: 1.0,
+            radius_b: 0.5,
+        };
         let s: f64 = 0.5 / 4.0;
         let cth = (1.0 - s * s).sqrt();
         let on_side_1 = Point3::new(s, cth, 0.0); // tangent point on the big sphere
@@ -101,7 +124,12 @@ mod tests {
 
     #[test]
     fn contained_sphere_is_the_bigger_sphere() {
-        let c = RoundCone { a: Point3::origin(), b: Point3::new(0.1, 0.0, 0.0), radius_a: 1.0, radius_b: 0.2 };
+        let c = RoundCone {
+            a: Point3::origin(),
+            b: Point3::new(0.1, 0.0, 0.0),
+            radius_a: 1.0,
+            radius_b: 0.2,
+        };
         assert!((c.signed_distance(&Point3::new(0.0, 3.0, 0.0)) - 2.0).abs() < 1e-12);
     }
 }

@@ -6,7 +6,8 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
 /// Exit codes, documented in `--help`.
-pub const EXIT_CODES: &str = "Exit codes: 0 success; 1 the work failed (bad input file, I/O error, \
+pub const EXIT_CODES: &str =
+    "Exit codes: 0 success; 1 the work failed (bad input file, I/O error, \
 impossible request); 2 bad command line; 3 `check` found the mesh unfit for the printer.";
 
 /// mosculp: motion capture in, motion sculptures and printable solids out.

@@ -6,11 +6,16 @@ use std::path::Path;
 use anyhow::{bail, Context, Result};
 
 use super::args::MotionArgs;
-use crate::motion::{default_motion, read_bvh_with, BvhOptions, FrameSpan, LengthUnit, Motion, UpAxis};
+use crate::motion::{
+    default_motion, read_bvh_with, BvhOptions, FrameSpan, LengthUnit, Motion, UpAxis,
+};
 
 /// Reads and trims the motion `args` name.
 pub fn load_motion(args: &MotionArgs) -> Result<Motion> {
-    let options = BvhOptions { unit: args.units.as_deref().map(parse_unit).transpose()?, up: args.up.as_deref().map(parse_up).transpose()? };
+    let options = BvhOptions {
+        unit: args.units.as_deref().map(parse_unit).transpose()?,
+        up: args.up.as_deref().map(parse_up).transpose()?,
+    };
     let mut motion = match &args.motion {
         Some(path) => read_bvh_with(path, &options)?,
         None => {
@@ -26,23 +31,30 @@ pub fn load_motion(args: &MotionArgs) -> Result<Motion> {
     };
     if let Some(spec) = &args.frames {
         let span = FrameSpan::parse_frames(spec).with_context(|| format!("--frames {spec}"))?;
-        motion = motion.slice(&span).with_context(|| format!("--frames {spec}"))?;
+        motion = motion
+            .slice(&span)
+            .with_context(|| format!("--frames {spec}"))?;
     }
     if let Some(spec) = &args.time {
         let span = FrameSpan::parse_time(spec).with_context(|| format!("--time {spec}"))?;
-        motion = motion.slice(&span).with_context(|| format!("--time {spec}"))?;
+        motion = motion
+            .slice(&span)
+            .with_context(|| format!("--time {spec}"))?;
     }
     if let Some(fps) = args.fps {
         if !(fps.is_finite() && fps > 0.0) {
             bail!("--fps {fps}: must be a positive number of frames per second");
         }
-        motion = motion.resample(fps).with_context(|| format!("--fps {fps}"))?;
+        motion = motion
+            .resample(fps)
+            .with_context(|| format!("--fps {fps}"))?;
     }
     Ok(motion)
 }
 
 fn parse_unit(s: &str) -> Result<LengthUnit> {
-    s.parse::<LengthUnit>().map_err(|e| anyhow::anyhow!("--units {s}: {e}"))
+    s.parse::<LengthUnit>()
+        .map_err(|e| anyhow::anyhow!("--units {s}: {e}"))
 }
 
 fn parse_up(s: &str) -> Result<UpAxis> {

@@ -20,7 +20,9 @@ use crate::sculpt::sculpt_with;
 const MESH_EXTENSIONS: [&str; 5] = ["stl", "3mf", "glb", "gltf", "obj"];
 
 fn is_mesh_file(path: &Path) -> bool {
-    path.extension().and_then(|e| e.to_str()).is_some_and(|e| MESH_EXTENSIONS.contains(&e.to_ascii_lowercase().as_str()))
+    path.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| MESH_EXTENSIONS.contains(&e.to_ascii_lowercase().as_str()))
 }
 
 /// Parses a length such as `150mm`, `12cm`, `0.2m` or `150` (millimetres) into millimetres.
@@ -37,7 +39,10 @@ pub fn parse_length_mm(text: &str) -> Result<f64> {
     } else {
         (t.as_str(), 1.0)
     };
-    let value: f64 = number.trim().parse().map_err(|_| anyhow::anyhow!("'{text}' is not a length (examples: 150mm, 12cm, 0.2m)"))?;
+    let value: f64 = number
+        .trim()
+        .parse()
+        .map_err(|_| anyhow::anyhow!("'{text}' is not a length (examples: 150mm, 12cm, 0.2m)"))?;
     if !(value.is_finite() && value > 0.0) {
         bail!("'{text}': a length must be positive");
     }
@@ -46,7 +51,11 @@ pub fn parse_length_mm(text: &str) -> Result<f64> {
 
 /// The resolved preparation options of a command line.
 pub fn prepare_options(args: &PrepareArgs) -> Result<PrepareOptions> {
-    let height_mm = args.height.as_deref().map(|h| parse_length_mm(h).with_context(|| format!("--height {h}"))).transpose()?;
+    let height_mm = args
+        .height
+        .as_deref()
+        .map(|h| parse_length_mm(h).with_context(|| format!("--height {h}")))
+        .transpose()?;
     if let Some(s) = args.scale {
         if !(s.is_finite() && s > 0.0) {
             bail!("--scale {s}: must be a positive factor");
@@ -86,8 +95,16 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
     let profile = Profile::load(&args.prepare.profile)?;
     let options = prepare_options(&args.prepare)?;
     let extension = if args.stl { "stl" } else { "3mf" };
-    let output = args.output.clone().unwrap_or_else(|| PathBuf::from(format!("{}.{extension}", motion_stem(&args.input))));
-    let as_stl = match output.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+    let output = args
+        .output
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("{}.{extension}", motion_stem(&args.input))));
+    let as_stl = match output
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .as_deref()
+    {
         Some("stl") => true,
         Some("3mf") => args.stl,
         _ => bail!("output {}: use a .3mf or .stl file name", output.display()),
@@ -101,32 +118,54 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
         _ => {
             let motion = load_motion(&args.input)?;
             bar.set_message(format!("sculpting {} frames", motion.frame_count()));
-            let sculpture = sculpt_with(&motion, &sculpt_options(&args.sculpture)?).with_context(|| format!("sculpting {}", motion.source))?;
+            let sculpture = sculpt_with(&motion, &sculpt_options(&args.sculpture)?)
+                .with_context(|| format!("sculpting {}", motion.source))?;
             (sculpture.scene, motion.source.clone())
         }
     };
     bar.set_message(format!("preparing for {}", profile.name));
-    let job = prepare_with(&scene, &profile, &options).with_context(|| format!("preparing {source} for {}", profile.name))?;
+    let job = prepare_with(&scene, &profile, &options)
+        .with_context(|| format!("preparing {source} for {}", profile.name))?;
     bar.set_message(format!("writing {}", output.display()));
     let mesh = job.solid_mm.mesh();
     if as_stl {
         write_stl(mesh, &output)?;
     } else {
-        let title = Path::new(&source).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| source.clone());
-        let meta = ThreeMfMetadata { title, source: source.clone(), description: format!("mosculp print for {}", profile.name) };
+        let title = Path::new(&source)
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| source.clone());
+        let meta = ThreeMfMetadata {
+            title,
+            source: source.clone(),
+            description: format!("mosculp print for {}", profile.name),
+        };
         write_3mf(mesh, &output, &meta)?;
     }
     bar.finish_and_clear();
     let seconds = started.elapsed().as_secs_f64();
     if args.json {
-        let summary = PrintSummary { input: source, output: output.clone(), format: if as_stl { "stl" } else { "3mf" }, seconds, report: &job.report };
+        let summary = PrintSummary {
+            input: source,
+            output: output.clone(),
+            format: if as_stl { "stl" } else { "3mf" },
+            seconds,
+            report: &job.report,
+        };
         println!("{}", serde_json::to_string_pretty(&summary)?);
     } else {
         println!("{}", job.report);
-        println!("wrote {} ({}) in {seconds:.2} s", output.display(), if as_stl { "STL" } else { "3MF with colour" });
+        println!(
+            "wrote {} ({}) in {seconds:.2} s",
+            output.display(),
+            if as_stl { "STL" } else { "3MF with colour" }
+        );
     }
     if !job.report.passes() {
-        eprintln!("warning: the print does not meet every check of {}; see the report", profile.name);
+        eprintln!(
+            "warning: the print does not meet every check of {}; see the report",
+            profile.name
+        );
     }
     Ok(())
 }
@@ -156,14 +195,19 @@ fn scene_parts(scene: &Scene) -> impl Iterator<Item = &Mesh> {
 
 /// Runs `mosculp profiles`.
 pub fn run_profiles(args: &ProfilesArgs) -> Result<()> {
-    let profiles: Vec<Profile> = Profile::builtin_names().into_iter().map(Profile::builtin).collect::<Result<_, _>>()?;
+    let profiles: Vec<Profile> = Profile::builtin_names()
+        .into_iter()
+        .map(Profile::builtin)
+        .collect::<Result<_, _>>()?;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&profiles)?);
     } else {
         for (name, p) in Profile::builtin_names().iter().zip(&profiles) {
             println!("{name:<10} {p}");
         }
-        println!("\nUse one with --profile NAME, or your own with --profile FILE.toml (same keys).");
+        println!(
+            "\nUse one with --profile NAME, or your own with --profile FILE.toml (same keys)."
+        );
     }
     Ok(())
 }

@@ -31,7 +31,10 @@ pub fn sculpt_options(args: &SculptureArgs) -> Result<SculptOptions> {
             ColorArg::Time => ColorMode::Time,
             ColorArg::Part => ColorMode::Part,
         },
-        body: BodyOptions { radius_scale: args.radius_scale, ..BodyOptions::default() },
+        body: BodyOptions {
+            radius_scale: args.radius_scale,
+            ..BodyOptions::default()
+        },
         ribbon_thickness: mm(args.thickness),
         smoothing: args.smooth,
         ..SculptOptions::default()
@@ -73,18 +76,27 @@ pub struct SculptSummary {
 pub fn run(args: &SculptArgs) -> Result<()> {
     let started = Instant::now();
     let options = sculpt_options(&args.sculpture)?;
-    let output = args.output.clone().unwrap_or_else(|| PathBuf::from(format!("{}.glb", motion_stem(&args.input))));
+    let output = args
+        .output
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("{}.glb", motion_stem(&args.input))));
     let format = OutputFormat::of(&output)?;
     let inputs: Vec<&Path> = args.input.motion.as_deref().into_iter().collect();
     ensure_not_input(&output, &inputs)?;
     let bar = spinner("reading motion", args.json);
     let motion = load_motion(&args.input)?;
     bar.set_message(format!("sculpting {} frames", motion.frame_count()));
-    let sculpture = sculpt_with(&motion, &options).with_context(|| format!("sculpting {}", motion.source))?;
+    let sculpture =
+        sculpt_with(&motion, &options).with_context(|| format!("sculpting {}", motion.source))?;
     bar.set_message(format!("writing {}", output.display()));
     write_scene(&sculpture.scene, &motion, format, &output)?;
     bar.finish_and_clear();
-    let summary = summarise(&motion, &sculpture, &output, started.elapsed().as_secs_f64());
+    let summary = summarise(
+        &motion,
+        &sculpture,
+        &output,
+        started.elapsed().as_secs_f64(),
+    );
     if args.json {
         println!("{}", serde_json::to_string_pretty(&summary)?);
     } else {
@@ -105,17 +117,32 @@ pub enum OutputFormat {
 impl OutputFormat {
     /// The format named by `path`'s extension.
     pub fn of(path: &Path) -> Result<Self> {
-        match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+        match path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase)
+            .as_deref()
+        {
             Some("glb") => Ok(OutputFormat::Glb),
             Some("stl") => Ok(OutputFormat::Stl),
-            _ => bail!("output {}: use a .glb or .stl file name (for 3MF, use `mosculp print`)", path.display()),
+            _ => bail!(
+                "output {}: use a .glb or .stl file name (for 3MF, use `mosculp print`)",
+                path.display()
+            ),
         }
     }
 }
 
 fn write_scene(scene: &Scene, motion: &Motion, format: OutputFormat, output: &Path) -> Result<()> {
     match format {
-        OutputFormat::Glb => write_glb(scene, output, &GlbMetadata { source: motion.source.clone(), ..GlbMetadata::default() })?,
+        OutputFormat::Glb => write_glb(
+            scene,
+            output,
+            &GlbMetadata {
+                source: motion.source.clone(),
+                ..GlbMetadata::default()
+            },
+        )?,
         OutputFormat::Stl => {
             let mut all = Mesh::default();
             for part in &scene.parts {
@@ -147,20 +174,38 @@ fn summarise(motion: &Motion, sculpture: &Sculpture, output: &Path, seconds: f64
         poses_swept: sculpture.samples,
         parts: parts.iter().map(|p| p.name.clone()).collect(),
         triangles: parts.iter().map(|p| p.mesh.triangles.len()).sum(),
-        volume_l: parts.first().map(|p| p.mesh.signed_volume() * 1000.0).unwrap_or(0.0),
+        volume_l: parts
+            .first()
+            .map(|p| p.mesh.signed_volume() * 1000.0)
+            .unwrap_or(0.0),
         size_m: [size.x, size.y, size.z],
         voxel_mm: sculpture.voxel * 1000.0,
-        watertight: parts.iter().all(|p| p.mesh.is_watertight() && p.mesh.is_edge_manifold()),
+        watertight: parts
+            .iter()
+            .all(|p| p.mesh.is_watertight() && p.mesh.is_edge_manifold()),
         output: output.to_path_buf(),
         seconds,
     }
 }
 
 fn print_summary(s: &SculptSummary) {
-    println!("Sculpted {} ({} frames at {:.0} fps, {:.2} s; {} poses swept)", s.motion, s.frames, s.frame_rate, s.duration_s, s.poses_swept);
+    println!(
+        "Sculpted {} ({} frames at {:.0} fps, {:.2} s; {} poses swept)",
+        s.motion, s.frames, s.frame_rate, s.duration_s, s.poses_swept
+    );
     println!("  parts:     {}", s.parts.join("; "));
     println!("  triangles: {}", s.triangles);
-    println!("  volume:    {:.2} l    size: {:.2} x {:.2} x {:.2} m    voxel: {:.1} mm", s.volume_l, s.size_m[0], s.size_m[1], s.size_m[2], s.voxel_mm);
-    println!("  closed:    {}", if s.watertight { "yes (watertight, edge-manifold)" } else { "NO" });
+    println!(
+        "  volume:    {:.2} l    size: {:.2} x {:.2} x {:.2} m    voxel: {:.1} mm",
+        s.volume_l, s.size_m[0], s.size_m[1], s.size_m[2], s.voxel_mm
+    );
+    println!(
+        "  closed:    {}",
+        if s.watertight {
+            "yes (watertight, edge-manifold)"
+        } else {
+            "NO"
+        }
+    );
     println!("  wrote:     {} in {:.2} s", s.output.display(), s.seconds);
 }

@@ -14,7 +14,12 @@ fn srgb_to_linear(c: u8) -> f32 {
 }
 
 fn linear(c: colorous::Color) -> Rgba {
-    [srgb_to_linear(c.r), srgb_to_linear(c.g), srgb_to_linear(c.b), 1.0]
+    [
+        srgb_to_linear(c.r),
+        srgb_to_linear(c.g),
+        srgb_to_linear(c.b),
+        1.0,
+    ]
 }
 
 /// Colour of relative time `t` in `[0, 1]` (0 = first frame) on viridis.
@@ -29,7 +34,11 @@ pub fn part_color(index: usize) -> Rgba {
     if index / palette.len() % 2 == 1 {
         // Second round: lighter tints of the same ten.
         let tint = |v: u8| (v as u16 + (255 - v as u16) / 2) as u8;
-        return linear(colorous::Color { r: tint(c.r), g: tint(c.g), b: tint(c.b) });
+        return linear(colorous::Color {
+            r: tint(c.r),
+            g: tint(c.g),
+            b: tint(c.b),
+        });
     }
     linear(c)
 }

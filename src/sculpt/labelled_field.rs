@@ -44,7 +44,12 @@ impl LabelledField {
     pub fn new(origin: Point3<f64>, spacing: f64, dims: [usize; 3]) -> Self {
         let n = dims[0] * dims[1] * dims[2];
         LabelledField {
-            grid: ScalarGrid { origin, spacing, dims, values: vec![Self::band(spacing); n] },
+            grid: ScalarGrid {
+                origin,
+                spacing,
+                dims,
+                values: vec![Self::band(spacing); n],
+            },
             time: vec![0.0; n],
             part: vec![0; n],
         }
@@ -76,7 +81,11 @@ impl LabelledField {
         let mut per_slab: Vec<Vec<u32>> = vec![Vec::new(); slab_count];
         for (i, b) in boxes.iter().enumerate() {
             if let Some(b) = b {
-                for slab in per_slab.iter_mut().take(b[2][1] / SLAB_LAYERS + 1).skip(b[2][0] / SLAB_LAYERS) {
+                for slab in per_slab
+                    .iter_mut()
+                    .take(b[2][1] / SLAB_LAYERS + 1)
+                    .skip(b[2][0] / SLAB_LAYERS)
+                {
                     slab.push(i as u32);
                 }
             }
@@ -95,14 +104,29 @@ impl LabelledField {
                     let prim = &primitives[i as usize];
                     let b = boxes[i as usize].expect("binned primitives have boxes");
                     for z in b[2][0].max(z0)..=b[2][1].min(z1) {
+                        let pz = origin.z + z as f64 * spacing;
                         for y in b[1][0]..=b[1][1] {
+                            let py = origin.y + y as f64 * spacing;
                             let row = (z - z0) * layer + y * nx;
-                            for x in b[0][0]..=b[0][1] {
+                            let (x0, x1) = match prim.shape.x_interval(py, pz, band) {
+                                None => (b[0][0], b[0][1]),
+                                Some((lo, hi)) => {
+                                    let lo = ((lo - origin.x) / spacing).ceil().max(b[0][0] as f64);
+                                    let hi =
+                                        ((hi - origin.x) / spacing).floor().min(b[0][1] as f64);
+                                    if !(lo <= hi) {
+                                        continue;
+                                    }
+                                    (lo as usize, hi as usize)
+                                }
+                            };
+                            for x in x0..=x1 {
                                 let k = row + x;
                                 if values[k] < -band {
                                     continue;
                                 }
-                                let p = origin + Vector3::new(x as f64, y as f64, z as f64) * spacing;
+                                let p =
+                                    origin + Vector3::new(x as f64, y as f64, z as f64) * spacing;
                                 let d = prim.shape.signed_distance(&p);
                                 if d < values[k] {
                                     values[k] = d.max(-band - spacing);
@@ -119,7 +143,13 @@ impl LabelledField {
     /// Meshes the zero set; each vertex's labels are those of the inner end of its grid edge.
     pub fn mesh(&self) -> (IsoSurface, Vec<f32>, Vec<u16>) {
         let surface = marching_cubes(&self.grid, 0.0);
-        let inner = |a: usize, b: usize| if self.grid.values[a] <= self.grid.values[b] { a } else { b };
+        let inner = |a: usize, b: usize| {
+            if self.grid.values[a] <= self.grid.values[b] {
+                a
+            } else {
+                b
+            }
+        };
         let (times, parts) = surface
             .sources
             .iter()
@@ -133,7 +163,13 @@ impl LabelledField {
 }
 
 /// The inclusive index box of samples inside `[lo, hi]`, or `None` when it misses the grid.
-fn index_box(lo: &Point3<f64>, hi: &Point3<f64>, origin: &Point3<f64>, spacing: f64, dims: [usize; 3]) -> Option<[[usize; 2]; 3]> {
+fn index_box(
+    lo: &Point3<f64>,
+    hi: &Point3<f64>,
+    origin: &Point3<f64>,
+    spacing: f64,
+    dims: [usize; 3],
+) -> Option<[[usize; 2]; 3]> {
     let mut out = [[0usize; 2]; 3];
     for axis in 0..3 {
         let a = ((lo[axis] - origin[axis]) / spacing).ceil();

@@ -15,6 +15,7 @@ mod primitive;
 mod time_samples;
 
 use nalgebra::{Point3, Vector3};
+use rayon::prelude::*;
 use thiserror::Error;
 
 pub use colors::{part_color, time_color, NEUTRAL};
@@ -71,7 +72,8 @@ pub struct Sculpture {
     pub voxel: f64,
     /// Frames of the motion used.
     pub frames: usize,
-    /// Poses swept (after skipping still frames and filling fast ones).
+    /// Limb poses swept, summed over limbs (each limb's still frames skipped, fast ones
+    /// filled).
     pub samples: usize,
 }
 
@@ -101,21 +103,45 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
     }
     let body = BodyModel::with(motion, &options.parts, &options.body)?;
     let frames = motion.all_joint_positions();
-    let used_joints: Vec<usize> = body.limbs.iter().flat_map(|l| [l.bone.start, l.bone.end]).collect();
+    let used_joints: Vec<usize> = body
+        .limbs
+        .iter()
+        .flat_map(|l| [l.bone.start, l.bone.end])
+        .collect();
     let margin = body.max_radius() * options.figure_scale.max(1.0);
     let (lo, hi) = joint_bounds(&frames, &used_joints, margin);
-    let voxel = options.voxel.unwrap_or_else(|| (hi - lo).max() / DEFAULT_VOXELS_ALONG_LONGEST_SIDE);
-    let samples = sample_poses(&frames, motion.frame_time, &used_joints, voxel);
+    let voxel = options
+        .voxel
+        .unwrap_or_else(|| (hi - lo).max() / DEFAULT_VOXELS_ALONG_LONGEST_SIDE);
     let duration = (motion.frame_count() - 1) as f64 * motion.frame_time;
     let relative = |t: f64| if duration > 0.0 { t / duration } else { 0.0 };
+    // Each limb is sampled on its own: a slow torso needs far fewer poses than a fast hand.
+    let limb_samples: Vec<Vec<TimeSample>> = body
+        .limbs
+        .par_iter()
+        .map(|limb| {
+            sample_poses(
+                &frames,
+                motion.frame_time,
+                &[limb.bone.start, limb.bone.end],
+                voxel,
+            )
+        })
+        .collect();
 
     let mut field = new_field(&lo, &hi, voxel)?;
     match options.style {
         Style::Swept => {
-            let cones: Vec<_> = samples
+            let cones: Vec<_> = limb_samples
                 .iter()
-                .flat_map(|s| {
-                    body.shapes(&s.joints).enumerate().map(move |(part, cone)| Labelled { shape: PreparedCone::new(cone), time: s.time as f32, part: part as u16 })
+                .enumerate()
+                .flat_map(|(part, samples)| {
+                    let limb = &body.limbs[part];
+                    samples.iter().map(move |s| Labelled {
+                        shape: PreparedCone::new(limb.shape(&s.joints)),
+                        time: s.time as f32,
+                        part: part as u16,
+                    })
                 })
                 .collect();
             field.add(&cones);
@@ -124,7 +150,7 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
             let thickness = options.ribbon_thickness.unwrap_or(3.0 * voxel);
             let root_path: Vec<_> = frames.iter().map(|f| f[0]).collect();
             let view = view_direction(&root_path, facing(motion, &frames[0]));
-            field.add(&ribbon_strips(&body, &samples, &view, thickness));
+            field.add(&ribbon_strips(&body, &limb_samples, &view, thickness));
         }
     }
     let colour_of = |time: f32, part: u16| match options.color {
@@ -133,23 +159,43 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
     };
     let mut scene = Scene::default();
     let sculpture = labelled_mesh(&field, &colour_of, options.smoothing);
-    scene.parts.push(Part { name: format!("sculpture ({})", parts_label(&options.parts)), mesh: sculpture, color: NEUTRAL });
+    scene.parts.push(Part {
+        name: format!("sculpture ({})", parts_label(&options.parts)),
+        mesh: sculpture,
+        color: NEUTRAL,
+    });
 
-    for (k, frame) in figure_frames(motion.frame_count(), options.figures).into_iter().enumerate() {
+    for (k, frame) in figure_frames(motion.frame_count(), options.figures)
+        .into_iter()
+        .enumerate()
+    {
         let time = frame as f64 * motion.frame_time;
         let cones: Vec<_> = body
             .shapes(&frames[frame])
             .enumerate()
-            .map(|(part, cone)| Labelled { shape: PreparedCone::new(cone.scaled_radii(options.figure_scale)), time: time as f32, part: part as u16 })
+            .map(|(part, cone)| Labelled {
+                shape: PreparedCone::new(cone.scaled_radii(options.figure_scale)),
+                time: time as f32,
+                part: part as u16,
+            })
             .collect();
         let (flo, fhi) = joint_bounds(&frames[frame..=frame], &used_joints, margin);
         let mut figure_field = new_field(&flo, &fhi, voxel)?;
         figure_field.add(&cones);
         let mesh = labelled_mesh(&figure_field, &colour_of, options.smoothing);
         let color = time_color(relative(time));
-        scene.parts.push(Part { name: format!("figure {} (frame {frame}, {time:.2} s)", k + 1), mesh, color });
+        scene.parts.push(Part {
+            name: format!("figure {} (frame {frame}, {time:.2} s)", k + 1),
+            mesh,
+            color,
+        });
     }
-    Ok(Sculpture { scene, voxel, frames: motion.frame_count(), samples: samples.len() })
+    Ok(Sculpture {
+        scene,
+        voxel,
+        frames: motion.frame_count(),
+        samples: limb_samples.iter().map(Vec::len).sum(),
+    })
 }
 
 fn validate(options: &SculptOptions) -> Result<(), SculptError> {
@@ -157,7 +203,10 @@ fn validate(options: &SculptOptions) -> Result<(), SculptError> {
         return Err(SculptError::NoParts);
     }
     let positive = |name: &'static str, v: Option<f64>| match v {
-        Some(v) if !(v.is_finite() && v > 0.0) => Err(SculptError::BadOption { name, message: format!("must be a positive length, got {v}") }),
+        Some(v) if !(v.is_finite() && v > 0.0) => Err(SculptError::BadOption {
+            name,
+            message: format!("must be a positive length, got {v}"),
+        }),
         _ => Ok(()),
     };
     positive("--voxel", options.voxel)?;
@@ -168,7 +217,11 @@ fn validate(options: &SculptOptions) -> Result<(), SculptError> {
 }
 
 /// Bounds of the used joints over `frames`, grown by `margin` metres.
-fn joint_bounds(frames: &[Vec<Point3<f64>>], joints: &[usize], margin: f64) -> (Point3<f64>, Point3<f64>) {
+fn joint_bounds(
+    frames: &[Vec<Point3<f64>>],
+    joints: &[usize],
+    margin: f64,
+) -> (Point3<f64>, Point3<f64>) {
     let mut lo = Point3::from(Vector3::repeat(f64::INFINITY));
     let mut hi = Point3::from(Vector3::repeat(f64::NEG_INFINITY));
     for frame in frames {
@@ -186,42 +239,82 @@ fn new_field(lo: &Point3<f64>, hi: &Point3<f64>, voxel: f64) -> Result<LabelledF
     let origin = lo - Vector3::repeat(3.0 * voxel);
     let size = (hi - lo) + Vector3::repeat(6.0 * voxel);
     let dims = [0, 1, 2].map(|a| (size[a] / voxel).ceil() as usize + 1);
-    let samples = dims.iter().try_fold(1usize, |acc, &d| acc.checked_mul(d)).unwrap_or(usize::MAX);
+    let samples = dims
+        .iter()
+        .try_fold(1usize, |acc, &d| acc.checked_mul(d))
+        .unwrap_or(usize::MAX);
     if samples > MAX_GRID_SAMPLES {
-        return Err(SculptError::GridTooLarge { voxel_mm: voxel * 1000.0, samples, limit: MAX_GRID_SAMPLES });
+        return Err(SculptError::GridTooLarge {
+            voxel_mm: voxel * 1000.0,
+            samples,
+            limit: MAX_GRID_SAMPLES,
+        });
     }
     Ok(LabelledField::new(origin, voxel, dims))
 }
 
 /// Meshes a field, colours its vertices from the labels, and smooths it.
-fn labelled_mesh(field: &LabelledField, colour_of: &dyn Fn(f32, u16) -> crate::mesh::Rgba, smoothing: usize) -> Mesh {
+fn labelled_mesh(
+    field: &LabelledField,
+    colour_of: &dyn Fn(f32, u16) -> crate::mesh::Rgba,
+    smoothing: usize,
+) -> Mesh {
     let (surface, times, parts) = field.mesh();
     let mut mesh = surface.mesh;
-    mesh.colors = Some(times.iter().zip(&parts).map(|(&t, &p)| colour_of(t, p)).collect());
+    mesh.colors = Some(
+        times
+            .iter()
+            .zip(&parts)
+            .map(|(&t, &p)| colour_of(t, p))
+            .collect(),
+    );
     if smoothing > 0 {
         taubin_smooth(&mut mesh, smoothing, 0.5, -0.53);
     }
     mesh
 }
 
-/// Thick strips joining each limb's back contour at consecutive samples (two triangles per
-/// limb and pair of samples).
-fn ribbon_strips(body: &BodyModel, samples: &[TimeSample], view: &Vector3<f64>, thickness: f64) -> Vec<Labelled<ThickTriangle>> {
-    let contours: Vec<Vec<[Point3<f64>; 2]>> = samples.iter().map(|s| body.shapes(&s.joints).map(|c| back_contour(&c, view)).collect()).collect();
+/// Thick strips joining each limb's back contour at its consecutive samples (two triangles
+/// per limb and pair of samples).
+fn ribbon_strips(
+    body: &BodyModel,
+    limb_samples: &[Vec<TimeSample>],
+    view: &Vector3<f64>,
+    thickness: f64,
+) -> Vec<Labelled<ThickTriangle>> {
     let half_thickness = thickness / 2.0;
     let mut strips = Vec::new();
-    for (k, pair) in contours.windows(2).enumerate() {
-        let time = samples[k].time as f32;
-        for (part, (c0, c1)) in pair[0].iter().zip(&pair[1]).enumerate() {
-            for corners in [[c0[0], c0[1], c1[1]], [c0[0], c1[1], c1[0]]] {
-                strips.push(Labelled { shape: ThickTriangle { corners, half_thickness }, time, part: part as u16 });
-            }
+    for (part, (limb, samples)) in body.limbs.iter().zip(limb_samples).enumerate() {
+        let contours: Vec<[Point3<f64>; 2]> = samples
+            .iter()
+            .map(|s| back_contour(&limb.shape(&s.joints), view))
+            .collect();
+        let part = part as u16;
+        if contours.len() == 1 {
+            // One pose: the contour itself, as a thin strip.
+            let c = contours[0];
+            strips.push(Labelled {
+                shape: ThickTriangle {
+                    corners: [c[0], c[1], c[1]],
+                    half_thickness,
+                },
+                time: 0.0,
+                part,
+            });
         }
-    }
-    if contours.len() == 1 {
-        // One pose: the contours themselves, as thin strips.
-        for (part, c) in contours[0].iter().enumerate() {
-            strips.push(Labelled { shape: ThickTriangle { corners: [c[0], c[1], c[1]], half_thickness }, time: 0.0, part: part as u16 });
+        for (k, pair) in contours.windows(2).enumerate() {
+            let time = samples[k].time as f32;
+            let (c0, c1) = (pair[0], pair[1]);
+            for corners in [[c0[0], c0[1], c1[1]], [c0[0], c1[1], c1[0]]] {
+                strips.push(Labelled {
+                    shape: ThickTriangle {
+                        corners,
+                        half_thickness,
+                    },
+                    time,
+                    part,
+                });
+            }
         }
     }
     strips
@@ -239,7 +332,9 @@ fn figure_frames(frame_count: usize, count: usize) -> Vec<usize> {
     match count {
         0 => Vec::new(),
         1 => vec![frame_count / 2],
-        _ => (0..count).map(|k| ((k * (frame_count - 1)) as f64 / (count - 1) as f64).round() as usize).collect(),
+        _ => (0..count)
+            .map(|k| ((k * (frame_count - 1)) as f64 / (count - 1) as f64).round() as usize)
+            .collect(),
     }
 }
 
@@ -248,6 +343,10 @@ fn parts_label(parts: &[BodyPart]) -> String {
     if parts.len() == BodyPart::ALL.len() {
         "whole body".to_owned()
     } else {
-        parts.iter().map(|p| p.name()).collect::<Vec<_>>().join(", ")
+        parts
+            .iter()
+            .map(|p| p.name())
+            .collect::<Vec<_>>()
+            .join(", ")
     }
 }

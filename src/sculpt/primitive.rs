@@ -11,6 +11,67 @@ pub trait Primitive: Sync {
     fn signed_distance(&self, p: &Point3<f64>) -> f64;
     /// Axis-aligned bounds `(min, max)`.
     fn bounds(&self) -> (Point3<f64>, Point3<f64>);
+    /// The x interval of the line `(x, y, z)` where points may lie within `grow` of the
+    /// shape, or `None` for "the whole bounds" (a shape that cannot say better). Lets thin
+    /// diagonal shapes skip most of their bounding box.
+    fn x_interval(&self, _y: f64, _z: f64, _grow: f64) -> Option<(f64, f64)> {
+        None
+    }
+}
+
+/// Hull of two optional intervals.
+fn hull(a: Option<(f64, f64)>, b: Option<(f64, f64)>) -> Option<(f64, f64)> {
+    match (a, b) {
+        (Some(a), Some(b)) => Some((a.0.min(b.0), a.1.max(b.1))),
+        (a, None) => a,
+        (None, b) => b,
+    }
+}
+
+/// x interval of the line `(x, y, z)` inside the sphere at `c` of radius `r`.
+fn sphere_x_interval(c: &Point3<f64>, r: f64, y: f64, z: f64) -> Option<(f64, f64)> {
+    let h = r * r - (y - c.y).powi(2) - (z - c.z).powi(2);
+    (h >= 0.0).then(|| (c.x - h.sqrt(), c.x + h.sqrt()))
+}
+
+/// x interval of the line `(x, y, z)` inside the finite cylinder of radius `r` around the
+/// segment from `a` along unit `u` for `length`.
+fn cylinder_x_interval(
+    a: &Point3<f64>,
+    u: &Vector3<f64>,
+    length: f64,
+    r: f64,
+    y: f64,
+    z: f64,
+) -> Option<(f64, f64)> {
+    let (dy, dz) = (y - a.y, z - a.z);
+    let k = dy * u.y + dz * u.z;
+    let q = dy * dy + dz * dz;
+    // Along the axis: 0 <= X ux + k <= length, with X = x - a.x.
+    let (mut lo, mut hi) = if u.x.abs() > 1e-12 {
+        let (t0, t1) = (-k / u.x, (length - k) / u.x);
+        (t0.min(t1), t0.max(t1))
+    } else if (0.0..=length).contains(&k) {
+        (f64::NEG_INFINITY, f64::INFINITY)
+    } else {
+        return None;
+    };
+    // Across it: X^2 (1 - ux^2) - 2 X ux k + q - k^2 <= r^2.
+    let qa = 1.0 - u.x * u.x;
+    let qb = -2.0 * u.x * k;
+    let qc = q - k * k - r * r;
+    if qa > 1e-12 {
+        let disc = qb * qb - 4.0 * qa * qc;
+        if disc < 0.0 {
+            return None;
+        }
+        let root = disc.sqrt();
+        lo = lo.max((-qb - root) / (2.0 * qa));
+        hi = hi.min((-qb + root) / (2.0 * qa));
+    } else if qc > 0.0 {
+        return None;
+    }
+    (lo <= hi).then(|| (lo + a.x, hi + a.x))
 }
 
 /// A round cone with its axis frame precomputed.
@@ -37,7 +98,14 @@ impl PreparedCone {
             let s = (cone.radius_a - cone.radius_b) / length;
             (d / length, s, (1.0 - s * s).sqrt())
         };
-        PreparedCone { cone, axis, length, sin, cos, is_sphere }
+        PreparedCone {
+            cone,
+            axis,
+            length,
+            sin,
+            cos,
+            is_sphere,
+        }
     }
 }
 
@@ -46,7 +114,11 @@ impl Primitive for PreparedCone {
     fn signed_distance(&self, p: &Point3<f64>) -> f64 {
         let c = &self.cone;
         if self.is_sphere {
-            return if c.radius_a >= c.radius_b { (p - c.a).norm() - c.radius_a } else { (p - c.b).norm() - c.radius_b };
+            return if c.radius_a >= c.radius_b {
+                (p - c.a).norm() - c.radius_a
+            } else {
+                (p - c.b).norm() - c.radius_b
+            };
         }
         let pa = p - c.a;
         let x = pa.dot(&self.axis);
@@ -63,6 +135,24 @@ impl Primitive for PreparedCone {
 
     fn bounds(&self) -> (Point3<f64>, Point3<f64>) {
         self.cone.bounds()
+    }
+
+    // The round cone lies inside the capsule of its larger radius.
+    fn x_interval(&self, y: f64, z: f64, grow: f64) -> Option<(f64, f64)> {
+        let c = &self.cone;
+        let r = c.radius_a.max(c.radius_b) + grow;
+        let caps = hull(
+            sphere_x_interval(&c.a, r, y, z),
+            sphere_x_interval(&c.b, r, y, z),
+        );
+        if self.is_sphere {
+            return caps.or(Some((f64::INFINITY, f64::NEG_INFINITY)));
+        }
+        hull(
+            caps,
+            cylinder_x_interval(&c.a, &self.axis, self.length, r, y, z),
+        )
+        .or(Some((f64::INFINITY, f64::NEG_INFINITY)))
     }
 }
 
@@ -90,7 +180,12 @@ impl Primitive for ThickTriangle {
 
 /// The point of triangle `abc` closest to `p`, by the triangle's Voronoi regions (vertex,
 /// edge, face). Degenerate triangles fall into an edge or vertex region and stay exact.
-pub fn closest_point_on_triangle(p: &Point3<f64>, a: &Point3<f64>, b: &Point3<f64>, c: &Point3<f64>) -> Point3<f64> {
+pub fn closest_point_on_triangle(
+    p: &Point3<f64>,
+    a: &Point3<f64>,
+    b: &Point3<f64>,
+    c: &Point3<f64>,
+) -> Point3<f64> {
     let ab = b - a;
     let ac = c - a;
     let ap = p - a;
@@ -139,8 +234,18 @@ mod tests {
     #[test]
     fn prepared_cone_agrees_with_round_cone() {
         let cones = [
-            RoundCone { a: Point3::new(0.1, 0.2, 0.3), b: Point3::new(0.5, -0.2, 0.9), radius_a: 0.1, radius_b: 0.04 },
-            RoundCone { a: Point3::new(0.0, 0.0, 0.0), b: Point3::new(0.0, 0.0, 0.01), radius_a: 0.1, radius_b: 0.2 },
+            RoundCone {
+                a: Point3::new(0.1, 0.2, 0.3),
+                b: Point3::new(0.5, -0.2, 0.9),
+                radius_a: 0.1,
+                radius_b: 0.04,
+            },
+            RoundCone {
+                a: Point3::new(0.0, 0.0, 0.0),
+                b: Point3::new(0.0, 0.0, 0.01),
+                radius_a: 0.1,
+                radius_b: 0.2,
+            },
             RoundCone::sphere(Point3::new(1.0, 1.0, 1.0), 0.3),
         ];
         for cone in cones {
@@ -154,11 +259,58 @@ mod tests {
     }
 
     #[test]
+    fn x_interval_holds_every_point_within_grow() {
+        let cone = PreparedCone::new(RoundCone {
+            a: Point3::new(0.1, 0.2, 0.3),
+            b: Point3::new(0.5, -0.2, 0.9),
+            radius_a: 0.1,
+            radius_b: 0.04,
+        });
+        let grow = 0.02;
+        let mut skipped = 0;
+        for iy in -40..40 {
+            for iz in -20..60 {
+                let (y, z) = (iy as f64 * 0.01, iz as f64 * 0.02);
+                let (lo, hi) = cone.x_interval(y, z, grow).unwrap();
+                for ix in -40..80 {
+                    let x = ix as f64 * 0.01;
+                    let inside_band = cone.signed_distance(&Point3::new(x, y, z)) < grow;
+                    if inside_band {
+                        assert!(
+                            x >= lo - 1e-12 && x <= hi + 1e-12,
+                            "({x},{y},{z}) outside [{lo},{hi}]"
+                        );
+                    } else if x < lo || x > hi {
+                        skipped += 1;
+                    }
+                }
+            }
+        }
+        assert!(
+            skipped > 100_000,
+            "the interval should skip most far points: {skipped}"
+        );
+    }
+
+    #[test]
     fn closest_point_regions() {
-        let (a, b, c) = (Point3::origin(), Point3::new(1.0, 0.0, 0.0), Point3::new(0.0, 1.0, 0.0));
-        assert_eq!(closest_point_on_triangle(&Point3::new(0.2, 0.2, 1.0), &a, &b, &c), Point3::new(0.2, 0.2, 0.0));
-        assert_eq!(closest_point_on_triangle(&Point3::new(-1.0, -1.0, 0.0), &a, &b, &c), a);
-        assert_eq!(closest_point_on_triangle(&Point3::new(2.0, -0.5, 0.0), &a, &b, &c), b);
+        let (a, b, c) = (
+            Point3::origin(),
+            Point3::new(1.0, 0.0, 0.0),
+            Point3::new(0.0, 1.0, 0.0),
+        );
+        assert_eq!(
+            closest_point_on_triangle(&Point3::new(0.2, 0.2, 1.0), &a, &b, &c),
+            Point3::new(0.2, 0.2, 0.0)
+        );
+        assert_eq!(
+            closest_point_on_triangle(&Point3::new(-1.0, -1.0, 0.0), &a, &b, &c),
+            a
+        );
+        assert_eq!(
+            closest_point_on_triangle(&Point3::new(2.0, -0.5, 0.0), &a, &b, &c),
+            b
+        );
         let on_hyp = closest_point_on_triangle(&Point3::new(1.0, 1.0, 0.0), &a, &b, &c);
         assert!((on_hyp - Point3::new(0.5, 0.5, 0.0)).norm() < 1e-12);
     }

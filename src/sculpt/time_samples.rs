@@ -15,7 +15,10 @@ pub struct TimeSample {
 
 /// Largest displacement of any of `joints` between two poses, metres.
 fn max_displacement(a: &[Point3<f64>], b: &[Point3<f64>], joints: &[usize]) -> f64 {
-    joints.iter().map(|&j| (a[j] - b[j]).norm()).fold(0.0, f64::max)
+    joints
+        .iter()
+        .map(|&j| (a[j] - b[j]).norm())
+        .fold(0.0, f64::max)
 }
 
 /// Samples `frames` (joint positions per frame, `frame_time` seconds apart) so that the
@@ -25,19 +28,33 @@ fn max_displacement(a: &[Point3<f64>], b: &[Point3<f64>], joints: &[usize]) -> f
 /// further than `step`, poses are interpolated linearly between the two frames (linear in
 /// joint positions, which over 1/120 s is indistinguishable from the rotation path).
 /// The first and last frames are always kept.
-pub fn sample_poses(frames: &[Vec<Point3<f64>>], frame_time: f64, joints: &[usize], step: f64) -> Vec<TimeSample> {
-    let Some(first) = frames.first() else { return Vec::new() };
-    let mut out = vec![TimeSample { time: 0.0, joints: first.clone() }];
+pub fn sample_poses(
+    frames: &[Vec<Point3<f64>>],
+    frame_time: f64,
+    joints: &[usize],
+    step: f64,
+) -> Vec<TimeSample> {
+    let Some(first) = frames.first() else {
+        return Vec::new();
+    };
+    let mut out = vec![TimeSample {
+        time: 0.0,
+        joints: first.clone(),
+    }];
     let mut last_kept = 0usize;
     for f in 1..frames.len() {
         let is_last = f + 1 == frames.len();
-        let from_kept = max_displacement(&out.last().expect("non-empty").joints, &frames[f], joints);
+        let from_kept =
+            max_displacement(&out.last().expect("non-empty").joints, &frames[f], joints);
         if from_kept < step && !is_last {
             continue;
         }
         // Keep the previous frame if it was skipped, so the gap to bridge is one frame.
         if last_kept + 1 < f && from_kept > step {
-            out.push(TimeSample { time: (f - 1) as f64 * frame_time, joints: frames[f - 1].clone() });
+            out.push(TimeSample {
+                time: (f - 1) as f64 * frame_time,
+                joints: frames[f - 1].clone(),
+            });
         }
         let prev = &out.last().expect("non-empty").joints.clone();
         let prev_time = out.last().expect("non-empty").time;
@@ -46,10 +63,20 @@ pub fn sample_poses(frames: &[Vec<Point3<f64>>], frame_time: f64, joints: &[usiz
         let t_f = f as f64 * frame_time;
         for k in 1..pieces {
             let w = k as f64 / pieces as f64;
-            let interpolated = prev.iter().zip(&frames[f]).map(|(a, b)| a + (b - a) * w).collect();
-            out.push(TimeSample { time: prev_time + (t_f - prev_time) * w, joints: interpolated });
+            let interpolated = prev
+                .iter()
+                .zip(&frames[f])
+                .map(|(a, b)| a + (b - a) * w)
+                .collect();
+            out.push(TimeSample {
+                time: prev_time + (t_f - prev_time) * w,
+                joints: interpolated,
+            });
         }
-        out.push(TimeSample { time: t_f, joints: frames[f].clone() });
+        out.push(TimeSample {
+            time: t_f,
+            joints: frames[f].clone(),
+        });
         last_kept = f;
     }
     out
@@ -83,7 +110,10 @@ mod tests {
         let frames = line(&xs);
         let s = sample_poses(&frames, 0.01, &[0], 0.05);
         for f in &frames {
-            let near = s.iter().map(|t| (t.joints[0] - f[0]).norm()).fold(f64::INFINITY, f64::min);
+            let near = s
+                .iter()
+                .map(|t| (t.joints[0] - f[0]).norm())
+                .fold(f64::INFINITY, f64::min);
             assert!(near <= 0.05 + 1e-12);
         }
         assert!(s.len() < frames.len());

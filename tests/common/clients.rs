@@ -28,7 +28,10 @@ pub fn available(name: &str, probe: &mut Command) -> bool {
             panic!("{name} is not installed and MOSCULP_REQUIRE_CLIENTS=1");
         }
         // Straight to the process's stderr: the harness captures eprintln! of passing tests.
-        let _ = writeln!(std::io::stderr(), "SKIPPED: {name} is not installed (set MOSCULP_REQUIRE_CLIENTS=1 to fail instead)");
+        let _ = writeln!(
+            std::io::stderr(),
+            "SKIPPED: {name} is not installed (set MOSCULP_REQUIRE_CLIENTS=1 to fail instead)"
+        );
     }
     ok
 }
@@ -42,7 +45,12 @@ pub fn python() -> String {
 pub fn run_json(cmd: &mut Command) -> (i32, serde_json::Value) {
     let out = cmd.output().expect("client runs");
     let stdout = String::from_utf8_lossy(&out.stdout);
-    let json = serde_json::from_str(&stdout).unwrap_or_else(|e| panic!("client printed no JSON ({e}): {stdout}\n{}", String::from_utf8_lossy(&out.stderr)));
+    let json = serde_json::from_str(&stdout).unwrap_or_else(|e| {
+        panic!(
+            "client printed no JSON ({e}): {stdout}\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        )
+    });
     (out.status.code().unwrap_or(-1), json)
 }
 
@@ -50,18 +58,29 @@ pub fn run_json(cmd: &mut Command) -> (i32, serde_json::Value) {
 /// missing (and not required).
 pub fn trimesh_facts(path: &Path) -> Option<serde_json::Value> {
     let script = clients_dir().join("mesh_facts.py");
-    if !available("python trimesh", Command::new(python()).arg(&script).arg("--probe")) {
+    if !available(
+        "python trimesh",
+        Command::new(python()).arg(&script).arg("--probe"),
+    ) {
         return None;
     }
     let (code, json) = run_json(Command::new(python()).arg(&script).arg(path));
-    assert_eq!(code, 0, "mesh_facts.py failed on {}: {json}", path.display());
+    assert_eq!(
+        code,
+        0,
+        "mesh_facts.py failed on {}: {json}",
+        path.display()
+    );
     Some(json)
 }
 
 /// The Khronos validator's report of a GLB, or `None` when it is missing.
 pub fn gltf_validator_report(path: &Path) -> Option<serde_json::Value> {
     let script = clients_dir().join("validate_gltf.mjs");
-    if !available("node gltf-validator", Command::new("node").arg(&script).arg("--probe")) {
+    if !available(
+        "node gltf-validator",
+        Command::new("node").arg(&script).arg("--probe"),
+    ) {
         return None;
     }
     let (_, json) = run_json(Command::new("node").arg(&script).arg(path));
@@ -71,7 +90,10 @@ pub fn gltf_validator_report(path: &Path) -> Option<serde_json::Value> {
 /// lib3mf's reading of a 3MF (`tests/clients/check_3mf.py`), or `None` when it is missing.
 pub fn lib3mf_report(path: &Path) -> Option<(i32, serde_json::Value)> {
     let script = clients_dir().join("check_3mf.py");
-    if !available("python lib3mf", Command::new(python()).arg(&script).arg("--probe")) {
+    if !available(
+        "python lib3mf",
+        Command::new(python()).arg(&script).arg("--probe"),
+    ) {
         return None;
     }
     Some(run_json(Command::new(python()).arg(&script).arg(path)))
@@ -82,14 +104,24 @@ pub fn admesh_output(path: &Path) -> Option<String> {
     if !available("admesh", Command::new("admesh").arg("--version")) {
         return None;
     }
-    let out = Command::new("admesh").arg(path).output().expect("admesh runs");
-    assert!(out.status.success(), "admesh failed: {}", String::from_utf8_lossy(&out.stderr));
+    let out = Command::new("admesh")
+        .arg(path)
+        .output()
+        .expect("admesh runs");
+    assert!(
+        out.status.success(),
+        "admesh failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     Some(String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
 /// A number admesh printed after `label` (e.g. "Number of parts"), parsed.
 pub fn admesh_number(output: &str, label: &str) -> f64 {
-    let line = output.lines().find(|l| l.contains(label)).unwrap_or_else(|| panic!("admesh printed no '{label}':\n{output}"));
+    let line = output
+        .lines()
+        .find(|l| l.contains(label))
+        .unwrap_or_else(|| panic!("admesh printed no '{label}':\n{output}"));
     let after = &line[line.find(label).expect("label") + label.len()..];
     after
         .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-' || c == 'e' || c == '+'))
