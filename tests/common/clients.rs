@@ -37,8 +37,22 @@ pub fn available(name: &str, probe: &mut Command) -> bool {
 }
 
 /// The Python that has the clients.
+/// `MOSCULP_PYTHON`, else the reference venv's Python when `.ci/install-python.sh` made it,
+/// else `python3`.
 pub fn python() -> String {
-    std::env::var("MOSCULP_PYTHON").unwrap_or_else(|_| "python3".to_owned())
+    let venv = Path::new(env!("CARGO_MANIFEST_DIR")).join("reference/.venv/bin/python");
+    std::env::var("MOSCULP_PYTHON").unwrap_or_else(|_| if venv.exists() { venv.display().to_string() } else { "python3".to_owned() })
+}
+
+/// `node` with `GLTF_VALIDATOR_DIR` defaulting to `.ci/node` when `.ci/install-clients.sh`
+/// filled it.
+fn node() -> Command {
+    let mut cmd = Command::new("node");
+    let local = Path::new(env!("CARGO_MANIFEST_DIR")).join(".ci/node");
+    if std::env::var_os("GLTF_VALIDATOR_DIR").is_none() && local.exists() {
+        cmd.env("GLTF_VALIDATOR_DIR", local);
+    }
+    cmd
 }
 
 /// Runs `cmd` and parses what it printed as JSON; returns the exit code too.
