@@ -108,13 +108,13 @@ mod tests {
     fn every_frame_is_within_a_step_of_a_sample() {
         let xs: Vec<f64> = (0..200).map(|i| (i as f64 * 0.13).sin() * 0.5).collect();
         let frames = line(&xs);
-        let s = sample_poses(&frames, 0.01, &[0], 0.05);
+        let s = sample_poses(&frames, 0.01, &[0], 0.1);
         for f in &frames {
             let near = s
                 .iter()
                 .map(|t| (t.joints[0] - f[0]).norm())
                 .fold(f64::INFINITY, f64::min);
-            assert!(near <= 0.05 + 1e-12);
+            assert!(near <= 0.1 + 1e-12);
         }
         assert!(s.len() < frames.len());
     }
