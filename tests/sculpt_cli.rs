@@ -178,7 +178,7 @@ fn bad_input_is_refused_with_a_message_and_no_output() {
             "--frames",
         ),
         (vec!["sculpt", "--time", "9s..12s", "-o", "a.glb"], "--time"),
-        (vec!["sculpt", "--voxel", "-3", "-o", "a.glb"], "--voxel"),
+        (vec!["sculpt", "--voxel=-3", "-o", "a.glb"], "--voxel"),
         (vec!["sculpt", "-o", "a.obj"], "a.obj"),
         (
             vec!["sculpt", "truncated.bvh", "-o", "truncated.bvh"],

@@ -143,3 +143,14 @@ pub fn admesh_number(output: &str, label: &str) -> f64 {
         .and_then(|s| s.parse().ok())
         .unwrap_or_else(|| panic!("no number after '{label}' in: {line}"))
 }
+
+/// Whether PrusaSlicer slices `stl` into G-code without errors (`None` when it is missing).
+pub fn prusa_slicer_slices(stl: &Path) -> Option<(bool, String)> {
+    if !available("prusa-slicer", Command::new("prusa-slicer").arg("--help")) {
+        return None;
+    }
+    let gcode = stl.with_extension("gcode");
+    let out = Command::new("prusa-slicer").arg("--export-gcode").arg(stl).arg("--output").arg(&gcode).output().expect("prusa-slicer runs");
+    let log = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    Some((out.status.success() && gcode.exists() && std::fs::metadata(&gcode).map(|m| m.len() > 1000).unwrap_or(false), log))
+}
