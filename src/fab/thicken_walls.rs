@@ -2,9 +2,12 @@
 //!
 //! Thin regions are found by [`super::wall_thickness`]'s inward rays; each thin sample gives a
 //! point of the medial surface (half way through the wall). The medial surface of the thin
-//! regions is dilated by a ball of radius `target / 2`: for every triangle with thin samples,
-//! the convex hull of balls around its medial points (a rounded slab piece; for a rod whose
-//! medial points fall on the axis, a capsule piece). The pieces are united with the solid in
+//! regions is dilated by a ball of radius `target / 2`: thin triangles are gathered in
+//! connected patches of about `2 * target` across, and each patch gives the convex hull of
+//! balls around its medial points (a rounded slab piece; for a rod, whose medial points fall
+//! on the axis, a capsule piece). Hulls of neighbouring patches overlap where the patches
+//! share triangles' vertices, so the dilation has no gaps; a hull may overfill a curved
+//! patch by its sagitta, `(2 target)^2 / (8 R)` for medial curvature radius `R`. The pieces are united with the solid in
 //! one balanced boolean tree, so the wall there becomes at least `target` thick while thick
 //! regions are untouched. Lengths are in the solid's units (mm).
 
@@ -16,7 +19,7 @@ use manifold_rust::linalg::Vec3;
 use manifold_rust::manifold::Manifold;
 use nalgebra::{Point3, Vector3};
 use rayon::prelude::*;
-use std::collections::HashSet;
+use std::collections::{BTreeMap, HashSet};
 
 /// Unit directions of a once-subdivided icosahedron (42 points) and the inradius of their
 /// hull, so that a ball of radius `r` is covered by the hull of `dirs * r / inradius`.
@@ -96,11 +99,13 @@ struct Piece {
 }
 
 /// Builds the pieces that dilate the thin regions of `mesh` (whose thickness samples are
-/// `map`) to `target` thickness. Returns `None` when nothing is thinner than `threshold`.
-///
-/// `colours` gives each vertex's colour (pieces take the colour of their triangle's first
-/// vertex).
-fn pieces(mesh: &Mesh, map: &ThicknessMap, threshold: f64, grid: f64) -> Vec<Piece> {
+/// `map`): the thin triangles are binned by where their medial points fall, in cubic cells
+/// of side `cell`; within a cell, triangles connected through shared vertices or shared
+/// medial points form one piece (so two sheets that pass through one cell stay apart, while
+/// the two faces of one sheet go together), whose medial points are the thin samples of its
+/// triangles. Piece count thus follows the thin area, not the tessellation.
+/// Pieces take the colour of their first triangle's first vertex.
+fn pieces(mesh: &Mesh, map: &ThicknessMap, threshold: f64, cell: f64) -> Vec<Piece> {
     let thin = |s: &Sample| s.thickness < threshold && s.thickness.is_finite();
     let colour_of = |v: u32| {
         mesh.colors
@@ -108,37 +113,93 @@ fn pieces(mesh: &Mesh, map: &ThicknessMap, threshold: f64, grid: f64) -> Vec<Pie
             .and_then(|c| c.get(v as usize).copied())
             .unwrap_or([0.8, 0.8, 0.8, 1.0])
     };
-    let mut seen = HashSet::new();
-    let mut out = Vec::new();
+    // Thin triangles by cell of their mean medial point.
+    let mut cells: BTreeMap<[i64; 3], Vec<usize>> = BTreeMap::new();
     for (t, tri) in mesh.triangles.iter().enumerate() {
-        let mut medial: Vec<Point3<f64>> = tri
+        let face = &map.faces[t];
+        debug_assert_eq!(face.site, SampleSite::Face(t as u32));
+        let medial: Vec<Point3<f64>> = tri
             .iter()
             .map(|&v| &map.vertices[v as usize])
+            .chain(std::iter::once(face))
             .filter(|s| thin(s))
             .map(|s| s.medial)
             .collect();
-        let face = &map.faces[t];
-        debug_assert_eq!(face.site, SampleSite::Face(t as u32));
-        if thin(face) {
-            medial.push(face.medial);
-        }
         if medial.is_empty() {
             continue;
         }
-        // Pieces whose medial points snap to the same grid cells are duplicates.
-        let mut key: Vec<[i64; 3]> = medial
-            .iter()
-            .map(|p| [p.x, p.y, p.z].map(|c| (c / grid).round() as i64))
-            .collect();
-        key.sort_unstable();
-        key.dedup();
-        if !seen.insert(key) {
-            continue;
+        let mean = medial.iter().fold(Vector3::zeros(), |a, p| a + p.coords) / medial.len() as f64;
+        let key = [mean.x, mean.y, mean.z].map(|c| (c / cell).floor() as i64);
+        cells.entry(key).or_default().push(t);
+    }
+    let mut out = Vec::new();
+    for tris in cells.values() {
+        // Connected groups of this cell's triangles (union-find over shared vertices).
+        let mut parent: Vec<usize> = (0..tris.len()).collect();
+        fn find(p: &mut [usize], mut i: usize) -> usize {
+            while p[i] != i {
+                p[i] = p[p[i]];
+                i = p[i];
+            }
+            i
         }
-        out.push(Piece {
-            medial,
-            colour: colour_of(tri[0]),
-        });
+        // Triangles are joined when they share a vertex, or a medial point (to within
+        // `snap`: the two faces of one sheet share their medial surface).
+        let snap = 0.05 * cell;
+        let mut owner: BTreeMap<(bool, [i64; 3]), usize> = BTreeMap::new();
+        for (k, &t) in tris.iter().enumerate() {
+            let tri = mesh.triangles[t];
+            let vertex_keys = tri.iter().map(|&v| (false, [i64::from(v), 0, 0]));
+            let medial_keys = tri
+                .iter()
+                .map(|&v| &map.vertices[v as usize])
+                .chain(std::iter::once(&map.faces[t]))
+                .filter(|s| thin(s))
+                .map(|s| {
+                    (
+                        true,
+                        [s.medial.x, s.medial.y, s.medial.z].map(|c| (c / snap).round() as i64),
+                    )
+                })
+                .collect::<Vec<_>>();
+            for key in vertex_keys.chain(medial_keys) {
+                match owner.get(&key) {
+                    Some(&o) => {
+                        let (a, b) = (find(&mut parent, o), find(&mut parent, k));
+                        parent[a.max(b)] = a.min(b);
+                    }
+                    None => {
+                        owner.insert(key, k);
+                    }
+                }
+            }
+        }
+        let mut groups: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
+        for k in 0..tris.len() {
+            let root = find(&mut parent, k);
+            groups.entry(root).or_default().push(tris[k]);
+        }
+        for group in groups.values() {
+            let mut seen = HashSet::new();
+            let mut medial = Vec::new();
+            for &t in group {
+                let samples = mesh.triangles[t]
+                    .iter()
+                    .map(|&v| &map.vertices[v as usize])
+                    .chain(std::iter::once(&map.faces[t]));
+                for s in samples.filter(|s| thin(s)) {
+                    let snapped = [s.medial.x, s.medial.y, s.medial.z]
+                        .map(|c| (c / (0.02 * cell)).round() as i64);
+                    if seen.insert(snapped) {
+                        medial.push(s.medial);
+                    }
+                }
+            }
+            out.push(Piece {
+                medial,
+                colour: colour_of(mesh.triangles[group[0]][0]),
+            });
+        }
     }
     out
 }
@@ -164,7 +225,7 @@ pub(crate) fn thicken(
 ) -> Option<Thickened> {
     let (dirs, inradius) = ball_directions();
     let radius = 0.5 * target / inradius;
-    let pieces = pieces(mesh, map, threshold, 0.1 * target);
+    let pieces = pieces(mesh, map, threshold, 2.0 * target);
     if pieces.is_empty() {
         return None;
     }
