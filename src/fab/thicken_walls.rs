@@ -175,9 +175,9 @@ fn pieces(mesh: &Mesh, map: &ThicknessMap, threshold: f64, cell: f64) -> Vec<Pie
             }
         }
         let mut groups: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
-        for k in 0..tris.len() {
+        for (k, &t) in tris.iter().enumerate() {
             let root = find(&mut parent, k);
-            groups.entry(root).or_default().push(tris[k]);
+            groups.entry(root).or_default().push(t);
         }
         for group in groups.values() {
             let mut seen = HashSet::new();
