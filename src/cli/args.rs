@@ -1,0 +1,221 @@
+//! The command line as clap sees it: raw flags, kept apart from the resolved configuration
+//! that the commands build from them.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+/// Exit codes, documented in `--help`.
+pub const EXIT_CODES: &str =
+    "Exit codes: 0 success; 1 the work failed (bad input file, I/O error, \
+impossible request); 2 bad command line; 3 `check` found the mesh unfit for the printer.";
+
+/// mosculp: motion capture in, motion sculptures and printable solids out.
+#[derive(Debug, Parser)]
+#[command(name = "mosculp", version, about, long_about = None, after_help = EXIT_CODES)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The commands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Sculpt a motion: the space its body parts sweep over time, as a GLB scene or an STL.
+    ///
+    /// With no MOTION, sculpts the bundled default (a forward jump from CMU clip 01_01).
+    #[command(after_help = EXIT_CODES)]
+    Sculpt(SculptArgs),
+    /// Prepare a motion or a mesh for a printer: one solid, walls thick enough, floating
+    /// parts joined, placed on the tray; written as 3MF (with colour) or STL.
+    ///
+    /// INPUT is a BVH motion (sculpted first; the sculpt options apply) or a mesh (STL, 3MF,
+    /// GLB, glTF, OBJ). With no INPUT, prints the bundled default motion.
+    #[command(after_help = EXIT_CODES)]
+    Print(PrintArgs),
+    /// Check a mesh against a printer profile and print the report (exit 3 when unfit).
+    #[command(after_help = EXIT_CODES)]
+    Check(CheckArgs),
+    /// List the built-in printer profiles.
+    Profiles(ProfilesArgs),
+}
+
+/// Base under a print.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum BaseArg {
+    /// A plate only where the printer needs a flat base.
+    Auto,
+    /// No base; floating parts joined by struts.
+    None,
+    /// A rectangular plate with posts.
+    Plate,
+    /// A round disc with posts.
+    Disc,
+}
+
+/// Orientation on the tray.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum OrientArg {
+    /// Keep the sculpture's up.
+    AsIs,
+    /// Rest on the largest flat face of the hull.
+    LargestBase,
+    /// Least overhang needing support.
+    LeastSupport,
+}
+
+/// Options of print preparation.
+#[derive(Debug, Args, Clone)]
+pub struct PrepareArgs {
+    /// Printer profile: a built-in name (see `mosculp profiles`) or a TOML file.
+    #[arg(long, default_value = "j750", value_name = "NAME|FILE")]
+    pub profile: String,
+    /// Height of the print, e.g. 150mm or 12cm. Default: longest side 150 mm (within the tray).
+    #[arg(long, value_name = "LENGTH", conflicts_with = "scale")]
+    pub height: Option<String>,
+    /// Print size as a fraction of life size (0.1 = 1:10).
+    #[arg(long, value_name = "FACTOR")]
+    pub scale: Option<f64>,
+    /// Base under the print.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub base: BaseArg,
+    /// Orientation on the tray.
+    #[arg(long, value_enum, default_value = "as-is")]
+    pub orient: OrientArg,
+}
+
+/// Arguments of `mosculp print`.
+#[derive(Debug, Args)]
+pub struct PrintArgs {
+    /// The motion (or mesh) to read, and how.
+    #[command(flatten)]
+    pub input: MotionArgs,
+    /// How to sculpt a motion.
+    #[command(flatten)]
+    pub sculpture: SculptureArgs,
+    /// How to prepare the print.
+    #[command(flatten)]
+    pub prepare: PrepareArgs,
+    /// Output file (.3mf or .stl). Default: the input's name with .3mf (.stl with --stl).
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// Write STL (no colour) instead of 3MF.
+    #[arg(long)]
+    pub stl: bool,
+    /// Print the report as JSON on standard output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Arguments of `mosculp check`.
+#[derive(Debug, Args)]
+pub struct CheckArgs {
+    /// Mesh to check (STL, 3MF, GLB, glTF, OBJ); its lengths are taken as millimetres
+    /// (3MF: its own unit).
+    pub mesh: PathBuf,
+    /// Printer profile: a built-in name or a TOML file.
+    #[arg(long, default_value = "j750", value_name = "NAME|FILE")]
+    pub profile: String,
+    /// Print the report as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Arguments of `mosculp profiles`.
+#[derive(Debug, Args)]
+pub struct ProfilesArgs {
+    /// Print the profiles as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Options shared by every command that reads a motion.
+#[derive(Debug, Args, Clone)]
+pub struct MotionArgs {
+    /// BVH file to read (default: the bundled CMU 01_01 jump). `print` also takes a mesh.
+    pub motion: Option<PathBuf>,
+    /// Length unit of the BVH file: m, cm, mm, in or cmu. Default: detected from the
+    /// skeleton's height (the unit that makes it closest to 1.7 m).
+    #[arg(long, value_name = "UNIT")]
+    pub units: Option<String>,
+    /// Up axis of the BVH file: y or z. Default: detected (Y unless the skeleton stands on Z).
+    #[arg(long, value_name = "AXIS")]
+    pub up: Option<String>,
+    /// Frames to use, half-open: 240..480, 240.., ..480.
+    #[arg(long, value_name = "A..B", conflicts_with = "time")]
+    pub frames: Option<String>,
+    /// Time span to use, seconds, half-open: 2s..4s, 1.5..
+    #[arg(long, value_name = "A..B")]
+    pub time: Option<String>,
+    /// Resample the motion to this frame rate (frames per second) before use.
+    #[arg(long, value_name = "FPS")]
+    pub fps: Option<f64>,
+}
+
+/// Sculpture style.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum StyleArg {
+    /// The volume swept by the limbs.
+    Swept,
+    /// MoSculp's ribbon: the limbs' back contours swept into a thick surface.
+    Ribbon,
+}
+
+/// Sculpture colouring.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum ColorArg {
+    /// By time, first frame to last (viridis).
+    Time,
+    /// By body part.
+    Part,
+}
+
+/// Options of a sculpture.
+#[derive(Debug, Args, Clone)]
+pub struct SculptureArgs {
+    /// Body parts: all, arms, legs, left-arm, right-arm, left-leg, right-leg, hands, feet,
+    /// head, torso, or single parts (left-forearm, right-hand, pelvis...), comma-separated.
+    #[arg(long, default_value = "all", value_name = "PARTS")]
+    pub parts: String,
+    /// Sculpture style.
+    #[arg(long, value_enum, default_value = "swept")]
+    pub style: StyleArg,
+    /// Number of keyframe figures (the body at evenly spaced frames) added to the scene.
+    #[arg(long, default_value_t = 0, value_name = "N")]
+    pub figures: usize,
+    /// Voxel edge in millimetres of the real motion (not of the print). Default: the
+    /// sculpture's longest side / 300, so a 150 mm print keeps 0.5 mm detail.
+    #[arg(long, value_name = "MM")]
+    pub voxel: Option<f64>,
+    /// Colour the surface by time or by body part.
+    #[arg(long, value_enum, default_value = "time")]
+    pub color: ColorArg,
+    /// Multiply every limb radius (default 1.0: adult proportions from bone lengths).
+    #[arg(long, default_value_t = 1.0, value_name = "FACTOR")]
+    pub radius_scale: f64,
+    /// Ribbon thickness in millimetres of the real motion. Default: three voxels.
+    #[arg(long, value_name = "MM")]
+    pub thickness: Option<f64>,
+    /// Taubin smoothing passes on the surface (0 keeps the raw voxel surface).
+    #[arg(long, default_value_t = 6, value_name = "N")]
+    pub smooth: usize,
+}
+
+/// Arguments of `mosculp sculpt`.
+#[derive(Debug, Args)]
+pub struct SculptArgs {
+    /// The motion to read.
+    #[command(flatten)]
+    pub input: MotionArgs,
+    /// How to sculpt it.
+    #[command(flatten)]
+    pub sculpture: SculptureArgs,
+    /// Output file, .glb (scene with colours, one node per part) or .stl (one solid).
+    /// Default: the motion's name with .glb, in the current folder.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// Print the summary as JSON on standard output.
+    #[arg(long)]
+    pub json: bool,
+}
