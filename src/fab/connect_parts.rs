@@ -84,29 +84,47 @@ impl Component {
     }
 }
 
-/// The closest pair of points `(on a, on b, distance)` between two components, from every
-/// vertex of each projected onto the other's surface.
+/// The closest pair of points `(on a, on b, distance)` between two components: every vertex
+/// of the smaller is projected onto the larger's surface, which bounds the distance by `d`;
+/// then the larger's vertices within `d` of the smaller's bounding box are projected onto
+/// the smaller.
 fn closest(a: &Component, b: &Component) -> (Point3<f64>, Point3<f64>, f64) {
-    let one_way = |from: &Component, to: &Component| {
+    let one_way = |from: &Component, to: &Component, reach: f64| {
         let Some(tri) = &to.tri else {
             return (from.lo, to.lo, f64::INFINITY);
         };
+        let (lo, hi) = (
+            to.lo.coords.add_scalar(-reach),
+            to.hi.coords.add_scalar(reach),
+        );
         from.mesh
             .positions
             .par_iter()
+            .filter(|p| (0..3).all(|k| p[k] >= lo[k] && p[k] <= hi[k]))
             .map(|p| {
                 let q = tri.project_local_point(p, false).point;
                 (*p, q, (q - p).norm())
             })
-            .min_by(|x, y| x.2.total_cmp(&y.2))
+            .min_by(|x, y| {
+                x.2.total_cmp(&y.2).then(
+                    x.0.coords
+                        .as_slice()
+                        .partial_cmp(y.0.coords.as_slice())
+                        .unwrap_or(std::cmp::Ordering::Equal),
+                )
+            })
             .unwrap_or((from.lo, to.lo, f64::INFINITY))
     };
-    let (pa, qb, dab) = one_way(a, b);
-    let (pb, qa, dba) = one_way(b, a);
-    if dab <= dba {
-        (pa, qb, dab)
+    let a_small = a.mesh.positions.len() <= b.mesh.positions.len();
+    let (small, large) = if a_small { (a, b) } else { (b, a) };
+    let (ps, ql, d1) = one_way(small, large, f64::INFINITY);
+    let (pl, qs, d2) = one_way(large, small, d1);
+    // (point on the small one, point on the large one, distance)
+    let (on_small, on_large, d) = if d1 <= d2 { (ps, ql, d1) } else { (qs, pl, d2) };
+    if a_small {
+        (on_small, on_large, d)
     } else {
-        (qa, pb, dba)
+        (on_large, on_small, d)
     }
 }
 
