@@ -1,5 +1,6 @@
 //! fab benchmarks: the boolean union of 200 overlapping spheres (the engine comparison of
-//! issue #3), and the full print preparation of that sculpture for the J750.
+//! issue #3), the full print preparation of that union for the J750, and the preparation of
+//! the default sculpture (the bundled CMU jump, sculpted with default options).
 //!
 //! The union's input is written to `target/fab-bench/spheres200.obj` (one `o` object per
 //! sphere) so that `benches/compare_union.py` can union the same meshes with Python
@@ -110,6 +111,16 @@ fn bench(c: &mut Criterion) {
     let j750 = Profile::load("j750").expect("profile");
     g.bench_function("prepare_200_spheres_j750", |b| {
         b.iter(|| prepare(&scene, &j750).expect("prepare"))
+    });
+    g.finish();
+    // About half a million triangles: thickness rays, thickening rounds, struts and checks.
+    let sculpture = mosculp::sculpt::sculpt(&mosculp::motion::default_motion())
+        .expect("sculpt")
+        .scene;
+    let mut g = c.benchmark_group("fab_sculpture");
+    g.sample_size(10);
+    g.bench_function("prepare_jump_sculpture_j750", |b| {
+        b.iter(|| prepare(&sculpture, &j750).expect("prepare"))
     });
     g.finish();
 }
