@@ -13,7 +13,7 @@ use super::thicken_walls::thicken;
 use super::union_parts::{import_part, union_all};
 use super::wall_thickness::{summarise, thickness_map, WallThickness};
 use super::{PrepareError, Profile};
-use crate::mesh::{Scene, Solid};
+use crate::mesh::{Mesh, Scene, Solid};
 use manifold_rust::linalg::Vec3;
 use manifold_rust::manifold::Manifold;
 use manifold_rust::types::Error as EngineError;
@@ -348,7 +348,10 @@ pub fn prepare_with(
     // 6. Place on the tray.
     let (placed, _) = place(&solid, &Matrix3::identity(), &tray);
     engine_ok(&placed, "placement")?;
-    let mesh = to_mesh(&placed);
+    let (mesh, slivers) = drop_flat_shells(to_mesh(&placed));
+    if slivers > 0 {
+        notes.push(format!("removed {slivers} flat zero-volume shell{} left by the booleans", plural(slivers)));
+    }
     let wall_after = summarise(&thickness_map(&mesh), profile.min_wall_mm);
     let mut report = check_with_wall(&mesh, profile, wall_after);
     report.wall_before = wall_before;
@@ -360,6 +363,26 @@ pub fn prepare_with(
         report,
         profile_name: profile.name.clone(),
     })
+}
+
+/// Shells that enclose no material (|volume| under 1e-3 mm^3: flat, closed slivers that
+/// coplanar faces in the booleans can leave) are not parts of the print; they would count as
+/// floating pieces and confuse slicers. Returns the mesh without them and how many went.
+fn drop_flat_shells(mesh: Mesh) -> (Mesh, usize) {
+    const MIN_SHELL_VOLUME_MM3: f64 = 1e-3;
+    let shells = mesh.split_components();
+    if shells.len() < 2 {
+        return (mesh, 0);
+    }
+    let (kept, dropped): (Vec<Mesh>, Vec<Mesh>) = shells.into_iter().partition(|m| m.signed_volume().abs() >= MIN_SHELL_VOLUME_MM3);
+    if dropped.is_empty() || kept.is_empty() {
+        return (mesh, 0);
+    }
+    let mut out = Mesh::default();
+    for shell in &kept {
+        out.append(shell);
+    }
+    (out, dropped.len())
 }
 
 fn plural(n: usize) -> &'static str {

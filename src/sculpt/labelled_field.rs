@@ -114,7 +114,7 @@ impl LabelledField {
                                     let lo = ((lo - origin.x) / spacing).ceil().max(b[0][0] as f64);
                                     let hi =
                                         ((hi - origin.x) / spacing).floor().min(b[0][1] as f64);
-                                    if !(lo <= hi) {
+                                    if lo.is_nan() || hi.is_nan() || lo > hi {
                                         continue;
                                     }
                                     (lo as usize, hi as usize)
