@@ -348,7 +348,7 @@ pub fn prepare_with(
     // 6. Place on the tray.
     let (placed, _) = place(&solid, &Matrix3::identity(), &tray);
     engine_ok(&placed, "placement")?;
-    let (mesh, slivers) = drop_flat_shells(to_mesh(&placed));
+    let (mesh, slivers) = drop_flat_shells(to_mesh(&placed), profile.min_feature_mm);
     if slivers > 0 {
         notes.push(format!("removed {slivers} flat zero-volume shell{} left by the booleans", plural(slivers)));
     }
@@ -365,16 +365,17 @@ pub fn prepare_with(
     })
 }
 
-/// Shells that enclose no material (|volume| under 1e-3 mm^3: flat, closed slivers that
-/// coplanar faces in the booleans can leave) are not parts of the print; they would count as
-/// floating pieces and confuse slicers. Returns the mesh without them and how many went.
-fn drop_flat_shells(mesh: Mesh) -> (Mesh, usize) {
-    const MIN_SHELL_VOLUME_MM3: f64 = 1e-3;
+/// Shells that enclose next to no material (|volume| under 5% of a cube of the printer's
+/// minimum feature: flat, closed slivers that coplanar faces in the booleans can leave) are
+/// not parts of the print; the printer cannot make them, they would count as floating
+/// pieces and confuse slicers. Returns the mesh without them and how many went.
+fn drop_flat_shells(mesh: Mesh, min_feature_mm: f64) -> (Mesh, usize) {
+    let min_shell_volume_mm3 = 0.05 * min_feature_mm.powi(3);
     let shells = mesh.split_components();
     if shells.len() < 2 {
         return (mesh, 0);
     }
-    let (kept, dropped): (Vec<Mesh>, Vec<Mesh>) = shells.into_iter().partition(|m| m.signed_volume().abs() >= MIN_SHELL_VOLUME_MM3);
+    let (kept, dropped): (Vec<Mesh>, Vec<Mesh>) = shells.into_iter().partition(|m| m.signed_volume().abs() >= min_shell_volume_mm3);
     if dropped.is_empty() || kept.is_empty() {
         return (mesh, 0);
     }
