@@ -106,7 +106,7 @@ pub fn lib3mf_report(path: &Path) -> Option<(i32, serde_json::Value)> {
     let script = clients_dir().join("check_3mf.py");
     if !available(
         "python lib3mf",
-        Command::new(python()).arg(&script).arg("--probe"),
+        Command::new(python()).args(["-c", "import lib3mf"]),
     ) {
         return None;
     }
