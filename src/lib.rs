@@ -26,5 +26,6 @@ pub mod export;
 pub mod fab;
 pub mod mesh;
 pub mod motion;
+pub mod render;
 pub mod sculpt;
 pub mod volumes;

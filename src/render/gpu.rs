@@ -1,0 +1,72 @@
+//! Finding an adapter (a GPU, or Mesa's software rasteriser) and opening a device, headless.
+
+use super::RenderError;
+
+/// An open device and its queue, with a description of the adapter for messages.
+pub(crate) struct Gpu {
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+    /// Adapter name and backend, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) on Vulkan".
+    pub adapter: String,
+}
+
+/// Opens a device on the best adapter found, with no window or display.
+///
+/// Backends can be narrowed with wgpu's usual `WGPU_BACKEND` environment variable
+/// (`vulkan`, `gl`). Fails with [`RenderError::NoAdapter`], naming the Mesa packages, when
+/// none is found.
+pub(crate) fn open() -> Result<Gpu, RenderError> {
+    open_with(wgpu::InstanceDescriptor::new_without_display_handle_from_env())
+}
+
+/// [`open`] with explicit instance settings (tests narrow the backends).
+fn open_with(descriptor: wgpu::InstanceDescriptor) -> Result<Gpu, RenderError> {
+    let instance = wgpu::Instance::new(descriptor);
+    let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+        power_preference: wgpu::PowerPreference::HighPerformance,
+        force_fallback_adapter: false,
+        compatible_surface: None,
+        apply_limit_buckets: false,
+    }))
+    .map_err(|e| RenderError::NoAdapter {
+        detail: e.to_string(),
+    })?;
+    let info = adapter.get_info();
+    let name = format!("{} on {:?}", info.name, info.backend);
+    let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+        label: Some("mosculp render"),
+        required_features: wgpu::Features::empty(),
+        required_limits: adapter.limits(),
+        experimental_features: wgpu::ExperimentalFeatures::disabled(),
+        memory_hints: wgpu::MemoryHints::Performance,
+        trace: wgpu::Trace::Off,
+    }))
+    .map_err(|e| RenderError::Device {
+        adapter: name.clone(),
+        detail: e.to_string(),
+    })?;
+    Ok(Gpu {
+        device,
+        queue,
+        adapter: name,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn no_adapter_names_the_packages_to_install() {
+        let mut d = wgpu::InstanceDescriptor::new_without_display_handle();
+        d.backends = wgpu::Backends::empty();
+        match open_with(d) {
+            Err(e @ RenderError::NoAdapter { .. }) => {
+                let msg = e.to_string();
+                assert!(msg.contains("apt-get install mesa-vulkan-drivers"), "{msg}");
+            }
+            Err(e) => panic!("wrong error {e}"),
+            Ok(g) => panic!("found {} with no backends", g.adapter),
+        }
+    }
+}

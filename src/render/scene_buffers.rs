@@ -1,0 +1,198 @@
+//! Scene to GPU vertex data: checked positions, vertex normals and per-vertex tints.
+
+use nalgebra::{Point3, Vector3};
+
+use super::material::ColorSource;
+use super::RenderError;
+use crate::mesh::{Mesh, Scene};
+
+/// One vertex as the shader reads it: position, normal, tint (rgb, and in `a` how much the
+/// tint replaces the material's own colour: 1 or 0). 40 bytes.
+pub(crate) const VERTEX_FLOATS: usize = 10;
+
+/// A scene flattened into one vertex and one index list.
+#[derive(Debug)]
+pub(crate) struct SceneBuffers {
+    /// `VERTEX_FLOATS` floats per vertex.
+    pub vertices: Vec<f32>,
+    /// Triangle indices into the flattened vertices.
+    pub indices: Vec<u32>,
+    /// All positions in world metres (for framing).
+    pub positions: Vec<Point3<f64>>,
+}
+
+/// Checks and flattens a scene.
+///
+/// # Errors
+/// [`RenderError::EmptyScene`] when no part has a triangle; [`RenderError::BadMesh`] for
+/// non-finite positions, out-of-range indices, or a colour list of the wrong length.
+pub(crate) fn build(scene: &Scene, color: ColorSource) -> Result<SceneBuffers, RenderError> {
+    let total_v: usize = scene.parts.iter().map(|p| p.mesh.positions.len()).sum();
+    let total_t: usize = scene.parts.iter().map(|p| p.mesh.triangles.len()).sum();
+    if total_t == 0 {
+        return Err(RenderError::EmptyScene);
+    }
+    if total_v > u32::MAX as usize {
+        return Err(RenderError::BadSetting(format!(
+            "{total_v} vertices is more than one draw can index"
+        )));
+    }
+    let mut vertices = Vec::with_capacity(total_v * VERTEX_FLOATS);
+    let mut indices = Vec::with_capacity(total_t * 3);
+    let mut positions = Vec::with_capacity(total_v);
+    for part in &scene.parts {
+        let mesh = &part.mesh;
+        if mesh.triangles.is_empty() {
+            continue;
+        }
+        check(mesh).map_err(|detail| RenderError::BadMesh {
+            part: part.name.clone(),
+            detail,
+        })?;
+        let normals = vertex_normals(mesh);
+        let base = positions.len() as u32;
+        let use_vertex = matches!(color, ColorSource::Auto | ColorSource::Vertex);
+        for (i, p) in mesh.positions.iter().enumerate() {
+            let n = normals[i];
+            let tint: [f32; 4] = match (color, mesh.colors.as_ref()) {
+                (ColorSource::Material, _) => [1.0, 1.0, 1.0, 0.0],
+                (_, Some(c)) if use_vertex => [c[i][0], c[i][1], c[i][2], 1.0],
+                (ColorSource::Auto, _) => [1.0, 1.0, 1.0, 0.0],
+                _ => [part.color[0], part.color[1], part.color[2], 1.0],
+            };
+            vertices.extend_from_slice(&[p.x as f32, p.y as f32, p.z as f32]);
+            vertices.extend_from_slice(&[n.x as f32, n.y as f32, n.z as f32]);
+            vertices.extend_from_slice(&tint.map(|c| c.clamp(0.0, 1.0)));
+            positions.push(*p);
+        }
+        indices.extend(mesh.triangles.iter().flatten().map(|&i| base + i));
+    }
+    Ok(SceneBuffers {
+        vertices,
+        indices,
+        positions,
+    })
+}
+
+/// What is wrong with a mesh, if anything.
+fn check(mesh: &Mesh) -> Result<(), String> {
+    if let Some(i) = mesh
+        .positions
+        .iter()
+        .position(|p| !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()))
+    {
+        return Err(format!("vertex {i} has a non-finite position"));
+    }
+    let n = mesh.positions.len();
+    if let Some(t) = mesh
+        .triangles
+        .iter()
+        .position(|t| t.iter().any(|&i| i as usize >= n))
+    {
+        return Err(format!(
+            "triangle {t} indexes a vertex beyond the {n} there are"
+        ));
+    }
+    if let Some(c) = &mesh.colors {
+        if c.len() != n {
+            return Err(format!("{} vertex colours for {n} vertices", c.len()));
+        }
+    }
+    Ok(())
+}
+
+/// Area-weighted vertex normals (unit; +Z where a vertex touches only degenerate triangles).
+// TODO(render): use `Mesh::vertex_normals()` once the export branch lands on main.
+fn vertex_normals(mesh: &Mesh) -> Vec<Vector3<f64>> {
+    let mut normals = vec![Vector3::zeros(); mesh.positions.len()];
+    for t in &mesh.triangles {
+        let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
+        let n = (b - a).cross(&(c - a)); // length = twice the area
+        for &i in t {
+            normals[i as usize] += n;
+        }
+    }
+    for n in &mut normals {
+        *n = n.try_normalize(1e-300).unwrap_or_else(Vector3::z);
+    }
+    normals
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::Part;
+
+    fn tetra() -> Mesh {
+        Mesh {
+            positions: vec![
+                Point3::new(0.0, 0.0, 0.0),
+                Point3::new(1.0, 0.0, 0.0),
+                Point3::new(0.0, 1.0, 0.0),
+                Point3::new(0.0, 0.0, 1.0),
+            ],
+            triangles: vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
+            colors: None,
+        }
+    }
+
+    fn scene(mesh: Mesh) -> Scene {
+        Scene {
+            parts: vec![Part {
+                name: "t".into(),
+                mesh,
+                color: [0.2, 0.4, 0.6, 1.0],
+            }],
+        }
+    }
+
+    #[test]
+    fn normals_point_outward() {
+        let m = tetra();
+        let n = vertex_normals(&m);
+        let c = Point3::new(0.25, 0.25, 0.25);
+        for (p, n) in m.positions.iter().zip(&n) {
+            assert!((n.norm() - 1.0).abs() < 1e-12);
+            assert!((p - c).dot(n) > 0.0);
+        }
+        // Vertex 3 (apex on +Z) touches faces with normals -x, -y, and (1,1,1)/sqrt3 weighted
+        // by area: sum = (-0.5, -0.5, 0) + (0.5, 0.5, 0.5) -> +Z.
+        assert!((n[3] - Vector3::z()).norm() < 1e-12);
+    }
+
+    #[test]
+    fn tints_follow_the_colour_source() {
+        let mut m = tetra();
+        m.colors = Some(vec![[1.0, 0.0, 0.0, 1.0]; 4]);
+        let s = scene(m);
+        let tint = |src| build(&s, src).unwrap().vertices[6..10].to_vec();
+        assert_eq!(tint(ColorSource::Auto), vec![1.0, 0.0, 0.0, 1.0]);
+        assert_eq!(tint(ColorSource::Part), vec![0.2, 0.4, 0.6, 1.0]);
+        assert_eq!(tint(ColorSource::Material)[3], 0.0);
+        let plain = scene(tetra());
+        let b = build(&plain, ColorSource::Auto).unwrap();
+        assert_eq!(b.vertices[9], 0.0);
+        let b = build(&plain, ColorSource::Vertex).unwrap();
+        assert_eq!(b.vertices[6..10], [0.2, 0.4, 0.6, 1.0]);
+        assert_eq!(b.indices.len(), 12);
+    }
+
+    #[test]
+    fn bad_meshes_are_named() {
+        assert!(matches!(
+            build(&Scene::default(), ColorSource::Auto),
+            Err(RenderError::EmptyScene)
+        ));
+        let mut m = tetra();
+        m.triangles.push([0, 1, 9]);
+        let e = build(&scene(m), ColorSource::Auto).unwrap_err().to_string();
+        assert!(e.contains("triangle 4") && e.contains("\"t\""), "{e}");
+        let mut m = tetra();
+        m.positions[2].y = f64::NAN;
+        let e = build(&scene(m), ColorSource::Auto).unwrap_err().to_string();
+        assert!(e.contains("vertex 2"), "{e}");
+        let mut m = tetra();
+        m.colors = Some(vec![[0.0; 4]; 3]);
+        assert!(build(&scene(m), ColorSource::Auto).is_err());
+    }
+}
