@@ -18,7 +18,7 @@ use super::RenderError;
 pub struct Lights {
     /// The area light on the left of the picture (the key light, intensity 1).
     pub left: bool,
-    /// The area light on the right of the picture (fill, intensity 0.75).
+    /// The area light on the right of the picture (fill, intensity 0.6).
     pub right: bool,
     /// The point light above the scene (intensity 0.85).
     pub top: bool,
@@ -128,8 +128,8 @@ pub fn place_lights(
     let right = Vector3::new(camera.right.x, camera.right.y, 0.0)
         .try_normalize(1e-9)
         .unwrap_or_else(Vector3::x);
-    // Horizontal direction from the scene towards the camera.
-    let toward = z.cross(&right);
+    // Horizontal direction from the scene towards the camera (right x up = backwards).
+    let toward = right.cross(&z);
     let r = radius;
     let panel = |pos: Point3<f64>, intensity: f64| {
         let to_centre = (centre - pos).normalize();
@@ -151,7 +151,7 @@ pub fn place_lights(
     );
     let rightl = panel(
         centre + right * (2.4 * r) + toward * (1.6 * r) + z * (1.6 * r),
-        on(lights.right, 0.75),
+        on(lights.right, 0.6),
     );
     let top = PlacedLight {
         position: centre + z * (3.0 * r) + toward * (0.4 * r),
@@ -193,6 +193,12 @@ mod tests {
             let side = |p: Point3<f64>| (p - c).dot(&cam.right);
             assert!(side(l.position) < 0.0 && side(r.position) > 0.0, "{view}");
             assert!(t.position.z > l.position.z && l.position.z > c.z, "{view}");
+            // The side lights stand on the camera's side of the scene, the top one nearly
+            // above it.
+            let front = |p: Point3<f64>| (p - c).dot(&-cam.forward);
+            assert!(front(l.position) > 0.0 && front(r.position) > 0.0, "{view}");
+            let horizontal = Vector3::new(t.position.x - c.x, t.position.y - c.y, 0.0).norm();
+            assert!(horizontal < 0.2 * (t.position.z - c.z), "{view}");
             // Panels face the centre: their half extents are perpendicular to the direction.
             for p in [l, r] {
                 let d = (c - p.position).normalize();

@@ -5,8 +5,8 @@
 //! [`Lights`] (an area light on each side of the view and a point light on top), a glossy
 //! [`Floor`] that reflects the scene (the scene is rendered mirrored about the floor plane)
 //! and receives its shadows (one shadow map per light), a lightly textured background,
-//! transparency and specularity. [`turntable`] renders N views around the scene;
-//! [`write_png`], [`write_png_sequence`] and [`write_gif`] save them; [`stick_figures`]
+//! transparency and specularity. [`turntable()`] renders N views around the scene;
+//! [`write_png`], [`write_png_sequence`] and [`write_gif`] save them; [`stick_figures()`]
 //! turns poses into a scene of bones and joints for checking a motion before sculpting.
 //!
 //! The renderer needs no display and no GPU: on a CPU-only machine it runs on Mesa's software

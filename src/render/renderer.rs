@@ -52,6 +52,21 @@ enum Target {
     Reflection,
 }
 
+/// Everything that differs between the renderer's pipelines.
+struct PipelineSpec<'a> {
+    vs: &'a str,
+    fs: Option<&'a str>,
+    buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
+    layout: &'a wgpu::PipelineLayout,
+    samples: u32,
+    format: Option<wgpu::TextureFormat>,
+    blend: Option<wgpu::BlendState>,
+    cull: Option<wgpu::Face>,
+    depth_write: bool,
+    compare: wgpu::CompareFunction,
+    bias: wgpu::DepthBiasState,
+}
+
 /// Which faces an object draw keeps (winding as seen on screen).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 enum Faces {
@@ -317,62 +332,50 @@ impl Renderer {
                 operation: wgpu::BlendOperation::Add,
             },
         });
-        let (vs, fs, buffers, layout, samples, format, blend, cull, depth_write, compare, bias): (
-            &str,
-            Option<&str>,
-            &[Option<wgpu::VertexBufferLayout>],
-            &wgpu::PipelineLayout,
-            u32,
-            Option<wgpu::TextureFormat>,
-            Option<wgpu::BlendState>,
-            Option<wgpu::Face>,
-            bool,
-            wgpu::CompareFunction,
-            wgpu::DepthBiasState,
-        ) = match key {
-            PipelineKey::Shadow => (
-                "vs_shadow",
-                None,
-                &object_buffers,
-                &self.shadow_layout,
-                1,
-                None,
-                None,
-                None,
-                true,
-                wgpu::CompareFunction::LessEqual,
-                wgpu::DepthBiasState {
+        let spec = match key {
+            PipelineKey::Shadow => PipelineSpec {
+                vs: "vs_shadow",
+                fs: None,
+                buffers: &object_buffers,
+                layout: &self.shadow_layout,
+                samples: 1,
+                format: None,
+                blend: None,
+                cull: None,
+                depth_write: true,
+                compare: wgpu::CompareFunction::LessEqual,
+                bias: wgpu::DepthBiasState {
                     constant: 2,
                     slope_scale: 2.0,
                     clamp: 0.0,
                 },
-            ),
-            PipelineKey::Background { samples } => (
-                "vs_background",
-                Some("fs_background"),
-                &[],
-                &self.main_layout,
+            },
+            PipelineKey::Background { samples } => PipelineSpec {
+                vs: "vs_background",
+                fs: Some("fs_background"),
+                buffers: &[],
+                layout: &self.main_layout,
                 samples,
-                Some(COLOR_FORMAT),
-                None,
-                None,
-                false,
-                wgpu::CompareFunction::Always,
-                wgpu::DepthBiasState::default(),
-            ),
-            PipelineKey::Floor { samples } => (
-                "vs_floor",
-                Some("fs_floor"),
-                &[],
-                &self.main_layout,
+                format: Some(COLOR_FORMAT),
+                blend: None,
+                cull: None,
+                depth_write: false,
+                compare: wgpu::CompareFunction::Always,
+                bias: wgpu::DepthBiasState::default(),
+            },
+            PipelineKey::Floor { samples } => PipelineSpec {
+                vs: "vs_floor",
+                fs: Some("fs_floor"),
+                buffers: &[],
+                layout: &self.main_layout,
                 samples,
-                Some(COLOR_FORMAT),
-                alpha_blend,
-                None,
-                true,
-                wgpu::CompareFunction::LessEqual,
-                wgpu::DepthBiasState::default(),
-            ),
+                format: Some(COLOR_FORMAT),
+                blend: alpha_blend,
+                cull: None,
+                depth_write: true,
+                compare: wgpu::CompareFunction::LessEqual,
+                bias: wgpu::DepthBiasState::default(),
+            },
             PipelineKey::Object { target, faces } => {
                 let (samples, format) = match target {
                     Target::Main { samples } => (samples, COLOR_FORMAT),
@@ -384,55 +387,55 @@ impl Renderer {
                     Faces::TransparentCw => (alpha_blend, Some(wgpu::Face::Front), false),
                     Faces::TransparentCcw => (alpha_blend, Some(wgpu::Face::Back), false),
                 };
-                (
-                    "vs_object",
-                    Some("fs_object"),
-                    &object_buffers,
-                    &self.main_layout,
+                PipelineSpec {
+                    vs: "vs_object",
+                    fs: Some("fs_object"),
+                    buffers: &object_buffers,
+                    layout: &self.main_layout,
                     samples,
-                    Some(format),
+                    format: Some(format),
                     blend,
                     cull,
-                    write,
-                    wgpu::CompareFunction::Less,
-                    wgpu::DepthBiasState::default(),
-                )
+                    depth_write: write,
+                    compare: wgpu::CompareFunction::Less,
+                    bias: wgpu::DepthBiasState::default(),
+                }
             }
         };
-        let targets = [format.map(|format| wgpu::ColorTargetState {
+        let targets = [spec.format.map(|format| wgpu::ColorTargetState {
             format,
-            blend,
+            blend: spec.blend,
             write_mask: wgpu::ColorWrites::ALL,
         })];
         self.gpu
             .device
             .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(vs),
-                layout: Some(layout),
+                label: Some(spec.vs),
+                layout: Some(spec.layout),
                 vertex: wgpu::VertexState {
                     module: &self.shader,
-                    entry_point: Some(vs),
+                    entry_point: Some(spec.vs),
                     compilation_options: Default::default(),
-                    buffers,
+                    buffers: spec.buffers,
                 },
                 primitive: wgpu::PrimitiveState {
                     topology: wgpu::PrimitiveTopology::TriangleList,
                     front_face: wgpu::FrontFace::Ccw,
-                    cull_mode: cull,
+                    cull_mode: spec.cull,
                     ..Default::default()
                 },
                 depth_stencil: Some(wgpu::DepthStencilState {
                     format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(depth_write),
-                    depth_compare: Some(compare),
+                    depth_write_enabled: Some(spec.depth_write),
+                    depth_compare: Some(spec.compare),
                     stencil: Default::default(),
-                    bias,
+                    bias: spec.bias,
                 }),
                 multisample: wgpu::MultisampleState {
-                    count: samples,
+                    count: spec.samples,
                     ..Default::default()
                 },
-                fragment: fs.map(|entry| wgpu::FragmentState {
+                fragment: spec.fs.map(|entry| wgpu::FragmentState {
                     module: &self.shader,
                     entry_point: Some(entry),
                     compilation_options: Default::default(),
@@ -998,7 +1001,7 @@ mod tests {
                 let count = ty
                     .split(", ")
                     .nth(1)
-                    .and_then(|n| n.trim_end_matches(|c| c == '>' || c == ',').parse().ok())
+                    .and_then(|n| n.trim_end_matches(['>', ',']).parse().ok())
                     .unwrap_or(1);
                 one * count
             })

@@ -42,8 +42,10 @@ struct Pass {
 @group(1) @binding(3) var refl_smp: sampler;
 
 const PI: f32 = 3.14159265;
-const AMBIENT: f32 = 0.16;
-const EXPOSURE: f32 = 0.85;
+const AMBIENT: f32 = 0.10;
+const EXPOSURE: f32 = 0.7;
+// Floor bounce per unit of light intensity (all three lights sum to 2.45).
+const BOUNCE: f32 = 0.15;
 
 // ---------------------------------------------------------------- noise
 
@@ -185,12 +187,12 @@ fn material_surface(p: vec3<f32>, n: vec3<f32>, tint: vec4<f32>) -> Surface {
         }
         case 2: {
             // metal: brushed steel (streaks along Z), metallic
-            let brushed = fbm(q * vec3<f32>(3.0, 3.0, 260.0) + q.yxz * 40.0, 3);
-            s.albedo = vec3<f32>(0.58, 0.59, 0.61) * (0.85 + 0.3 * brushed);
+            let brushed = fbm(q * vec3<f32>(4.0, 4.0, 90.0) + q.yxz * 12.0, 3);
+            s.albedo = vec3<f32>(0.50, 0.54, 0.60) * (0.7 + 0.6 * brushed);
             s.ks = 1.0;
             s.shininess = 140.0;
             s.metal = 1.0;
-            ref_luma = 0.59;
+            ref_luma = 0.53;
         }
         case 3: {
             // tarp: blue woven plastic sheet with wrinkles
@@ -267,10 +269,15 @@ fn shadow(i: i32, p: vec3<f32>, n: vec3<f32>) -> f32 {
     return mix(1.0, lit, g.material.z);
 }
 
-// Sky-to-floor gradient seen in metal.
+// The studio seen in metal: a dark floor, a bright band at the horizon, a dimmer sky.
 fn environment(r: vec3<f32>) -> vec3<f32> {
-    let t = smoothstep(-0.3, 0.8, r.z);
-    return mix(vec3<f32>(0.22, 0.22, 0.23), vec3<f32>(1.0, 1.0, 1.02), t);
+    let floor_c = vec3<f32>(0.06, 0.06, 0.065);
+    let horizon = vec3<f32>(1.25, 1.25, 1.3);
+    let sky = vec3<f32>(0.45, 0.47, 0.52);
+    if r.z < 0.0 {
+        return mix(horizon, floor_c, smoothstep(0.0, 0.12, -r.z));
+    }
+    return mix(horizon, sky, smoothstep(0.0, 0.5, r.z));
 }
 
 // Radiance leaving point p towards v, before tone mapping; spec_mul scales the highlights.
@@ -278,6 +285,11 @@ fn shade(s: Surface, p: vec3<f32>, v: vec3<f32>, spec_mul: f32) -> vec3<f32> {
     let n = s.normal;
     let hemi = mix(0.55, 1.0, 0.5 + 0.5 * n.z);
     var col = s.albedo * (AMBIENT * hemi * (1.0 - 0.6 * s.metal));
+    // Light bounced off a floor onto surfaces facing down.
+    if g.flags.x > 0.5 {
+        let lighting = g.light_pos[0].w + g.light_pos[1].w + g.light_pos[2].w;
+        col += s.albedo * (BOUNCE * lighting * max(-n.z, 0.0) * (1.0 - 0.5 * s.metal));
+    }
     let spec_col = mix(vec3<f32>(1.0), s.albedo * 1.6, s.metal);
     let spec_norm = (s.shininess + 8.0) / (8.0 * PI);
     for (var i = 0; i < 3; i++) {
@@ -314,13 +326,13 @@ fn shade(s: Surface, p: vec3<f32>, v: vec3<f32>, spec_mul: f32) -> vec3<f32> {
         }
         let inv = 1.0 / f32(ns * ns);
         let sh = shadow(i, p, n);
-        let lit = s.albedo * (diff * inv * (1.0 - 0.75 * s.metal))
+        let lit = s.albedo * (diff * inv * (1.0 - 0.85 * s.metal))
             + spec_col * (s.ks * spec_mul * spec_norm * 0.5 * spec * inv);
         col += intensity * sh * lit;
     }
     if s.metal > 0.0 {
         let r = reflect(-v, n);
-        col += s.albedo * environment(r) * (0.45 * s.metal);
+        col += s.albedo * environment(r) * (0.9 * s.metal);
     }
     return col;
 }
@@ -429,14 +441,14 @@ fn fs_floor(in: FOut) -> @location(0) vec4<f32> {
     var s: Surface;
     s.normal = vec3<f32>(0.0, 0.0, 1.0);
     s.metal = 0.0;
-    s.albedo = vec3<f32>(0.46, 0.46, 0.48) * (0.96 + 0.08 * fbm(vec3<f32>(p.xy / r * 6.0, 0.5), 3));
+    s.albedo = vec3<f32>(0.24, 0.24, 0.25) * (0.96 + 0.08 * fbm(vec3<f32>(p.xy / r * 6.0, 0.5), 3));
     s.ks = select(0.04, 0.35, glossy);
     s.shininess = select(8.0, 160.0, glossy);
     var col = shade(s, p, v, 1.0);
     if glossy {
         let uv = in.clip.xy * g.viewport.zw;
         let cosv = clamp(v.z, 0.0, 1.0);
-        let k = 0.3 + 0.5 * pow(1.0 - cosv, 3.0);
+        let k = 0.5 + 0.4 * pow(1.0 - cosv, 3.0);
         col += reflection_at(uv, 1.5) * k;
     }
     return vec4<f32>(tonemap(col), fade);
