@@ -19,7 +19,7 @@ fn opts() -> RenderOptions {
     RenderOptions {
         width: W,
         height: H,
-        samples: 4,
+        samples: 0,
         shadow_map_size: 1024,
     }
 }

@@ -8,15 +8,33 @@ pub(crate) struct Gpu {
     pub queue: wgpu::Queue,
     /// Adapter name and backend, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) on Vulkan".
     pub adapter: String,
+    /// Whether the adapter is a software rasteriser (llvmpipe/lavapipe).
+    pub software: bool,
 }
 
 /// Opens a device on the best adapter found, with no window or display.
 ///
-/// Backends can be narrowed with wgpu's usual `WGPU_BACKEND` environment variable
-/// (`vulkan`, `gl`). Fails with [`RenderError::NoAdapter`], naming the Mesa packages, when
+/// Tries Vulkan, Metal or DX12 first, then GL; wgpu's usual `WGPU_BACKEND` environment
+/// variable (`vulkan`, `gl`) picks one instead. Fails with [`RenderError::NoAdapter`], naming the Mesa packages, when
 /// none is found.
 pub(crate) fn open() -> Result<Gpu, RenderError> {
-    open_with(wgpu::InstanceDescriptor::new_without_display_handle_from_env())
+    if std::env::var_os("WGPU_BACKEND").is_some() {
+        return open_with(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+    }
+    // Vulkan (lavapipe on CPU machines) first; GL only as a fallback, since probing it
+    // looks for a display server and complains on headless machines.
+    let with = |backends| {
+        let mut d = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+        d.backends = backends;
+        open_with(d)
+    };
+    match with(wgpu::Backends::PRIMARY) {
+        Err(RenderError::NoAdapter { detail }) => match with(wgpu::Backends::GL) {
+            Err(RenderError::NoAdapter { .. }) => Err(RenderError::NoAdapter { detail }),
+            other => other,
+        },
+        other => other,
+    }
 }
 
 /// [`open`] with explicit instance settings (tests narrow the backends).
@@ -33,6 +51,7 @@ fn open_with(descriptor: wgpu::InstanceDescriptor) -> Result<Gpu, RenderError> {
     })?;
     let info = adapter.get_info();
     let name = format!("{} on {:?}", info.name, info.backend);
+    let software = info.device_type == wgpu::DeviceType::Cpu;
     let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
         label: Some("mosculp render"),
         required_features: wgpu::Features::empty(),
@@ -49,6 +68,7 @@ fn open_with(descriptor: wgpu::InstanceDescriptor) -> Result<Gpu, RenderError> {
         device,
         queue,
         adapter: name,
+        software,
     })
 }
 

@@ -1,7 +1,7 @@
 //! The three lights of MoSculp's renderings and where they stand.
 //!
 //! An area light on each side of the picture (a square panel facing the scene, sampled at
-//! 3x3 points in the shader) and a point light above. They are placed relative to the
+//! 2x2 points in the shader) and a point light above. They are placed relative to the
 //! camera and the scene's bounding sphere, so every view and every scene size is lit alike;
 //! their falloff is normalised to the distance of the scene's centre.
 

@@ -58,7 +58,9 @@ pub struct RenderOptions {
     pub width: u32,
     /// Image height in pixels. Default 768.
     pub height: u32,
-    /// Multisample anti-aliasing: 1 (off) or 4 samples per pixel. Default 4.
+    /// Multisample anti-aliasing: 1 (off) or 4 samples per pixel, or 0 for automatic: 4 on a
+    /// GPU, 1 on a software rasteriser (where 4 samples cost about four times the time).
+    /// Default 0.
     pub samples: u32,
     /// Side of each light's square shadow map, in texels. Default 2048.
     pub shadow_map_size: u32,
@@ -69,7 +71,7 @@ impl Default for RenderOptions {
         RenderOptions {
             width: 1024,
             height: 768,
-            samples: 4,
+            samples: 0,
             shadow_map_size: 2048,
         }
     }
@@ -151,7 +153,7 @@ pub enum RenderError {
     },
 }
 
-/// Renders `scene` seen from `view` in `style` at the default size (1024x768, 4x MSAA).
+/// Renders `scene` seen from `view` in `style` at the default size (1024x768).
 ///
 /// Uses a renderer shared by the whole process (made on first use, see [`Renderer::shared`]).
 ///

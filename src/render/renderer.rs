@@ -217,6 +217,12 @@ impl Renderer {
         &self.gpu.adapter
     }
 
+    /// Whether the adapter is a software rasteriser (Mesa's llvmpipe/lavapipe), where
+    /// automatic anti-aliasing is off.
+    pub fn is_software(&self) -> bool {
+        self.gpu.software
+    }
+
     /// Renders one picture (see [`super::render_with`]).
     ///
     /// # Errors
@@ -257,9 +263,9 @@ impl Renderer {
                 options.shadow_map_size
             )));
         }
-        if options.samples != 1 && options.samples != 4 {
+        if ![0, 1, 4].contains(&options.samples) {
             return Err(RenderError::BadSetting(format!(
-                "{} samples per pixel: use 1 or 4",
+                "{} samples per pixel: use 1 or 4 (or 0 for automatic)",
                 options.samples
             )));
         }
@@ -360,7 +366,7 @@ impl Renderer {
                 blend: None,
                 cull: None,
                 depth_write: false,
-                compare: wgpu::CompareFunction::Always,
+                compare: wgpu::CompareFunction::LessEqual,
                 bias: wgpu::DepthBiasState::default(),
             },
             PipelineKey::Floor { samples } => PipelineSpec {
@@ -540,7 +546,11 @@ impl Renderer {
     ) -> Result<RgbaImage, RenderError> {
         let device = &self.gpu.device;
         let (w, h) = (options.width, options.height);
-        let samples = options.samples;
+        let samples = match options.samples {
+            0 if self.gpu.software => 1,
+            0 => 4,
+            n => n,
+        };
         let b = scene.bounds;
         let lights = place_lights(style.lights, b.centre, b.radius, camera);
         let floor_z = b.lo.z - 1e-4 * b.radius;
@@ -595,7 +605,12 @@ impl Renderer {
             dimension: Some(wgpu::TextureViewDimension::D2Array),
             ..Default::default()
         });
-        let (rw, rh) = if glossy { (w, h) } else { (1, 1) };
+        // The reflection is blurred on the floor anyway: half resolution is enough.
+        let (rw, rh) = if glossy {
+            (w.div_ceil(2), h.div_ceil(2))
+        } else {
+            (1, 1)
+        };
         let refl_tex = self.texture(
             "reflection",
             (rw, rh, 1),
@@ -672,7 +687,7 @@ impl Renderer {
         // 2. The scene mirrored about the floor, for the glossy floor to sample.
         if glossy {
             let refl_depth = self
-                .texture("reflection depth", (w, h, 1), 1, DEPTH_FORMAT, att)
+                .texture("reflection depth", (rw, rh, 1), 1, DEPTH_FORMAT, att)
                 .create_view(&Default::default());
             let g0 = self.globals_group(&globals, &refl_pass);
             let g1 = self.textures_group(&shadow_all, &dummy_view);
@@ -732,20 +747,30 @@ impl Renderer {
             });
             pass.set_bind_group(0, &g0, &[]);
             pass.set_bind_group(1, &g1, &[]);
-            if style.background == Background::Studio {
-                pass.set_pipeline(&self.pipeline(PipelineKey::Background { samples }));
-                pass.draw(0..3, 0..1);
+            // Front to back, so depth testing spares the shading of hidden pixels: opaque
+            // scene, floor (which blends into the backdrop itself), backdrop where nothing
+            // else is, and see-through scenes last.
+            let object = |pass: &mut wgpu::RenderPass<'_>, faces| {
+                pass.set_pipeline(&self.pipeline(PipelineKey::Object {
+                    target: Target::Main { samples },
+                    faces,
+                }));
+                draw_object(pass);
+            };
+            if opaque {
+                object(&mut pass, Faces::Opaque);
             }
             if style.floor != Floor::None {
                 pass.set_pipeline(&self.pipeline(PipelineKey::Floor { samples }));
                 pass.draw(0..6, 0..1);
             }
-            for &faces in object_faces {
-                pass.set_pipeline(&self.pipeline(PipelineKey::Object {
-                    target: Target::Main { samples },
-                    faces,
-                }));
-                draw_object(&mut pass);
+            if style.background == Background::Studio {
+                pass.set_pipeline(&self.pipeline(PipelineKey::Background { samples }));
+                pass.draw(0..3, 0..1);
+            }
+            if !opaque {
+                object(&mut pass, Faces::TransparentCw);
+                object(&mut pass, Faces::TransparentCcw);
             }
         }
 

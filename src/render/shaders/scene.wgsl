@@ -46,6 +46,8 @@ const AMBIENT: f32 = 0.10;
 const EXPOSURE: f32 = 0.7;
 // Floor bounce per unit of light intensity (all three lights sum to 2.45).
 const BOUNCE: f32 = 0.15;
+// Area lights are sampled at AREA_SAMPLES x AREA_SAMPLES points.
+const AREA_SAMPLES: i32 = 2;
 
 // ---------------------------------------------------------------- noise
 
@@ -256,15 +258,16 @@ fn shadow(i: i32, p: vec3<f32>, n: vec3<f32>) -> f32 {
         return 1.0;
     }
     let depth = min(ndc.z, 0.99999);
-    let spread = select(1.0, 2.0, g.light_u[i].w > 0.5) * g.flags.w;
+    // 3x3 taps of the hardware's bilinear 2x2 comparison; wider for the area lights.
+    let spread = select(1.5 * g.flags.w, 0.003, g.light_u[i].w > 0.5);
     var sum = 0.0;
-    for (var y = -2; y <= 2; y++) {
-        for (var x = -2; x <= 2; x++) {
+    for (var y = -1; y <= 1; y++) {
+        for (var x = -1; x <= 1; x++) {
             let o = vec2<f32>(f32(x), f32(y)) * spread;
             sum += textureSampleCompareLevel(shadow_tex, shadow_smp, uv + o, i, depth);
         }
     }
-    let lit = sum / 25.0;
+    let lit = sum / 9.0;
     // See-through surfaces cast lighter shadows.
     return mix(1.0, lit, g.material.z);
 }
@@ -298,7 +301,7 @@ fn shade(s: Surface, p: vec3<f32>, v: vec3<f32>, spec_mul: f32) -> vec3<f32> {
             continue;
         }
         let area = g.light_u[i].w > 0.5;
-        let ns = select(1, 3, area);
+        let ns = select(1, AREA_SAMPLES, area);
         let facing = normalize(g.centre.xyz - g.light_pos[i].xyz);
         var diff = 0.0;
         var spec = 0.0;
@@ -306,8 +309,8 @@ fn shade(s: Surface, p: vec3<f32>, v: vec3<f32>, spec_mul: f32) -> vec3<f32> {
             for (var b = 0; b < ns; b++) {
                 var lp = g.light_pos[i].xyz;
                 if area {
-                    let sa = (f32(a) + 0.5) / 3.0 * 2.0 - 1.0;
-                    let sb = (f32(b) + 0.5) / 3.0 * 2.0 - 1.0;
+                    let sa = (f32(a) + 0.5) / f32(AREA_SAMPLES) * 2.0 - 1.0;
+                    let sb = (f32(b) + 0.5) / f32(AREA_SAMPLES) * 2.0 - 1.0;
                     lp += g.light_u[i].xyz * sa + g.light_v[i].xyz * sb;
                 }
                 let d = lp - p;
@@ -437,6 +440,9 @@ fn fs_floor(in: FOut) -> @location(0) vec4<f32> {
     let v = view_vector(p);
     let outside = length(max(abs(p.xy - g.centre.xy) - g.footprint.xy, vec2<f32>(0.0)));
     let fade = 1.0 - smoothstep(0.25, 1.0, outside / g.footprint.z);
+    if fade <= 0.0 {
+        discard;
+    }
     let glossy = g.flags.x > 1.5;
     var s: Surface;
     s.normal = vec3<f32>(0.0, 0.0, 1.0);
@@ -451,7 +457,12 @@ fn fs_floor(in: FOut) -> @location(0) vec4<f32> {
         let k = 0.5 + 0.4 * pow(1.0 - cosv, 3.0);
         col += reflection_at(uv, 1.5) * k;
     }
-    return vec4<f32>(tonemap(col), fade);
+    let floor_col = tonemap(col);
+    if g.flags.z < 0.5 {
+        // Studio: fade into the backdrop here, so the backdrop is only drawn off the floor.
+        return vec4<f32>(mix(backdrop(in.clip.xy), floor_col, fade), 1.0);
+    }
+    return vec4<f32>(floor_col, fade);
 }
 
 // ---------------------------------------------------------------- background
@@ -464,14 +475,19 @@ fn vs_background(@builtin(vertex_index) vi: u32) -> @builtin(position) vec4<f32>
 
 @fragment
 fn fs_background(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
-    let uv = pos.xy * g.viewport.zw;
+    return vec4<f32>(backdrop(pos.xy), 1.0);
+}
+
+// The studio backdrop at a pixel: a vertical gradient, a faint grain and soft clouds.
+fn backdrop(px: vec2<f32>) -> vec3<f32> {
+    let uv = px * g.viewport.zw;
     let t = smoothstep(0.0, 1.0, 1.0 - uv.y);
     var c = mix(vec3<f32>(0.40, 0.41, 0.43), vec3<f32>(0.80, 0.80, 0.81), t);
-    let s = pos.xy / g.viewport.y;
-    let grain = fbm(vec3<f32>(s * 220.0, 0.5), 2) - 0.5;
-    let cloud = fbm(vec3<f32>(s * 3.5, 2.5), 4) - 0.5;
+    let s = px / g.viewport.y;
+    let grain = vnoise(vec3<f32>(s * 220.0, 0.5)) - 0.5;
+    let cloud = fbm(vec3<f32>(s * 3.5, 2.5), 3) - 0.5;
     c *= 1.0 + 0.05 * grain + 0.10 * cloud;
     let q = uv - vec2<f32>(0.5);
     c *= 1.0 - 0.3 * dot(q, q);
-    return vec4<f32>(c, 1.0);
+    return c;
 }
