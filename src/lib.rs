@@ -26,5 +26,7 @@ pub mod export;
 pub mod fab;
 pub mod mesh;
 pub mod motion;
+#[cfg(feature = "render")]
+pub mod render;
 pub mod sculpt;
 pub mod volumes;
