@@ -10,13 +10,22 @@ fn bench_sculpt(c: &mut Criterion) {
     let mut group = c.benchmark_group("sculpt");
     group.sample_size(10);
     let bundled = default_motion();
-    group.bench_function("bundled_jump_whole_body", |b| b.iter(|| sculpt(&bundled).unwrap()));
+    group.bench_function("bundled_jump_whole_body", |b| {
+        b.iter(|| sculpt(&bundled).unwrap())
+    });
     let full = std::path::Path::new("/usr/share/assimp/models/BVH/01_01.bvh");
     if full.exists() {
         let motion = read_bvh(full).unwrap();
         let s = sculpt(&motion).unwrap();
-        eprintln!("01_01 full: {} triangles, voxel {:.1} mm, {} limb poses", s.scene.parts[0].mesh.triangles.len(), s.voxel * 1e3, s.samples);
-        group.bench_function("cmu_01_01_full_whole_body", |b| b.iter(|| sculpt(&motion).unwrap()));
+        eprintln!(
+            "01_01 full: {} triangles, voxel {:.1} mm, {} limb poses",
+            s.scene.parts[0].mesh.triangles.len(),
+            s.voxel * 1e3,
+            s.samples
+        );
+        group.bench_function("cmu_01_01_full_whole_body", |b| {
+            b.iter(|| sculpt(&motion).unwrap())
+        });
     }
     group.finish();
 }

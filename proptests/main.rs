@@ -12,7 +12,10 @@ use proptest::test_runner::{Config, FileFailurePersistence};
 pub fn config() -> Config {
     Config {
         cases: 256,
-        failure_persistence: Some(Box::new(FileFailurePersistence::Direct(concat!(env!("CARGO_MANIFEST_DIR"), "/proptests/regressions/regressions.txt")))),
+        failure_persistence: Some(Box::new(FileFailurePersistence::Direct(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/proptests/regressions/regressions.txt"
+        )))),
         ..Config::default()
     }
 }

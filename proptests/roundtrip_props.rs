@@ -1,8 +1,10 @@
 //! Write/read round trips keep what they carry: BVH joint positions, and the vertices,
 //! triangles and colours of STL, GLB and 3MF.
 
-use mosculp::export::{read_3mf, read_glb, read_stl, write_3mf, write_glb, write_stl, GlbMetadata, ThreeMfMetadata};
-use mosculp::mesh::{marching_cubes, Mesh, Part, Scene, ScalarGrid};
+use mosculp::export::{
+    read_3mf, read_glb, read_stl, write_3mf, write_glb, write_stl, GlbMetadata, ThreeMfMetadata,
+};
+use mosculp::mesh::{marching_cubes, Mesh, Part, ScalarGrid, Scene};
 use mosculp::motion::{parse_bvh, write_bvh, BvhOptions};
 use nalgebra::Point3;
 use proptest::prelude::*;
@@ -11,12 +13,23 @@ use crate::generators::random_motion;
 
 /// A closed, coloured blob: marching cubes of up to three random spheres' union.
 fn blob() -> impl Strategy<Value = Mesh> {
-    proptest::collection::vec(((-0.3f64..0.3, -0.3f64..0.3, -0.3f64..0.3), 0.15f64..0.35), 1..4).prop_map(|spheres| {
+    proptest::collection::vec(
+        ((-0.3f64..0.3, -0.3f64..0.3, -0.3f64..0.3), 0.15f64..0.35),
+        1..4,
+    )
+    .prop_map(|spheres| {
         let grid = ScalarGrid::sample(Point3::new(-0.8, -0.8, -0.8), 0.1, [17, 17, 17], |p| {
-            spheres.iter().map(|&((x, y, z), r)| (p - Point3::new(x, y, z)).norm() - r).fold(f64::INFINITY, f64::min)
+            spheres
+                .iter()
+                .map(|&((x, y, z), r)| (p - Point3::new(x, y, z)).norm() - r)
+                .fold(f64::INFINITY, f64::min)
         });
         let mut mesh = marching_cubes(&grid, 0.0).mesh;
-        let colors = mesh.positions.iter().map(|p| [(p.x + 1.0) as f32 / 2.0, (p.y + 1.0) as f32 / 2.0, 0.5, 1.0]).collect();
+        let colors = mesh
+            .positions
+            .iter()
+            .map(|p| [(p.x + 1.0) as f32 / 2.0, (p.y + 1.0) as f32 / 2.0, 0.5, 1.0])
+            .collect();
         mesh.colors = Some(colors);
         mesh
     })

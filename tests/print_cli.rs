@@ -5,11 +5,15 @@
 mod common;
 
 use common::cli::TestDir;
-use common::clients::{admesh_number, admesh_output, lib3mf_report, prusa_slicer_slices, trimesh_facts};
+use common::clients::{
+    admesh_number, admesh_output, lib3mf_report, prusa_slicer_slices, trimesh_facts,
+};
 
 /// Asserts trimesh sees one watertight body inside `tray` mm, resting on z = 0.
 fn assert_printable(path: &std::path::Path, tray: [f64; 3]) {
-    let Some(facts) = trimesh_facts(path) else { return };
+    let Some(facts) = trimesh_facts(path) else {
+        return;
+    };
     let meshes = facts["meshes"].as_array().unwrap();
     assert_eq!(meshes.len(), 1, "{facts}");
     let m = &meshes[0];
@@ -19,7 +23,10 @@ fn assert_printable(path: &std::path::Path, tray: [f64; 3]) {
     for axis in 0..3 {
         let lo = b[0][axis].as_f64().unwrap();
         let hi = b[1][axis].as_f64().unwrap();
-        assert!(lo >= -1e-6 && hi <= tray[axis] + 1e-6, "axis {axis}: [{lo}, {hi}] outside tray {tray:?}");
+        assert!(
+            lo >= -1e-6 && hi <= tray[axis] + 1e-6,
+            "axis {axis}: [{lo}, {hi}] outside tray {tray:?}"
+        );
     }
     assert!(b[0][2].as_f64().unwrap().abs() < 1e-4, "on z = 0: {b}");
 }
@@ -38,7 +45,10 @@ fn default_print_is_a_clean_colour_3mf_for_the_j750() {
         assert_eq!(report["objects"].as_array().unwrap().len(), 1, "{report}");
         assert_eq!(report["build_items"], 1, "{report}");
         assert!(report["color_groups"].as_u64().unwrap() >= 1, "{report}");
-        assert!(report["color_group_sizes"][0].as_u64().unwrap() > 10, "coloured by time: {report}");
+        assert!(
+            report["color_group_sizes"][0].as_u64().unwrap() > 10,
+            "coloured by time: {report}"
+        );
     }
     assert_printable(&path, [490.0, 390.0, 200.0]);
 }
@@ -46,10 +56,23 @@ fn default_print_is_a_clean_colour_3mf_for_the_j750() {
 #[test]
 fn every_profile_prints_as_3mf_and_stl() {
     let dir = TestDir::new();
-    for (profile, tray) in [("j750", [490.0, 390.0, 200.0]), ("prusa_mk4", [250.0, 210.0, 220.0]), ("form3", [145.0, 145.0, 185.0])] {
+    for (profile, tray) in [
+        ("j750", [490.0, 390.0, 200.0]),
+        ("prusa_mk4", [250.0, 210.0, 220.0]),
+        ("form3", [145.0, 145.0, 185.0]),
+    ] {
         for stl in [false, true] {
             let out = format!("{profile}.{}", if stl { "stl" } else { "3mf" });
-            let mut args = vec!["print", "--profile", profile, "--frames", "0..180", "--json", "-o", &out];
+            let mut args = vec![
+                "print",
+                "--profile",
+                profile,
+                "--frames",
+                "0..180",
+                "--json",
+                "-o",
+                &out,
+            ];
             if stl {
                 args.push("--stl");
             }
@@ -59,7 +82,16 @@ fn every_profile_prints_as_3mf_and_stl() {
             let report = &summary["report"];
             for check in report["checks"].as_array().unwrap() {
                 let name = check["name"].as_str().unwrap();
-                if ["watertight", "edge_manifold", "outward", "fits_tray", "components", "degenerate_triangles"].contains(&name) {
+                if [
+                    "watertight",
+                    "edge_manifold",
+                    "outward",
+                    "fits_tray",
+                    "components",
+                    "degenerate_triangles",
+                ]
+                .contains(&name)
+                {
                     assert_eq!(check["pass"], true, "{profile} {name}: {check}");
                 }
             }
@@ -67,7 +99,13 @@ fn every_profile_prints_as_3mf_and_stl() {
             assert_printable(&path, tray);
             if stl {
                 if let Some(log) = admesh_output(&path) {
-                    for label in ["Edges fixed", "Facets removed", "Facets added", "Facets reversed", "Backwards edges"] {
+                    for label in [
+                        "Edges fixed",
+                        "Facets removed",
+                        "Facets added",
+                        "Facets reversed",
+                        "Backwards edges",
+                    ] {
                         assert_eq!(admesh_number(&log, label), 0.0, "{profile} {label}: {log}");
                     }
                     assert_eq!(admesh_number(&log, "Number of parts"), 1.0, "{log}");
@@ -85,7 +123,16 @@ fn every_profile_prints_as_3mf_and_stl() {
 #[test]
 fn two_hands_come_out_as_one_piece() {
     let dir = TestDir::new();
-    let run = dir.run(&["print", "--parts", "hands", "--frames", "0..120", "--json", "-o", "hands.3mf"]);
+    let run = dir.run(&[
+        "print",
+        "--parts",
+        "hands",
+        "--frames",
+        "0..120",
+        "--json",
+        "-o",
+        "hands.3mf",
+    ]);
     run.assert_success();
     let summary: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
     assert_eq!(summary["report"]["components"], 1, "{summary}");
@@ -95,7 +142,8 @@ fn two_hands_come_out_as_one_piece() {
 #[test]
 fn check_and_profiles_report() {
     let dir = TestDir::new();
-    dir.run(&["print", "--frames", "0..60", "--stl", "-o", "p.stl"]).assert_success();
+    dir.run(&["print", "--frames", "0..60", "--stl", "-o", "p.stl"])
+        .assert_success();
     let run = dir.run(&["check", "p.stl", "--profile", "j750", "--json"]);
     assert_eq!(run.code, Some(0), "{}{}", run.stdout, run.stderr);
     let report: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
@@ -113,8 +161,14 @@ fn bad_print_requests_are_refused() {
     std::fs::write(dir.join("bad.toml"), "name = \"x\"\nunknown_key = 3\n").unwrap();
     std::fs::write(dir.join("open.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
     let cases: Vec<(Vec<&str>, &str)> = vec![
-        (vec!["print", "--profile", "bad.toml", "-o", "a.3mf"], "unknown_key"),
-        (vec!["print", "--profile", "no_such_printer", "-o", "a.3mf"], "no_such_printer"),
+        (
+            vec!["print", "--profile", "bad.toml", "-o", "a.3mf"],
+            "unknown_key",
+        ),
+        (
+            vec!["print", "--profile", "no_such_printer", "-o", "a.3mf"],
+            "no_such_printer",
+        ),
         (vec!["print", "--height", "900mm", "-o", "a.3mf"], "tray"),
         (vec!["print", "open.obj", "-o", "a.3mf"], "open.obj"),
         (vec!["print", "-o", "a.png"], "a.png"),
@@ -122,7 +176,11 @@ fn bad_print_requests_are_refused() {
     for (args, named) in cases {
         let run = dir.run(&args);
         assert_eq!(run.code, Some(1), "{args:?}: {}{}", run.stdout, run.stderr);
-        assert!(run.stderr.contains(named), "{args:?} should mention {named}: {}", run.stderr);
+        assert!(
+            run.stderr.contains(named),
+            "{args:?} should mention {named}: {}",
+            run.stderr
+        );
         assert!(!run.stderr.contains("panicked"), "{}", run.stderr);
         assert!(!dir.join("a.3mf").exists());
     }

@@ -350,7 +350,10 @@ pub fn prepare_with(
     engine_ok(&placed, "placement")?;
     let (mesh, slivers) = drop_flat_shells(to_mesh(&placed), profile.min_feature_mm);
     if slivers > 0 {
-        notes.push(format!("removed {slivers} flat zero-volume shell{} left by the booleans", plural(slivers)));
+        notes.push(format!(
+            "removed {slivers} flat zero-volume shell{} left by the booleans",
+            plural(slivers)
+        ));
     }
     let wall_after = summarise(&thickness_map(&mesh), profile.min_wall_mm);
     let mut report = check_with_wall(&mesh, profile, wall_after);
@@ -375,7 +378,9 @@ fn drop_flat_shells(mesh: Mesh, min_feature_mm: f64) -> (Mesh, usize) {
     if shells.len() < 2 {
         return (mesh, 0);
     }
-    let (kept, dropped): (Vec<Mesh>, Vec<Mesh>) = shells.into_iter().partition(|m| m.signed_volume().abs() >= min_shell_volume_mm3);
+    let (kept, dropped): (Vec<Mesh>, Vec<Mesh>) = shells
+        .into_iter()
+        .partition(|m| m.signed_volume().abs() >= min_shell_volume_mm3);
     if dropped.is_empty() || kept.is_empty() {
         return (mesh, 0);
     }

@@ -299,7 +299,12 @@ mod tests {
             Point3::new(1.0, 0.0, 0.0),
             Point3::new(0.0, 1.0, 0.0),
         );
-        assert!((closest_point_on_triangle(&Point3::new(0.2, 0.2, 1.0), &a, &b, &c) - Point3::new(0.2, 0.2, 0.0)).norm() < 1e-12);
+        assert!(
+            (closest_point_on_triangle(&Point3::new(0.2, 0.2, 1.0), &a, &b, &c)
+                - Point3::new(0.2, 0.2, 0.0))
+            .norm()
+                < 1e-12
+        );
         assert_eq!(
             closest_point_on_triangle(&Point3::new(-1.0, -1.0, 0.0), &a, &b, &c),
             a

@@ -41,7 +41,13 @@ pub fn available(name: &str, probe: &mut Command) -> bool {
 /// else `python3`.
 pub fn python() -> String {
     let venv = Path::new(env!("CARGO_MANIFEST_DIR")).join("reference/.venv/bin/python");
-    std::env::var("MOSCULP_PYTHON").unwrap_or_else(|_| if venv.exists() { venv.display().to_string() } else { "python3".to_owned() })
+    std::env::var("MOSCULP_PYTHON").unwrap_or_else(|_| {
+        if venv.exists() {
+            venv.display().to_string()
+        } else {
+            "python3".to_owned()
+        }
+    })
 }
 
 /// `node` with `GLTF_VALIDATOR_DIR` defaulting to `.ci/node` when `.ci/install-clients.sh`
@@ -150,7 +156,24 @@ pub fn prusa_slicer_slices(stl: &Path) -> Option<(bool, String)> {
         return None;
     }
     let gcode = stl.with_extension("gcode");
-    let out = Command::new("prusa-slicer").arg("--export-gcode").arg(stl).arg("--output").arg(&gcode).output().expect("prusa-slicer runs");
-    let log = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
-    Some((out.status.success() && gcode.exists() && std::fs::metadata(&gcode).map(|m| m.len() > 1000).unwrap_or(false), log))
+    let out = Command::new("prusa-slicer")
+        .arg("--export-gcode")
+        .arg(stl)
+        .arg("--output")
+        .arg(&gcode)
+        .output()
+        .expect("prusa-slicer runs");
+    let log = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    Some((
+        out.status.success()
+            && gcode.exists()
+            && std::fs::metadata(&gcode)
+                .map(|m| m.len() > 1000)
+                .unwrap_or(false),
+        log,
+    ))
 }
