@@ -130,8 +130,8 @@ fn length(m: f64) -> String {
 
 impl fmt::Display for ComparisonReport {
     /// One line per part and key timing that goes outside by [`REPORT_THRESHOLD`] or more,
-    /// worst first within a part, e.g. `right hand 12 cm outside at key 2 (take 1, frame
-    /// 143; mean 3 cm, 40% of samples outside)`; a part that stays inside gets one line
+    /// worst first within a part, e.g. `right hand 12 cm outside at key 2 (17 cm from the
+    /// reference trajectories; take 1, frame 143; mean 3 cm, 40% of samples outside)`; a part that stays inside gets one line
     /// saying so. Keys and takes count from 1.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(
@@ -166,10 +166,12 @@ impl fmt::Display for ComparisonReport {
             for (k, d) in keys {
                 writeln!(
                     f,
-                    "{} {} outside at key {} (take {}, frame {}; mean {}, {:.0}% of samples outside)",
+                    "{} {} outside at key {} ({} from the reference trajectories; take {}, \
+                     frame {}; mean {}, {:.0}% of samples outside)",
                     p.name,
                     length(d.max_outside),
                     k + 1,
+                    length(d.max_distance),
                     d.worst_take + 1,
                     d.worst_frame,
                     length(d.mean_outside),

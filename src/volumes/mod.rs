@@ -90,17 +90,24 @@ pub const DEFAULT_PARTS: [BodyPart; 7] = [
     BodyPart::LeftFoot,
 ];
 
-/// How far (as a fraction of the voxel) the default smoothing may move a volume's surface
-/// inwards past an input sample: 0.1 voxel. With the default radius of one voxel the samples
-/// sit a full voxel deep, so they stay inside; the tests check every sample of CMU 01_01.
+/// How far outside the smoothed volume (as a fraction of the voxel) an input sample may end
+/// up with the default [`Smoothing`] (Taubin): 0.1 voxel. Before smoothing every sample is
+/// inside. With the default radius of one voxel the samples sit a radius deep; on CMU 01_01
+/// (10 takes, 7 parts) no sample ends up outside, and the tests hold every sample to this.
 pub const SMOOTHED_TOLERANCE: f64 = 0.1;
+
+/// The same bound for [`Smoothing::Laplacian`] with 10 iterations at `lambda` 0.5: 0.6 voxel.
+/// Laplacian smoothing shrinks, most where a volume is thin (one take alone, one voxel in
+/// radius); on CMU 01_01 samples end up outside by up to 0.52 voxel (2.6 cm at 5 cm voxels).
+pub const LAPLACIAN_TOLERANCE: f64 = 0.6;
 
 /// Smoothing of the spatial volumes after marching cubes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Smoothing {
     /// No smoothing: the marching-cubes surface.
     None,
-    /// Laplacian (umbrella) smoothing, as in the paper; shrinks a little every iteration.
+    /// Laplacian (umbrella) smoothing, as in the paper; shrinks a little every iteration, so
+    /// thin volumes lose their samples (see [`LAPLACIAN_TOLERANCE`]).
     Laplacian {
         /// Number of iterations.
         iterations: usize,
