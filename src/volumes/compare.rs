@@ -433,7 +433,10 @@ mod tests {
         };
         let text = r.to_string();
         assert!(
-            text.contains("right hand 12 cm outside at key 2 (take 1, frame 143"),
+            text.contains(
+                "right hand 12 cm outside at key 2 (17 cm from the reference trajectories; \
+                 take 1, frame 143"
+            ),
             "{text}"
         );
         assert!(text.contains("right hand 3 cm outside at key 3"), "{text}");
