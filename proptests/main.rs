@@ -5,6 +5,7 @@
 mod generators;
 mod roundtrip_props;
 mod sculpt_props;
+mod volumes;
 
 use proptest::test_runner::{Config, FileFailurePersistence};
 

@@ -39,6 +39,52 @@ pub enum Command {
     Check(CheckArgs),
     /// List the built-in printer profiles.
     Profiles(ProfilesArgs),
+    /// Motion volumes of a set of takes of one motion (Oshita et al.): keyposes, spatial
+    /// volumes per body part, centre trajectories, flat arrows and orientational hulls, as a
+    /// GLB scene; optionally compared with other takes (a trainee against a skilled player).
+    #[command(after_help = EXIT_CODES)]
+    Volumes(VolumesArgs),
+}
+
+/// Arguments of `mosculp volumes`.
+#[derive(Debug, Args)]
+pub struct VolumesArgs {
+    /// BVH takes of one motion form: several files, or one long file cut with --takes or
+    /// --segment.
+    #[arg(required = true, num_args = 1..)]
+    pub motions: Vec<PathBuf>,
+    /// Take ranges of one long file, frames, half-open: 0..300,310..620.
+    #[arg(long, value_name = "RANGES", conflicts_with = "segment")]
+    pub takes: Option<String>,
+    /// Find the repeats of one long file automatically (from the pelvis height). The default
+    /// when a single file is given without --takes.
+    #[arg(long)]
+    pub segment: bool,
+    /// Key frames per take, e.g. 40,95,150;38,90,151 (one list per take). Default: detected
+    /// (a jump's crouch, apex and landing from the pelvis height).
+    #[arg(long, value_name = "KEYS")]
+    pub keys: Option<String>,
+    /// Body parts with volumes: default pelvis, torso (chest), head, both hands, both feet.
+    #[arg(long, value_name = "PARTS")]
+    pub parts: Option<String>,
+    /// Grid spacing of the spatial volumes, millimetres (the paper's 50 mm by default).
+    #[arg(long, default_value_t = 50.0, value_name = "MM")]
+    pub voxel: f64,
+    /// Distance of the volume surface from the trajectories, millimetres (default 50 mm).
+    #[arg(long, default_value_t = 50.0, value_name = "MM")]
+    pub radius: f64,
+    /// Takes to compare against the set (BVH files); their tubes are coloured by deviation.
+    #[arg(long, value_name = "BVH", num_args = 1..)]
+    pub compare: Vec<PathBuf>,
+    /// Length unit of the BVH files (m, cm, mm, in, cmu). Default: detected.
+    #[arg(long, value_name = "UNIT")]
+    pub units: Option<String>,
+    /// Output GLB. Default: the first take's name with _volumes.glb.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// Print the summary (and the comparison report) as JSON.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Base under a print.

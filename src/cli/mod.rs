@@ -7,6 +7,7 @@ mod motion_input;
 mod print_cmd;
 mod progress;
 mod sculpt_cmd;
+mod volumes_cmd;
 
 use std::process::ExitCode;
 
@@ -47,6 +48,7 @@ fn run(cli: &Cli) -> anyhow::Result<ExitCode> {
             }
         }
         Command::Profiles(args) => print_cmd::run_profiles(args)?,
+        Command::Volumes(args) => volumes_cmd::run(args)?,
     }
     Ok(ExitCode::SUCCESS)
 }
