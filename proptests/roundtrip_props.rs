@@ -41,6 +41,7 @@ proptest! {
     #[test]
     fn bvh_round_trip_keeps_joint_positions(motion in random_motion()) {
         let a = parse_bvh(&motion.text, "random.bvh", &BvhOptions::default()).unwrap();
+        prop_assert_eq!(a.frame_count(), motion.frames);
         let mut text = Vec::new();
         write_bvh(&a, &mut text).unwrap();
         let b = parse_bvh(std::str::from_utf8(&text).unwrap(), "written.bvh", &BvhOptions::default()).unwrap();
