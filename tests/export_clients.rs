@@ -7,52 +7,16 @@
 //! - `GLTF_VALIDATOR_DIR`: the folder given to `npm install --prefix` for `gltf-validator`
 //!   (default: node's own resolution); `node` on the PATH.
 
-use std::io::Write;
-use std::path::{Path, PathBuf};
+mod common;
+
 use std::process::Command;
+
+use common::clients::{available, clients_dir, python, run_json};
 
 use mosculp::export::{write_3mf, write_glb, GlbMetadata, ThreeMfMetadata};
 use mosculp::mesh::{Mesh, Part, Scene};
 use nalgebra::Point3;
 
-fn clients_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/clients")
-}
-
-/// Skips (returns false) with a notice, or panics when clients are required.
-fn available(name: &str, probe: &mut Command) -> bool {
-    let ok = probe.output().map(|o| o.status.success()).unwrap_or(false);
-    if !ok {
-        if std::env::var("MOSCULP_REQUIRE_CLIENTS").as_deref() == Ok("1") {
-            panic!("{name} is not installed and MOSCULP_REQUIRE_CLIENTS=1");
-        }
-        // Straight to the process's stderr: the test harness captures eprintln! of passing
-        // tests, and this notice must be seen.
-        let _ = writeln!(
-            std::io::stderr(),
-            "SKIPPED: {name} is not installed (set MOSCULP_REQUIRE_CLIENTS=1 to fail instead)"
-        );
-    }
-    ok
-}
-
-fn python() -> String {
-    std::env::var("MOSCULP_PYTHON").unwrap_or_else(|_| "python3".to_owned())
-}
-
-fn run_json(cmd: &mut Command) -> (i32, serde_json::Value) {
-    let out = cmd.output().unwrap();
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    let json = serde_json::from_str(&stdout).unwrap_or_else(|e| {
-        panic!(
-            "client printed no JSON ({e}): {stdout}\n{}",
-            String::from_utf8_lossy(&out.stderr)
-        )
-    });
-    (out.status.code().unwrap_or(-1), json)
-}
-
-/// A cube [0,s]^3 with outward winding, red at the bottom corners and blue at the top.
 fn coloured_cube(s: f64) -> Mesh {
     let positions = (0..8)
         .map(|i| {
