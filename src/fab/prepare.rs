@@ -368,27 +368,37 @@ pub fn prepare_with(
     })
 }
 
-/// Shells that enclose next to no material (|volume| under 5% of a cube of the printer's
-/// minimum feature: flat, closed slivers that coplanar faces in the booleans can leave) are
-/// not parts of the print; the printer cannot make them, they would count as floating
-/// pieces and confuse slicers. Returns the mesh without them and how many went.
-fn drop_flat_shells(mesh: Mesh, min_feature_mm: f64) -> (Mesh, usize) {
+/// Removes the shells that are not material to print: enclosed cavities (inner shells with
+/// negative volume, which a sweep leaves where the body passed around a pocket of air; a
+/// printer would fill them with trapped support, so the sculpture is made solid) and
+/// slivers (|volume| under 5% of a cube of the printer's minimum feature: flat, closed shells
+/// that coplanar faces in the booleans can leave). Returns the mesh and the counts of
+/// cavities filled and slivers removed.
+fn drop_cavities_and_slivers(mesh: Mesh, min_feature_mm: f64) -> (Mesh, usize, usize) {
     let min_shell_volume_mm3 = 0.05 * min_feature_mm.powi(3);
     let shells = mesh.split_components();
     if shells.len() < 2 {
-        return (mesh, 0);
+        return (mesh, 0, 0);
     }
-    let (kept, dropped): (Vec<Mesh>, Vec<Mesh>) = shells
-        .into_iter()
-        .partition(|m| m.signed_volume().abs() >= min_shell_volume_mm3);
-    if dropped.is_empty() || kept.is_empty() {
-        return (mesh, 0);
+    let volumes: Vec<f64> = shells.iter().map(Mesh::signed_volume).collect();
+    let cavities = volumes
+        .iter()
+        .filter(|&&v| v <= -min_shell_volume_mm3)
+        .count();
+    let slivers = volumes
+        .iter()
+        .filter(|&&v| v.abs() < min_shell_volume_mm3)
+        .count();
+    if cavities + slivers == 0 || cavities + slivers == shells.len() {
+        return (mesh, 0, 0);
     }
     let mut out = Mesh::default();
-    for shell in &kept {
-        out.append(shell);
+    for (shell, v) in shells.iter().zip(&volumes) {
+        if *v >= min_shell_volume_mm3 {
+            out.append(shell);
+        }
     }
-    (out, dropped.len())
+    (out, cavities, slivers)
 }
 
 fn plural(n: usize) -> &'static str {
