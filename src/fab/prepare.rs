@@ -213,6 +213,14 @@ pub fn prepare_with(
     }
     let life = union_all(imported.into_iter().map(|i| i.solid).collect());
     engine_ok(&life, "union")?;
+    // Made solid before anything measures walls or counts pieces (see `fill_cavities`).
+    let (life, cavities) = fill_cavities(life);
+    if cavities > 0 {
+        notes.push(format!(
+            "filled {cavities} enclosed cavit{} (made solid)",
+            if cavities == 1 { "y" } else { "ies" }
+        ));
+    }
     let Some((lo, hi)) = bounds(&life) else {
         return Err(PrepareError::EmptyScene);
     };
@@ -348,7 +356,14 @@ pub fn prepare_with(
     // 6. Place on the tray.
     let (placed, _) = place(&solid, &Matrix3::identity(), &tray);
     engine_ok(&placed, "placement")?;
-    let (mesh, slivers) = drop_flat_shells(to_mesh(&placed), profile.min_feature_mm);
+    let (mesh, cavities, slivers) =
+        drop_cavities_and_slivers(to_mesh(&placed), profile.min_feature_mm);
+    if cavities > 0 {
+        notes.push(format!(
+            "filled {cavities} enclosed cavit{} left by thickening (made solid)",
+            if cavities == 1 { "y" } else { "ies" }
+        ));
+    }
     if slivers > 0 {
         notes.push(format!(
             "removed {slivers} flat zero-volume shell{} left by the booleans",
@@ -366,6 +381,20 @@ pub fn prepare_with(
         report,
         profile_name: profile.name.clone(),
     })
+}
+
+/// Fills the enclosed cavities of a solid: the inner shells (negative volume) that a sweep
+/// leaves where the body passed around a pocket of air. A printer would fill them with
+/// trapped support, and they would count as floating pieces. Returns the solid and how many
+/// cavities were filled.
+fn fill_cavities(solid: Manifold) -> (Manifold, usize) {
+    let shells = solid.decompose();
+    let cavities = shells.iter().filter(|s| s.volume() < 0.0).count();
+    if cavities == 0 || cavities == shells.len() {
+        return (solid, 0);
+    }
+    let kept: Vec<Manifold> = shells.into_iter().filter(|s| s.volume() >= 0.0).collect();
+    (Manifold::compose(&kept), cavities)
 }
 
 /// Removes the shells that are not material to print: enclosed cavities (inner shells with
