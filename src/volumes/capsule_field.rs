@@ -78,6 +78,43 @@ pub fn polyline_capsules(line: &[Point3<f64>], radius: f64, out: &mut Vec<Capsul
     }
 }
 
+/// The Douglas-Peucker simplification of a polyline: a subsequence of its points, first and
+/// last kept, such that every dropped point lies within `tolerance` of the segment that
+/// replaces it. Both polylines are then within `tolerance` of each other everywhere
+/// (Hausdorff distance), so the distance to either differs by at most `tolerance`.
+pub fn simplify_polyline(line: &[Point3<f64>], tolerance: f64) -> Vec<Point3<f64>> {
+    let n = line.len();
+    if n < 3 || tolerance.is_nan() || tolerance <= 0.0 {
+        return line.to_vec();
+    }
+    let mut keep = vec![false; n];
+    keep[0] = true;
+    keep[n - 1] = true;
+    let mut stack = vec![(0usize, n - 1)];
+    while let Some((a, b)) = stack.pop() {
+        if b <= a + 1 {
+            continue;
+        }
+        let (mut far, mut worst) = (a, -1.0);
+        for i in a + 1..b {
+            let d = segment_distance(&line[i], &line[a], &line[b]);
+            if d > worst {
+                worst = d;
+                far = i;
+            }
+        }
+        if worst > tolerance {
+            keep[far] = true;
+            stack.push((a, far));
+            stack.push((far, b));
+        }
+    }
+    line.iter()
+        .zip(&keep)
+        .filter_map(|(p, &k)| k.then_some(*p))
+        .collect()
+}
+
 /// Samples the capsule-union field (see the [module docs](self)) on a grid of the given
 /// spacing covering all capsules with two spare cells on every side.
 ///
@@ -156,12 +193,23 @@ pub fn capsule_field(
             )
         })
         .collect();
+    // Per capsule: a, b - a, 1 / |b - a|^2 (0 for a sphere).
+    let pre: Vec<(Vector3<f64>, Vector3<f64>, f64)> = capsules
+        .iter()
+        .map(|c| {
+            let ab = c.b - c.a;
+            let l2 = ab.norm_squared();
+            (c.a.coords, ab, if l2 > 0.0 { 1.0 / l2 } else { 0.0 })
+        })
+        .collect();
     grid.values
         .par_chunks_mut(nx * ny)
         .enumerate()
         .for_each(|(k, slice)| {
             let z = origin.z + spacing * k as f64;
-            for (c, &(z0, z1, [x0, x1, y0, y1])) in capsules.iter().zip(&ranges) {
+            for ((c, &(z0, z1, [x0, x1, y0, y1])), &(a, ab, inv)) in
+                capsules.iter().zip(&ranges).zip(&pre)
+            {
                 if k < z0 || k > z1 {
                     continue;
                 }
@@ -169,10 +217,13 @@ pub fn capsule_field(
                     let y = origin.y + spacing * j as f64;
                     let row = &mut slice[nx * j..nx * (j + 1)];
                     for (i, v) in row.iter_mut().enumerate().take(x1 + 1).skip(x0) {
-                        let p = Point3::new(origin.x + spacing * i as f64, y, z);
-                        let d = segment_distance(&p, &c.a, &c.b) - c.radius;
-                        if d < *v {
-                            *v = d;
+                        let ap = Vector3::new(origin.x + spacing * i as f64, y, z) - a;
+                        let t = (ap.dot(&ab) * inv).clamp(0.0, 1.0);
+                        let d2 = (ap - t * ab).norm_squared();
+                        // Only take the root where it can improve the sample.
+                        let reach = *v + c.radius;
+                        if reach > 0.0 && d2 < reach * reach {
+                            *v = d2.sqrt() - c.radius;
                         }
                     }
                 }
@@ -221,6 +272,34 @@ mod tests {
         assert_eq!(segment_distance(&Point3::new(-3.0, 4.0, 0.0), &a, &b), 5.0);
         assert_eq!(segment_distance(&Point3::new(5.0, 0.0, 4.0), &a, &b), 5.0);
         assert_eq!(segment_distance(&Point3::new(0.0, 0.0, 1.0), &a, &a), 1.0);
+    }
+
+    #[test]
+    fn simplification_stays_within_tolerance() {
+        let line: Vec<Point3<f64>> = (0..400)
+            .map(|i| {
+                let t = i as f64 * 0.01;
+                Point3::new(t.cos(), (2.0 * t).sin() * 0.5, 0.001 * (37.0 * t).sin())
+            })
+            .collect();
+        let tol = 0.002;
+        let s = simplify_polyline(&line, tol);
+        assert!(s.len() < line.len() / 4, "{}", s.len());
+        assert_eq!((s[0], *s.last().unwrap()), (line[0], line[399]));
+        // Both ways, at the points and at segment midpoints.
+        for w in line.windows(2) {
+            let mid = Point3::from((w[0].coords + w[1].coords) * 0.5);
+            for p in [w[0], mid] {
+                assert!(polyline_distance(&p, &s) <= tol + 1e-12);
+            }
+        }
+        for w in s.windows(2) {
+            for k in 0..=10 {
+                let p = w[0] + (w[1] - w[0]) * (k as f64 / 10.0);
+                assert!(polyline_distance(&p, &line) <= tol + 1e-12);
+            }
+        }
+        assert_eq!(simplify_polyline(&line[..2], tol), line[..2].to_vec());
     }
 
     #[test]

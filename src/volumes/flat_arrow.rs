@@ -97,7 +97,8 @@ pub fn convex_hull_mesh(points: &[Point3<f64>]) -> Result<Mesh, String> {
     let (verts, tris) = try_convex_hull(&unique).map_err(|e| format!("{e:?}"))?;
     let mut mesh = Mesh::new(verts, tris);
     mesh.remove_unreferenced_vertices();
-    if !mesh.is_watertight() || !mesh.is_edge_manifold() {
+    let topo = mesh.topology();
+    if !topo.is_watertight() || !topo.is_edge_manifold() {
         return Err("the hull is not closed".into());
     }
     let v = mesh.signed_volume();

@@ -10,6 +10,8 @@
 //! sum at the minima; dynamic programming finds the exact optimum in `O(keys x frames)`, the
 //! earliest frames on ties.
 
+use nalgebra::Point3;
+
 use crate::motion::{BodyPart, Motion};
 
 use super::part_track::part_points;
@@ -86,6 +88,25 @@ impl Default for KeySource {
 /// for an empty pattern or a negative or non-finite time; [`VolumeError::BadKeys`] (take 0)
 /// when the motion is too short to hold the pattern with the gaps asked for.
 pub fn detect_keys(motion: &Motion, options: &KeyOptions) -> Result<Vec<usize>, VolumeError> {
+    let points = part_points(motion, options.part)
+        .map_err(|source| VolumeError::Part { take: 0, source })?;
+    detect_keys_in(&points, motion.frame_rate(), options).map_err(|e| match e {
+        VolumeError::BadKeys { take, message, .. } => VolumeError::BadKeys {
+            take,
+            source_name: motion.source.clone(),
+            message,
+        },
+        other => other,
+    })
+}
+
+/// [`detect_keys`] on a part's points sampled at `fps` frames per second (the source name
+/// of a `BadKeys` error is left empty for the caller to fill in).
+pub(crate) fn detect_keys_in(
+    points: &[Point3<f64>],
+    fps: f64,
+    options: &KeyOptions,
+) -> Result<Vec<usize>, VolumeError> {
     if options.pattern.is_empty() {
         return Err(VolumeError::BadOption {
             name: "pattern",
@@ -105,9 +126,6 @@ pub fn detect_keys(motion: &Motion, options: &KeyOptions) -> Result<Vec<usize>, 
             });
         }
     }
-    let fps = motion.frame_rate();
-    let points = part_points(motion, options.part)
-        .map_err(|source| VolumeError::Part { take: 0, source })?;
     let n = points.len();
     let raw: Vec<f64> = match options.signal {
         Signal::Height => points.iter().map(|p| p.z).collect(),
@@ -126,7 +144,7 @@ pub fn detect_keys(motion: &Motion, options: &KeyOptions) -> Result<Vec<usize>, 
     let gap = ((options.min_gap * fps).round() as usize).max(1);
     pick_pattern(&x, &options.pattern, gap).ok_or_else(|| VolumeError::BadKeys {
         take: 0,
-        source_name: motion.source.clone(),
+        source_name: String::new(),
         message: format!(
             "{n} frames cannot hold {} keys {:.3} s apart",
             options.pattern.len(),

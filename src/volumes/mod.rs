@@ -416,70 +416,6 @@ pub(crate) struct PlacedSet {
     pub anchor: Anchor,
 }
 
-/// Key frames for every take, checked: same count, in range, increasing.
-pub(crate) fn resolve_keys(
-    takes: &[Motion],
-    source: &KeySource,
-) -> Result<Vec<Vec<usize>>, VolumeError> {
-    let keys: Vec<Vec<usize>> = match source {
-        KeySource::Detect(o) => takes
-            .par_iter()
-            .enumerate()
-            .map(|(i, m)| {
-                detect_keys(m, o).map_err(|e| match e {
-                    VolumeError::BadKeys {
-                        source_name,
-                        message,
-                        ..
-                    } => VolumeError::BadKeys {
-                        take: i,
-                        source_name,
-                        message,
-                    },
-                    VolumeError::Part { source, .. } => VolumeError::Part { take: i, source },
-                    other => other,
-                })
-            })
-            .collect::<Result<_, _>>()?,
-        KeySource::Explicit(k) => {
-            if k.len() != takes.len() {
-                return Err(VolumeError::BadKeys {
-                    take: k.len().min(takes.len()),
-                    source_name: takes
-                        .get(k.len().min(takes.len().saturating_sub(1)))
-                        .map_or(String::new(), |m| m.source.clone()),
-                    message: format!("{} key lists given for {} takes", k.len(), takes.len()),
-                });
-            }
-            k.clone()
-        }
-    };
-    let count = keys.first().map_or(0, Vec::len);
-    for (i, (k, m)) in keys.iter().zip(takes).enumerate() {
-        let bad = |message: String| VolumeError::BadKeys {
-            take: i,
-            source_name: m.source.clone(),
-            message,
-        };
-        if k.is_empty() {
-            return Err(bad("no key timings".into()));
-        }
-        if k.len() != count {
-            return Err(bad(format!("{} keys, but take 0 has {count}", k.len())));
-        }
-        if let Some(&f) = k.iter().find(|&&f| f >= m.frame_count()) {
-            return Err(bad(format!(
-                "key frame {f} is past the take's {} frames",
-                m.frame_count()
-            )));
-        }
-        if k.windows(2).any(|w| w[1] <= w[0]) {
-            return Err(bad(format!("key frames {k:?} are not increasing")));
-        }
-    }
-    Ok(keys)
-}
-
 /// Keys, forward kinematics and placement of a set. With `anchor` the takes are placed on
 /// it (comparison); without, on the first take's own stance.
 pub(crate) fn place_set(
@@ -491,17 +427,17 @@ pub(crate) fn place_set(
     if takes.is_empty() {
         return Err(VolumeError::NoTakes);
     }
-    if let Some((i, m)) = takes.iter().enumerate().find(|(_, m)| m.frame_count() < 2) {
-        return Err(VolumeError::BadTake {
-            take: i,
-            source_name: m.source.clone(),
-            message: format!("{} frames; a take needs at least 2", m.frame_count()),
-        });
+    if let KeySource::Explicit(k) = &options.keys {
+        if k.len() != takes.len() {
+            return Err(VolumeError::BadKeys {
+                take: 0,
+                source_name: takes[0].source.clone(),
+                message: format!("{} key lists given for {} takes", k.len(), takes.len()),
+            });
+        }
     }
-    let keys = resolve_keys(takes, &options.keys)?;
     let build = |i: usize, a: Option<&Anchor>| {
-        part_track::take_tracks(&takes[i], parts, keys[i].clone(), a)
-            .map_err(|source| VolumeError::Part { take: i, source })
+        part_track::take_tracks(&takes[i], i, parts, &options.keys, a)
     };
     let aligned = options.alignment == Alignment::FirstKey;
     let (anchor, first) = match anchor {
@@ -517,7 +453,20 @@ pub(crate) fn place_set(
         .into_par_iter()
         .map(|i| build(i, target).map(|(t, _)| t))
         .collect::<Result<_, _>>()?;
-    let tracks = first.into_iter().chain(rest).collect();
+    let tracks: Vec<TakeTracks> = first.into_iter().chain(rest).collect();
+    let count = tracks[0].keys.len();
+    if let Some((i, t)) = tracks
+        .iter()
+        .enumerate()
+        .find(|(_, t)| t.keys.len() != count)
+    {
+        return Err(VolumeError::BadKeys {
+            take: i,
+            source_name: takes[i].source.clone(),
+            message: format!("{} keys, but take 0 has {count}", t.keys.len()),
+        });
+    }
+    let keys = tracks.iter().map(|t| t.keys.clone()).collect();
     Ok(PlacedSet {
         tracks,
         keys,
@@ -598,7 +547,15 @@ pub(crate) fn tube(
     capsule_solid(&caps, voxel, what)
 }
 
+/// How far (as a fraction of the voxel) the trajectories are simplified before the spatial
+/// volumes are sampled ([`capsule_field::simplify_polyline`]): 0.02 voxel (1 mm at 5 cm).
+/// The field, and so the raw surface, moves by at most that much from eq. 4's; every sample
+/// stays at least `radius - 0.02 voxel` inside. Comparisons measure against the exact
+/// trajectories.
+pub const SIMPLIFY_TOLERANCE: f64 = 0.02;
+
 /// The spatial volume of one part: the raw marching-cubes surface and its smoothed copy.
+/// The trajectories are simplified first by [`SIMPLIFY_TOLERANCE`] voxels.
 ///
 /// # Errors
 /// As [`capsule_field`].
@@ -611,7 +568,8 @@ pub fn spatial_volume(
 ) -> Result<(Mesh, Mesh), VolumeError> {
     let mut caps = Vec::with_capacity(trajectories.iter().map(Vec::len).sum());
     for t in trajectories {
-        capsule_field::polyline_capsules(t, radius, &mut caps);
+        let line = capsule_field::simplify_polyline(t, SIMPLIFY_TOLERANCE * voxel);
+        capsule_field::polyline_capsules(&line, radius, &mut caps);
     }
     let grid = capsule_field(&caps, voxel, what)?;
     let raw = marching_cubes(&grid, 0.0).mesh;

@@ -34,7 +34,10 @@
 
 use nalgebra::{Isometry3, Point3, Rotation3, Translation3, UnitQuaternion, Vector3};
 
-use crate::motion::{BodyPart, Motion, MotionError, Skeleton};
+use crate::motion::{BodyPart, Bone, Motion, MotionError, Skeleton};
+
+use super::keys::{detect_keys_in, KeySource};
+use super::VolumeError;
 
 /// How the takes of a set are placed relative to each other before volumes are built.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -70,9 +73,13 @@ pub(crate) struct PartRig {
 
 impl PartRig {
     pub(crate) fn new(skeleton: &Skeleton, part: BodyPart) -> Result<PartRig, MotionError> {
-        let bone = skeleton.bone(part)?;
+        Ok(PartRig::from_bone(skeleton, skeleton.bone(part)?))
+    }
+
+    pub(crate) fn from_bone(skeleton: &Skeleton, bone: Bone) -> PartRig {
+        let part = bone.part;
         let parent = |j: usize| skeleton.joints[j].parent.unwrap_or(j);
-        Ok(match part {
+        match part {
             BodyPart::Pelvis => PartRig {
                 a: bone.start,
                 b: bone.end,
@@ -93,7 +100,7 @@ impl PartRig {
                 b: bone.start,
                 orient: bone.start,
             },
-        })
+        }
     }
 
     pub(crate) fn point(&self, joints: &[Point3<f64>]) -> Point3<f64> {
@@ -134,14 +141,21 @@ pub(crate) fn part_points(
 }
 
 /// The body's forward and up axes in the rest pose (world axes, unit length).
+#[cfg(test)]
 pub(crate) fn rest_axes(motion: &Motion) -> Result<(Vector3<f64>, Vector3<f64>), MotionError> {
-    let pelvis = motion.skeleton.bone(BodyPart::Pelvis)?;
+    Ok(rest_axes_of(
+        motion,
+        &motion.skeleton.bone(BodyPart::Pelvis)?,
+    ))
+}
+
+fn rest_axes_of(motion: &Motion, pelvis: &Bone) -> (Vector3<f64>, Vector3<f64>) {
     let rest = motion.rest_positions();
     let up = Vector3::z();
     let mut left = rest[pelvis.start] - rest[pelvis.end];
     left.z = 0.0;
     let left = left.try_normalize(1e-12).unwrap_or_else(Vector3::y);
-    Ok((left.cross(&up), up))
+    (left.cross(&up), up)
 }
 
 /// One take's tracks of the chosen parts, placed by the set's alignment.
@@ -219,20 +233,38 @@ fn stance(joints: &[Point3<f64>], pelvis: &PartRig) -> (Point3<f64>, f64) {
     (pelvis.point(joints), d.y.atan2(d.x))
 }
 
-/// Builds the tracks of one take: forward kinematics, part points and orientations, then
-/// the placement moving `stance at keys[0]` onto `anchor` (when given).
+/// Builds the tracks of take number `take`: forward kinematics (once), its key frames
+/// (given or detected, checked to be in range and increasing), part points and orientations,
+/// then the placement moving its stance at the first key onto `anchor` (when given).
 pub(crate) fn take_tracks(
     motion: &Motion,
+    take: usize,
     parts: &[BodyPart],
-    keys: Vec<usize>,
+    key_source: &KeySource,
     anchor: Option<&Anchor>,
-) -> Result<(TakeTracks, Anchor), MotionError> {
+) -> Result<(TakeTracks, Anchor), VolumeError> {
     let skel = &motion.skeleton;
+    let part_err = |source: MotionError| VolumeError::Part { take, source };
+    let keys_err = |message: String| VolumeError::BadKeys {
+        take,
+        source_name: motion.source.clone(),
+        message,
+    };
+    if motion.frame_count() < 2 {
+        return Err(VolumeError::BadTake {
+            take,
+            source_name: motion.source.clone(),
+            message: format!("{} frames; a take needs at least 2", motion.frame_count()),
+        });
+    }
+    // One search of the skeleton for all canonical parts (naming rules are not cheap).
+    let all = skel.bones(&BodyPart::ALL).map_err(part_err)?;
+    let bone = |p: BodyPart| all[BodyPart::ALL.iter().position(|&q| q == p).unwrap_or(0)];
     let rigs: Vec<PartRig> = parts
         .iter()
-        .map(|&p| PartRig::new(skel, p))
-        .collect::<Result<_, _>>()?;
-    let pelvis = PartRig::new(skel, BodyPart::Pelvis)?;
+        .map(|&p| PartRig::from_bone(skel, bone(p)))
+        .collect();
+    let pelvis = PartRig::from_bone(skel, bone(BodyPart::Pelvis));
     let poses = motion.all_joint_transforms();
     let mut joints: Vec<Vec<Point3<f64>>> = poses
         .iter()
@@ -242,7 +274,32 @@ pub(crate) fn take_tracks(
                 .collect()
         })
         .collect();
-    let key0 = keys.first().copied().unwrap_or(0).min(joints.len() - 1);
+    let keys = match key_source {
+        KeySource::Detect(o) => {
+            let rig = PartRig::from_bone(skel, bone(o.part));
+            let points: Vec<Point3<f64>> = joints.iter().map(|j| rig.point(j)).collect();
+            detect_keys_in(&points, motion.frame_rate(), o).map_err(|e| match e {
+                VolumeError::BadKeys { message, .. } => keys_err(message),
+                other => other,
+            })?
+        }
+        KeySource::Explicit(lists) => lists.get(take).cloned().ok_or_else(|| {
+            keys_err(format!("no key list for this take ({} given)", lists.len()))
+        })?,
+    };
+    if keys.is_empty() {
+        return Err(keys_err("no key timings".into()));
+    }
+    if let Some(&f) = keys.iter().find(|&&f| f >= motion.frame_count()) {
+        return Err(keys_err(format!(
+            "key frame {f} is past the take's {} frames",
+            motion.frame_count()
+        )));
+    }
+    if keys.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(keys_err(format!("key frames {keys:?} are not increasing")));
+    }
+    let key0 = keys[0];
     let own = {
         let (position, heading) = stance(&joints[key0], &pelvis);
         Anchor { position, heading }
@@ -284,13 +341,9 @@ pub(crate) fn take_tracks(
         .enumerate()
         .filter_map(|(i, j)| j.parent.map(|p| (p, i)))
         .collect();
-    let pose_segments = skel
-        .bones(&BodyPart::ALL)?
-        .iter()
-        .map(|b| (b.start, b.end))
-        .collect();
-    let head = skel.bone(BodyPart::Head).ok().map(|b| (b.start, b.end));
-    let (forward, up) = rest_axes(motion)?;
+    let pose_segments = all.iter().map(|b| (b.start, b.end)).collect();
+    let head = Some(bone(BodyPart::Head)).map(|b| (b.start, b.end));
+    let (forward, up) = rest_axes_of(motion, &bone(BodyPart::Pelvis));
     Ok((
         TakeTracks {
             joints,
@@ -342,7 +395,14 @@ mod tests {
             position: Point3::new(1.0, 2.0, 3.0),
             heading: 0.7,
         };
-        let (t, own) = take_tracks(&m, &[BodyPart::Pelvis], vec![40], Some(&anchor)).unwrap();
+        let (t, own) = take_tracks(
+            &m,
+            0,
+            &[BodyPart::Pelvis],
+            &KeySource::Explicit(vec![vec![40]]),
+            Some(&anchor),
+        )
+        .unwrap();
         let pelvis = PartRig::new(&m.skeleton, BodyPart::Pelvis).unwrap();
         let (p, h) = stance(&t.joints[40], &pelvis);
         assert!((p.x - 1.0).abs() < 1e-9 && (p.y - 2.0).abs() < 1e-9);
@@ -358,7 +418,14 @@ mod tests {
     #[test]
     fn time_warp_hits_the_knots() {
         let m = default_motion();
-        let (t, _) = take_tracks(&m, &[BodyPart::Head], vec![50, 200], None).unwrap();
+        let (t, _) = take_tracks(
+            &m,
+            0,
+            &[BodyPart::Head],
+            &KeySource::Explicit(vec![vec![50, 200]]),
+            None,
+        )
+        .unwrap();
         let last = (m.frame_count() - 1) as f64;
         assert_eq!(t.frame_at(0.0), 0.0);
         assert_eq!(t.frame_at(1.0), 50.0);
