@@ -26,7 +26,7 @@ use crate::motion::Motion;
 
 use super::capsule_field::segment_distance;
 use super::{
-    choose_keyposes, colours, part_label, place_set, stick_figure, tube, Alignment, MotionVolumes,
+    choose_keyposes, colours, part_label, place_set, stick_figure, tube, MotionVolumes,
     VolumeError, VolumeOptions,
 };
 
@@ -215,13 +215,8 @@ pub fn compare(
     let mut opts = options.clone();
     opts.alignment = reference.options.alignment;
     opts.parts.clone_from(&parts);
-    let anchor = (reference.options.alignment == Alignment::FirstKey).then_some(&reference.anchor);
-    let set = place_set(
-        other,
-        &opts,
-        &parts,
-        Some(anchor.unwrap_or(&reference.anchor)),
-    )?;
+    // Placed on the reference's anchor (moved only when the reference was aligned).
+    let set = place_set(other, &opts, &parts, Some(&reference.anchor))?;
     let ref_keys = reference.keys.first().map_or(0, Vec::len);
     if set.keys[0].len() != ref_keys {
         return Err(VolumeError::BadKeys {

@@ -861,6 +861,34 @@ mod tests {
         }
     }
 
+    /// A set compared with itself is inside everywhere, at distance 0.
+    #[test]
+    fn a_set_matches_itself() {
+        let base = default_motion();
+        let mut other = base.clone();
+        let s = 1.0 / other.metres_per_unit();
+        for row in &mut other.frames {
+            row[2] += 0.3 * s; // a different start place; the alignment removes it
+        }
+        let o = VolumeOptions {
+            outputs: Outputs {
+                volumes: true,
+                keyposes: false,
+                tubes: false,
+                arrows: false,
+                hulls: false,
+            },
+            ..VolumeOptions::default()
+        };
+        let v = motion_volumes(&[base.clone(), other.clone()], &o).unwrap();
+        let c = compare(&v, &[other, base], &o).unwrap();
+        for p in &c.report.parts {
+            assert!(p.overall.max_distance < 1e-9, "{}: {:?}", p.name, p.overall);
+            assert_eq!(p.keys.len(), 3);
+        }
+        assert!(c.scene.parts.is_empty());
+    }
+
     /// Three takes of the bundled jump, two of them shifted sideways and raised a little:
     /// every sample inside its raw volume (winding number), every hull holding its corners,
     /// every solid closed.

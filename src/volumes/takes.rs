@@ -244,6 +244,39 @@ mod tests {
     }
 
     #[test]
+    fn segments_a_clip_of_three_jumps() {
+        // The bundled jump three times over: three takes, one jump each, in order.
+        let one = crate::motion::default_motion();
+        let mut m = one.clone();
+        let n = one.frame_count();
+        for _ in 0..2 {
+            m.frames.extend(one.frames.iter().cloned());
+        }
+        let ranges = segment_repeats(&m, &SegmentOptions::default()).unwrap();
+        assert_eq!(ranges.len(), 3, "{ranges:?}");
+        let z: Vec<f64> = part_points(&m, BodyPart::Pelvis)
+            .unwrap()
+            .iter()
+            .map(|p| p.z)
+            .collect();
+        let apex = (0..n).max_by(|&a, &b| z[a].total_cmp(&z[b])).unwrap();
+        for (k, r) in ranges.iter().enumerate() {
+            assert!(
+                r.contains(&(apex + k * n)),
+                "{k}: {r:?} misses {}",
+                apex + k * n
+            );
+        }
+        assert!(ranges.windows(2).all(|w| w[0].end <= w[1].start));
+        // A still clip has no repeats.
+        let mut still = one.clone();
+        still.frames = vec![one.frames[0].clone(); 200];
+        assert!(segment_repeats(&still, &SegmentOptions::default())
+            .unwrap()
+            .is_empty());
+    }
+
+    #[test]
     fn slices_takes_and_checks_ranges() {
         let m = crate::motion::default_motion();
         let takes = takes_from_ranges(&m, &[0..10, 100..150]).unwrap();
