@@ -1,5 +1,5 @@
 //! Solids as unions of capsules (segments with a radius), sampled as a signed distance on a
-//! grid and meshed by [`marching_cubes`](crate::mesh::marching_cubes): the spatial volumes
+//! grid and meshed by [`marching_cubes`]: the spatial volumes
 //! (eq. 4 with trajectories taken as segments), the centre-trajectory tubes and the stick
 //! figures all come from here, so they are closed, edge-manifold and outward by
 //! construction.

@@ -12,9 +12,9 @@
 //!    [`Alignment`] (pelvis and heading matched at the first key by default) and lined up in
 //!    time piecewise linearly between their keys (see [`part_track`]'s docs below).
 //! 2. **Keyposes** ([`keypose_select`]): at each key, the primary pose (eq. 1) and `m`
-//!    secondary poses (eq. 3) from the pose distance of eq. 2 ([`pose_distance`]: mean
+//!    secondary poses (eq. 3) from the pose distance of eq. 2 ([`pose_distance()`]: mean
 //!    distance of the 16 canonical segments' midpoints after Kabsch alignment).
-//! 3. **Spatial volumes** (eq. 4, [`capsule_field`]): all points within `radius` of any
+//! 3. **Spatial volumes** (eq. 4, [`mod@capsule_field`]): all points within `radius` of any
 //!    take's trajectory of a part, the trajectory taken as segments between frames, sampled on
 //!    a grid of `voxel` spacing, meshed by marching cubes and smoothed ([`Smoothing`]).
 //! 4. **Centre trajectory** per part: the take whose part point is nearest (summed over the
@@ -26,7 +26,7 @@
 //! 6. **Output**: a [`Scene`] with one [`Part`] per volume, keypose, tube, arrow set and hull
 //!    set, coloured per part and per set ([`colours`]), plus the structured results.
 //!
-//! Comparison ([`compare`]) places another set like the reference, measures each of its
+//! Comparison ([`compare()`]) places another set like the reference, measures each of its
 //! samples against the reference volume of the same part, and reports per part and key timing
 //! how far outside it goes ([`ComparisonReport`]).
 //!
@@ -51,14 +51,14 @@
 
 pub mod capsule_field;
 pub mod colours;
-mod compare;
+pub mod compare;
 mod error;
 pub mod flat_arrow;
 pub mod keypose_select;
-mod keys;
+pub mod keys;
 pub mod part_track;
 pub mod pose_distance;
-mod takes;
+pub mod takes;
 
 use nalgebra::Point3;
 use rayon::prelude::*;
@@ -68,7 +68,9 @@ use crate::mesh::{laplacian_smooth, marching_cubes, taubin_smooth, Mesh, Part, S
 use crate::motion::{BodyPart, Motion};
 
 pub use capsule_field::{capsule_field, capsule_solid, Capsule, MAX_GRID_SAMPLES};
-pub use compare::{compare, Comparison, ComparisonReport, Deviation, PartDeviation};
+pub use compare::{
+    compare, Comparison, ComparisonReport, Deviation, PartDeviation, REPORT_THRESHOLD,
+};
 pub use error::VolumeError;
 pub use flat_arrow::{arrow_corners, convex_contains, convex_hull_mesh, ArrowSize};
 pub use keypose_select::{select_keyposes, KeyposeChoice, DEFAULT_BRUTE_FORCE_LIMIT};
@@ -181,7 +183,7 @@ impl Default for Outputs {
     }
 }
 
-/// Parameters of [`motion_volumes`] and [`compare`]. Lengths in metres.
+/// Parameters of [`motion_volumes`] and [`compare()`]. Lengths in metres.
 #[derive(Clone, Debug, PartialEq)]
 pub struct VolumeOptions {
     /// Body parts with volumes, tubes, arrows and hulls. Default [`DEFAULT_PARTS`].
@@ -558,7 +560,7 @@ pub const SIMPLIFY_TOLERANCE: f64 = 0.02;
 /// The trajectories are simplified first by [`SIMPLIFY_TOLERANCE`] voxels.
 ///
 /// # Errors
-/// As [`capsule_field`].
+/// As [`capsule_field()`].
 pub fn spatial_volume(
     trajectories: &[Vec<Point3<f64>>],
     radius: f64,

@@ -4,7 +4,7 @@
 //!
 //! # Part points
 //!
-//! From the part's [`Bone`](crate::motion::Bone) (`start`, `end` joints):
+//! From the part's [`Bone`] (`start`, `end` joints):
 //!
 //! | part | point | orientation joint |
 //! |---|---|---|
