@@ -5,6 +5,8 @@
 //!
 //! - `spatial_volumes_8x7`: the 7 spatial volumes (capsule field, marching cubes, Taubin)
 //!   from ready trajectories;
+//! - `step_capsule_field_8x7`, `step_marching_cubes_8x7`, `step_smoothing_8x7`: its three
+//!   steps alone;
 //! - `motion_volumes_8x7_volumes_hulls`: the whole analysis (forward kinematics, key
 //!   detection, keyposes, spatial volumes, centre trajectories, arrows and orientational
 //!   hulls), without the printable stick figures and tubes;
@@ -15,10 +17,12 @@ use std::path::Path;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use mosculp::mesh::marching_cubes;
 use mosculp::motion::{default_motion, read_bvh, Motion};
+use mosculp::volumes::capsule_field::simplify_polyline;
 use mosculp::volumes::{
-    motion_volumes, segment_repeats, spatial_volume, takes_from_ranges, Outputs, SegmentOptions,
-    VolumeOptions,
+    capsule_field, motion_volumes, segment_repeats, spatial_volume, takes_from_ranges, Capsule,
+    Outputs, SegmentOptions, VolumeOptions, SIMPLIFY_TOLERANCE,
 };
 use rayon::prelude::*;
 
@@ -79,6 +83,64 @@ fn bench(c: &mut Criterion) {
                 .map(|t| spatial_volume(t, o.radius, o.voxel, &o.smoothing, "bench"))
                 .collect::<Result<Vec<_>, _>>()
                 .map(|v| v.len())
+        })
+    });
+    // The three steps of a spatial volume, for the profile.
+    let capsules: Vec<Vec<Capsule>> = trajectories
+        .iter()
+        .map(|t| {
+            t.iter()
+                .map(|line| simplify_polyline(line, SIMPLIFY_TOLERANCE * o.voxel))
+                .flat_map(|line| {
+                    line.windows(2)
+                        .map(|w| Capsule::new(w[0], w[1], o.radius))
+                        .collect::<Vec<_>>()
+                })
+                .collect()
+        })
+        .collect();
+    g.bench_function("step_capsule_field_8x7", |b| {
+        b.iter(|| {
+            capsules
+                .par_iter()
+                .map(|c| capsule_field(c, o.voxel, "bench").map(|g| g.values.len()))
+                .collect::<Result<Vec<_>, _>>()
+        })
+    });
+    let grids: Vec<_> = capsules
+        .iter()
+        .map(|c| capsule_field(c, o.voxel, "bench").expect("grid"))
+        .collect();
+    eprintln!(
+        "grids: {:?}",
+        grids.iter().map(|g| g.dims).collect::<Vec<_>>()
+    );
+    g.bench_function("step_marching_cubes_8x7", |b| {
+        b.iter(|| {
+            grids
+                .par_iter()
+                .map(|g| marching_cubes(g, 0.0).mesh.triangle_count())
+                .sum::<usize>()
+        })
+    });
+    let meshes: Vec<_> = grids.iter().map(|g| marching_cubes(g, 0.0).mesh).collect();
+    eprintln!(
+        "triangles: {:?}",
+        meshes
+            .iter()
+            .map(|m| m.triangle_count())
+            .collect::<Vec<_>>()
+    );
+    g.bench_function("step_smoothing_8x7", |b| {
+        b.iter(|| {
+            meshes
+                .par_iter()
+                .map(|m| {
+                    let mut m = m.clone();
+                    o.smoothing.apply(&mut m);
+                    m.positions.len()
+                })
+                .sum::<usize>()
         })
     });
     g.bench_function("motion_volumes_8x7_volumes_hulls", |b| {

@@ -12,9 +12,9 @@
 //!    [`Alignment`] (pelvis and heading matched at the first key by default) and lined up in
 //!    time piecewise linearly between their keys (see [`part_track`]'s docs below).
 //! 2. **Keyposes** ([`keypose_select`]): at each key, the primary pose (eq. 1) and `m`
-//!    secondary poses (eq. 3) from the pose distance of eq. 2 ([`pose_distance`]: mean
+//!    secondary poses (eq. 3) from the pose distance of eq. 2 ([`pose_distance()`]: mean
 //!    distance of the 16 canonical segments' midpoints after Kabsch alignment).
-//! 3. **Spatial volumes** (eq. 4, [`capsule_field`]): all points within `radius` of any
+//! 3. **Spatial volumes** (eq. 4, [`mod@capsule_field`]): all points within `radius` of any
 //!    take's trajectory of a part, the trajectory taken as segments between frames, sampled on
 //!    a grid of `voxel` spacing, meshed by marching cubes and smoothed ([`Smoothing`]).
 //! 4. **Centre trajectory** per part: the take whose part point is nearest (summed over the
@@ -26,7 +26,7 @@
 //! 6. **Output**: a [`Scene`] with one [`Part`] per volume, keypose, tube, arrow set and hull
 //!    set, coloured per part and per set ([`colours`]), plus the structured results.
 //!
-//! Comparison ([`compare`]) places another set like the reference, measures each of its
+//! Comparison ([`compare()`]) places another set like the reference, measures each of its
 //! samples against the reference volume of the same part, and reports per part and key timing
 //! how far outside it goes ([`ComparisonReport`]).
 //!
@@ -51,14 +51,14 @@
 
 pub mod capsule_field;
 pub mod colours;
-mod compare;
+pub mod compare;
 mod error;
 pub mod flat_arrow;
 pub mod keypose_select;
-mod keys;
+pub mod keys;
 pub mod part_track;
 pub mod pose_distance;
-mod takes;
+pub mod takes;
 
 use nalgebra::Point3;
 use rayon::prelude::*;
@@ -68,7 +68,9 @@ use crate::mesh::{laplacian_smooth, marching_cubes, taubin_smooth, Mesh, Part, S
 use crate::motion::{BodyPart, Motion};
 
 pub use capsule_field::{capsule_field, capsule_solid, Capsule, MAX_GRID_SAMPLES};
-pub use compare::{compare, Comparison, ComparisonReport, Deviation, PartDeviation};
+pub use compare::{
+    compare, Comparison, ComparisonReport, Deviation, PartDeviation, REPORT_THRESHOLD,
+};
 pub use error::VolumeError;
 pub use flat_arrow::{arrow_corners, convex_contains, convex_hull_mesh, ArrowSize};
 pub use keypose_select::{select_keyposes, KeyposeChoice, DEFAULT_BRUTE_FORCE_LIMIT};
@@ -181,7 +183,7 @@ impl Default for Outputs {
     }
 }
 
-/// Parameters of [`motion_volumes`] and [`compare`]. Lengths in metres.
+/// Parameters of [`motion_volumes`] and [`compare()`]. Lengths in metres.
 #[derive(Clone, Debug, PartialEq)]
 pub struct VolumeOptions {
     /// Body parts with volumes, tubes, arrows and hulls. Default [`DEFAULT_PARTS`].
@@ -416,70 +418,6 @@ pub(crate) struct PlacedSet {
     pub anchor: Anchor,
 }
 
-/// Key frames for every take, checked: same count, in range, increasing.
-pub(crate) fn resolve_keys(
-    takes: &[Motion],
-    source: &KeySource,
-) -> Result<Vec<Vec<usize>>, VolumeError> {
-    let keys: Vec<Vec<usize>> = match source {
-        KeySource::Detect(o) => takes
-            .par_iter()
-            .enumerate()
-            .map(|(i, m)| {
-                detect_keys(m, o).map_err(|e| match e {
-                    VolumeError::BadKeys {
-                        source_name,
-                        message,
-                        ..
-                    } => VolumeError::BadKeys {
-                        take: i,
-                        source_name,
-                        message,
-                    },
-                    VolumeError::Part { source, .. } => VolumeError::Part { take: i, source },
-                    other => other,
-                })
-            })
-            .collect::<Result<_, _>>()?,
-        KeySource::Explicit(k) => {
-            if k.len() != takes.len() {
-                return Err(VolumeError::BadKeys {
-                    take: k.len().min(takes.len()),
-                    source_name: takes
-                        .get(k.len().min(takes.len().saturating_sub(1)))
-                        .map_or(String::new(), |m| m.source.clone()),
-                    message: format!("{} key lists given for {} takes", k.len(), takes.len()),
-                });
-            }
-            k.clone()
-        }
-    };
-    let count = keys.first().map_or(0, Vec::len);
-    for (i, (k, m)) in keys.iter().zip(takes).enumerate() {
-        let bad = |message: String| VolumeError::BadKeys {
-            take: i,
-            source_name: m.source.clone(),
-            message,
-        };
-        if k.is_empty() {
-            return Err(bad("no key timings".into()));
-        }
-        if k.len() != count {
-            return Err(bad(format!("{} keys, but take 0 has {count}", k.len())));
-        }
-        if let Some(&f) = k.iter().find(|&&f| f >= m.frame_count()) {
-            return Err(bad(format!(
-                "key frame {f} is past the take's {} frames",
-                m.frame_count()
-            )));
-        }
-        if k.windows(2).any(|w| w[1] <= w[0]) {
-            return Err(bad(format!("key frames {k:?} are not increasing")));
-        }
-    }
-    Ok(keys)
-}
-
 /// Keys, forward kinematics and placement of a set. With `anchor` the takes are placed on
 /// it (comparison); without, on the first take's own stance.
 pub(crate) fn place_set(
@@ -491,17 +429,17 @@ pub(crate) fn place_set(
     if takes.is_empty() {
         return Err(VolumeError::NoTakes);
     }
-    if let Some((i, m)) = takes.iter().enumerate().find(|(_, m)| m.frame_count() < 2) {
-        return Err(VolumeError::BadTake {
-            take: i,
-            source_name: m.source.clone(),
-            message: format!("{} frames; a take needs at least 2", m.frame_count()),
-        });
+    if let KeySource::Explicit(k) = &options.keys {
+        if k.len() != takes.len() {
+            return Err(VolumeError::BadKeys {
+                take: 0,
+                source_name: takes[0].source.clone(),
+                message: format!("{} key lists given for {} takes", k.len(), takes.len()),
+            });
+        }
     }
-    let keys = resolve_keys(takes, &options.keys)?;
     let build = |i: usize, a: Option<&Anchor>| {
-        part_track::take_tracks(&takes[i], parts, keys[i].clone(), a)
-            .map_err(|source| VolumeError::Part { take: i, source })
+        part_track::take_tracks(&takes[i], i, parts, &options.keys, a)
     };
     let aligned = options.alignment == Alignment::FirstKey;
     let (anchor, first) = match anchor {
@@ -517,7 +455,20 @@ pub(crate) fn place_set(
         .into_par_iter()
         .map(|i| build(i, target).map(|(t, _)| t))
         .collect::<Result<_, _>>()?;
-    let tracks = first.into_iter().chain(rest).collect();
+    let tracks: Vec<TakeTracks> = first.into_iter().chain(rest).collect();
+    let count = tracks[0].keys.len();
+    if let Some((i, t)) = tracks
+        .iter()
+        .enumerate()
+        .find(|(_, t)| t.keys.len() != count)
+    {
+        return Err(VolumeError::BadKeys {
+            take: i,
+            source_name: takes[i].source.clone(),
+            message: format!("{} keys, but take 0 has {count}", t.keys.len()),
+        });
+    }
+    let keys = tracks.iter().map(|t| t.keys.clone()).collect();
     Ok(PlacedSet {
         tracks,
         keys,
@@ -598,10 +549,18 @@ pub(crate) fn tube(
     capsule_solid(&caps, voxel, what)
 }
 
+/// How far (as a fraction of the voxel) the trajectories are simplified before the spatial
+/// volumes are sampled ([`capsule_field::simplify_polyline`]): 0.02 voxel (1 mm at 5 cm).
+/// The field, and so the raw surface, moves by at most that much from eq. 4's; every sample
+/// stays at least `radius - 0.02 voxel` inside. Comparisons measure against the exact
+/// trajectories.
+pub const SIMPLIFY_TOLERANCE: f64 = 0.02;
+
 /// The spatial volume of one part: the raw marching-cubes surface and its smoothed copy.
+/// The trajectories are simplified first by [`SIMPLIFY_TOLERANCE`] voxels.
 ///
 /// # Errors
-/// As [`capsule_field`].
+/// As [`capsule_field()`].
 pub fn spatial_volume(
     trajectories: &[Vec<Point3<f64>>],
     radius: f64,
@@ -611,7 +570,8 @@ pub fn spatial_volume(
 ) -> Result<(Mesh, Mesh), VolumeError> {
     let mut caps = Vec::with_capacity(trajectories.iter().map(Vec::len).sum());
     for t in trajectories {
-        capsule_field::polyline_capsules(t, radius, &mut caps);
+        let line = capsule_field::simplify_polyline(t, SIMPLIFY_TOLERANCE * voxel);
+        capsule_field::polyline_capsules(&line, radius, &mut caps);
     }
     let grid = capsule_field(&caps, voxel, what)?;
     let raw = marching_cubes(&grid, 0.0).mesh;
@@ -901,6 +861,34 @@ mod tests {
                 "{what}"
             );
         }
+    }
+
+    /// A set compared with itself is inside everywhere, at distance 0.
+    #[test]
+    fn a_set_matches_itself() {
+        let base = default_motion();
+        let mut other = base.clone();
+        let s = 1.0 / other.metres_per_unit();
+        for row in &mut other.frames {
+            row[2] += 0.3 * s; // a different start place; the alignment removes it
+        }
+        let o = VolumeOptions {
+            outputs: Outputs {
+                volumes: true,
+                keyposes: false,
+                tubes: false,
+                arrows: false,
+                hulls: false,
+            },
+            ..VolumeOptions::default()
+        };
+        let v = motion_volumes(&[base.clone(), other.clone()], &o).unwrap();
+        let c = compare(&v, &[other, base], &o).unwrap();
+        for p in &c.report.parts {
+            assert!(p.overall.max_distance < 1e-9, "{}: {:?}", p.name, p.overall);
+            assert_eq!(p.keys.len(), 3);
+        }
+        assert!(c.scene.parts.is_empty());
     }
 
     /// Three takes of the bundled jump, two of them shifted sideways and raised a little:
