@@ -101,21 +101,13 @@ fn check(mesh: &Mesh) -> Result<(), String> {
     Ok(())
 }
 
-/// Area-weighted vertex normals (unit; +Z where a vertex touches only degenerate triangles).
-// TODO(render): use `Mesh::vertex_normals()` once the export branch lands on main.
+/// Area-weighted vertex normals from [`Mesh::vertex_normals`], with +Z where a vertex touches
+/// only degenerate triangles (that returns zero there; a shader needs a unit vector).
 fn vertex_normals(mesh: &Mesh) -> Vec<Vector3<f64>> {
-    let mut normals = vec![Vector3::zeros(); mesh.positions.len()];
-    for t in &mesh.triangles {
-        let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
-        let n = (b - a).cross(&(c - a)); // length = twice the area
-        for &i in t {
-            normals[i as usize] += n;
-        }
-    }
-    for n in &mut normals {
-        *n = n.try_normalize(1e-300).unwrap_or_else(Vector3::z);
-    }
-    normals
+    mesh.vertex_normals()
+        .into_iter()
+        .map(|n| n.try_normalize(1e-300).unwrap_or_else(Vector3::z))
+        .collect()
 }
 
 #[cfg(test)]
