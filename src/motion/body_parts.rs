@@ -423,6 +423,29 @@ const KNEE: &[&str] = &[
     "leg", "lowerleg", "loleg", "lowleg", "shin", "calf", "knee", "tibia", "crus",
 ];
 const THIGH: &[&str] = &["upleg", "upperleg", "thigh", "hip", "femur", "uleg"];
+
+/// Name lists of a three-joint limb (arm or leg), root to tip.
+struct LimbChain {
+    root: &'static [&'static str],
+    middle: &'static [&'static str],
+    tip: &'static [&'static str],
+    /// What the middle and tip joints are called in error messages.
+    words: [&'static str; 2],
+}
+
+const ARM_CHAIN: LimbChain = LimbChain {
+    root: UPPER_ARM,
+    middle: ELBOW,
+    tip: HAND,
+    words: ["elbow", "hand or wrist"],
+};
+
+const LEG_CHAIN: LimbChain = LimbChain {
+    root: THIGH,
+    middle: KNEE,
+    tip: FOOT,
+    words: ["knee", "foot or ankle"],
+};
 const HEAD: &[&str] = &["head", "skull"];
 const NECK: &[&str] = &["neck", "necklower", "neckupper", "neckbase"];
 const SPINE: &[&str] = &[
@@ -565,36 +588,41 @@ impl<'a> Finder<'a> {
 
     /// (shoulder, elbow, wrist) of one arm; missing shoulder/elbow fall back to parents.
     fn arm(&self, part: BodyPart, side: Side) -> Result<(usize, usize, usize), MotionError> {
-        let sw = Self::side_word(side);
-        let wrist = self.topmost(Some(side), HAND).ok_or_else(|| {
-            self.unknown(part, format!("no joint named like a {sw} hand or wrist"))
-        })?;
-        let elbow = self
-            .ancestor_named(wrist, Some(side), ELBOW)
-            .or_else(|| self.parent(wrist))
-            .ok_or_else(|| self.unknown(part, format!("the {sw} hand has no parent joint")))?;
-        let shoulder = self
-            .ancestor_named(elbow, Some(side), UPPER_ARM)
-            .or_else(|| self.parent(elbow))
-            .ok_or_else(|| self.unknown(part, format!("the {sw} elbow has no parent joint")))?;
-        Ok((shoulder, elbow, wrist))
+        self.limb_chain(part, side, &ARM_CHAIN)
     }
 
     /// (hip, knee, ankle) of one leg.
     fn leg(&self, part: BodyPart, side: Side) -> Result<(usize, usize, usize), MotionError> {
+        self.limb_chain(part, side, &LEG_CHAIN)
+    }
+
+    /// (root, middle, tip) joints of a three-joint limb: the tip is the topmost joint named
+    /// like `chain.tip` on `side`; middle and root are the nearest ancestors named like them,
+    /// else the plain parent (skeletons with unnamed or merged joints).
+    fn limb_chain(
+        &self,
+        part: BodyPart,
+        side: Side,
+        chain: &LimbChain,
+    ) -> Result<(usize, usize, usize), MotionError> {
         let sw = Self::side_word(side);
-        let ankle = self.topmost(Some(side), FOOT).ok_or_else(|| {
-            self.unknown(part, format!("no joint named like a {sw} foot or ankle"))
-        })?;
-        let knee = self
-            .ancestor_named(ankle, Some(side), KNEE)
-            .or_else(|| self.parent(ankle))
-            .ok_or_else(|| self.unknown(part, format!("the {sw} foot has no parent joint")))?;
-        let hip = self
-            .ancestor_named(knee, Some(side), THIGH)
-            .or_else(|| self.parent(knee))
-            .ok_or_else(|| self.unknown(part, format!("the {sw} knee has no parent joint")))?;
-        Ok((hip, knee, ankle))
+        let [middle_word, tip_word] = chain.words;
+        let tip = self
+            .topmost(Some(side), chain.tip)
+            .ok_or_else(|| self.unknown(part, format!("no joint named like a {sw} {tip_word}")))?;
+        let middle = self
+            .ancestor_named(tip, Some(side), chain.middle)
+            .or_else(|| self.parent(tip))
+            .ok_or_else(|| {
+                self.unknown(part, format!("the {sw} {tip_word} has no parent joint"))
+            })?;
+        let root = self
+            .ancestor_named(middle, Some(side), chain.root)
+            .or_else(|| self.parent(middle))
+            .ok_or_else(|| {
+                self.unknown(part, format!("the {sw} {middle_word} has no parent joint"))
+            })?;
+        Ok((root, middle, tip))
     }
 
     fn head(&self, part: BodyPart) -> Result<usize, MotionError> {
