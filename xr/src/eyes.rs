@@ -1,0 +1,147 @@
+//! Each eye's picture through `mosculp::render`: the eye pose and field of view become a
+//! [`Camera`] in the sculpture's own coordinates (the model transform is folded into the
+//! camera, so the scene is uploaded once per change of what is shown, not per frame).
+
+use std::sync::Arc;
+
+use mosculp::mesh::Scene;
+use mosculp::render::camera::{Camera, CameraProjection};
+use mosculp::render::{PreparedScene, RenderError, RenderOptions, Renderer, RgbaImage, Style};
+use nalgebra::{Isometry3, Similarity3, Vector3};
+
+use crate::scene::ViewerScene;
+
+/// Near and far clipping distances in the stage, metres.
+pub const CLIP_M: (f64, f64) = (0.05, 100.0);
+
+/// One eye: pose in Z-up stage space (looking along its +Y, +Z up) and field of view.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EyeView {
+    /// Eye pose, converted by [`crate::convert::pose_from_xr`].
+    pub pose: Isometry3<f64>,
+    /// Angles of the view's edges from its axis, radians: left (negative), right, up,
+    /// down (negative), as OpenXR gives them.
+    pub fov: [f64; 4],
+}
+
+/// The camera that sees the model-space scene as `eye` sees the sculpture placed by `model`.
+///
+/// The renderer's cameras are symmetric: an asymmetric field of view is widened to the
+/// symmetric one that contains it.
+pub fn eye_camera(eye: &EyeView, model: &Similarity3<f64>, aspect: f64) -> Camera {
+    let inv = model.inverse();
+    let r = eye.pose.rotation;
+    let un = inv.isometry.rotation;
+    let [l, rt, u, d] = eye.fov;
+    let half_y = u.abs().max(d.abs());
+    let half_x = l.abs().max(rt.abs());
+    let fov_y = 2.0 * half_y.max((half_x.tan() / aspect.max(1e-9)).atan());
+    let s = model.scaling();
+    Camera {
+        eye: inv * nalgebra::Point3::from(eye.pose.translation.vector),
+        right: un * (r * Vector3::x()),
+        up: un * (r * Vector3::z()),
+        forward: un * (r * Vector3::y()),
+        projection: CameraProjection::Perspective { fov_y },
+        aspect,
+        near: CLIP_M.0 / s,
+        far: CLIP_M.1 / s,
+    }
+}
+
+/// Draws the shown parts for each eye; keeps the uploaded scene while the shown set stays.
+pub struct EyeRenderer {
+    renderer: Arc<Renderer>,
+    style: Style,
+    options: RenderOptions,
+    uploaded: Option<(Vec<usize>, PreparedScene)>,
+    /// Uploads so far (one per change of the shown parts).
+    pub uploads: usize,
+}
+
+impl EyeRenderer {
+    /// A renderer for eye pictures of `width` x `height` pixels.
+    ///
+    /// # Errors
+    /// As [`Renderer::shared`].
+    pub fn new(width: u32, height: u32, style: Style) -> Result<EyeRenderer, RenderError> {
+        Ok(EyeRenderer {
+            renderer: Renderer::shared()?,
+            style,
+            options: RenderOptions {
+                samples: 1,
+                shadow_map_size: 1024,
+                ..RenderOptions::with_size(width, height)
+            },
+            uploaded: None,
+            uploads: 0,
+        })
+    }
+
+    /// The adapter in use.
+    pub fn adapter(&self) -> &str {
+        self.renderer.adapter()
+    }
+
+    /// Pictures of the `visible` parts for each eye; none when nothing is shown.
+    ///
+    /// # Errors
+    /// As [`Renderer::prepare`] and [`Renderer::render_camera`].
+    pub fn render(
+        &mut self,
+        scene: &ViewerScene,
+        visible: &[usize],
+        model: &Similarity3<f64>,
+        eyes: &[EyeView],
+    ) -> Result<Vec<RgbaImage>, RenderError> {
+        if visible.is_empty() {
+            return Ok(Vec::new());
+        }
+        if self.uploaded.as_ref().map(|u| u.0.as_slice()) != Some(visible) {
+            let shown = Scene {
+                parts: visible.iter().map(|&i| scene.parts[i].part.clone()).collect(),
+            };
+            let prepared = self.renderer.prepare(&shown, &self.style)?;
+            self.uploaded = Some((visible.to_vec(), prepared));
+            self.uploads += 1;
+        }
+        let Some((_, prepared)) = &self.uploaded else {
+            return Ok(Vec::new());
+        };
+        let aspect = self.options.width as f64 / self.options.height as f64;
+        eyes.iter()
+            .map(|eye| {
+                let camera = eye_camera(eye, model, aspect);
+                self.renderer.render_camera(prepared, &camera, &self.options)
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Point3, Translation3, UnitQuaternion};
+
+    #[test]
+    fn camera_in_model_space_sees_what_the_eye_sees() {
+        let model = Similarity3::from_parts(
+            Translation3::new(0.0, 1.0, 0.8),
+            UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 0.3),
+            0.25,
+        );
+        let eye = EyeView {
+            pose: Isometry3::translation(0.0, 0.0, 1.6),
+            fov: [-0.8, 0.8, 0.8, -0.8],
+        };
+        let cam = eye_camera(&eye, &model, 1.0);
+        // A model point and the world point it is placed at project to the same pixel.
+        let p_model = Point3::new(0.3, -0.2, 0.5);
+        let p_world = model * p_model;
+        let world_cam = eye_camera(&eye, &Similarity3::identity(), 1.0);
+        let a = cam.project(&p_model).unwrap();
+        let b = world_cam.project(&p_world).unwrap();
+        assert!((a.x - b.x).abs() < 1e-9 && (a.y - b.y).abs() < 1e-9);
+        assert_eq!(cam.projection, CameraProjection::Perspective { fov_y: 1.6 });
+    }
+}

@@ -1,0 +1,32 @@
+//! `mosculp-xr`: an OpenXR head-mounted-display viewer of mosculp's GLB scenes.
+//!
+//! A coach puts on a headset, walks around a trainee's motion volumes or sculpture, picks it
+//! up, scales it with two hands, steps through key timings, shows and hides part groups and
+//! switches between the two sets of a comparison.
+//!
+//! The pipeline, one module a stage:
+//! - [`scene`]: a GLB (or other mesh file) -> [`scene::ViewerScene`], parts sorted into
+//!   part groups, key timings and comparison sets by the names mosculp gives them;
+//! - [`interaction`]: controller input per frame -> model transform and what is shown
+//!   (pure, unit-tested: grab, two-hand scale, key stepping, toggles);
+//! - [`panel`]: the panel's lines, with the deviation figures of a comparison report;
+//! - [`convert`]: OpenXR's Y-up stage space -> the library's Z-up metres;
+//! - [`eyes`]: eye pose + field of view -> a `mosculp::render` camera; pictures through the
+//!   same renderer as `mosculp render` (materials, lights, floor, shadows);
+//! - [`session`]: the OpenXR instance, actions and suggested bindings (Khronos simple
+//!   controller, Oculus Touch, Valve Index), the session state machine and frame loop.
+//!
+//! Conventions as in the `mosculp` crate: metres, radians, +Z up inside.
+
+#![warn(missing_docs)]
+
+pub mod convert;
+pub mod eyes;
+pub mod interaction;
+pub mod panel;
+pub mod scene;
+pub mod session;
+
+pub use interaction::{FrameInput, HandInput, ScaleMode, Viewer};
+pub use scene::{load_scene, SceneError, ViewerScene};
+pub use session::{run, RunOptions, RunSummary, XrError};

@@ -1,0 +1,185 @@
+//! The panel beside the sculpture: title, key timing, part groups (shown or hidden, the
+//! selected one marked) and the deviation figures of a volumes comparison report.
+//!
+//! The panel is a model (lines of text) that the frame loop shows; the deviation figures
+//! come from the JSON report `mosculp volumes --compare ... --json` prints (a
+//! `ComparisonReport`: `parts[].name`, `parts[].overall.max_outside`, `.mean_outside`,
+//! `.fraction_outside` and the same per key in `parts[].keys[]`).
+
+use std::path::{Path, PathBuf};
+
+use crate::interaction::{ComparisonView, Viewer};
+use crate::scene::ViewerScene;
+
+/// One part's deviation from the reference volumes (metres).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PartDeviation {
+    /// Human part name (`right hand`).
+    pub name: String,
+    /// Largest distance outside the reference volume, metres.
+    pub max_outside: f64,
+    /// Mean distance outside, metres.
+    pub mean_outside: f64,
+    /// Share of samples outside, `[0, 1]`.
+    pub fraction_outside: f64,
+    /// Largest distance outside per key timing (from 0), metres.
+    pub key_max_outside: Vec<f64>,
+}
+
+/// Why a report cannot be read.
+#[derive(Debug, thiserror::Error)]
+pub enum ReportError {
+    /// The file could not be read.
+    #[error("cannot read the report {path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The file is not a comparison report.
+    #[error("{path} is not a volumes comparison report: {detail}")]
+    Malformed {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        detail: String,
+    },
+}
+
+/// Reads the deviation figures of a comparison report (JSON).
+///
+/// # Errors
+/// [`ReportError::Io`], or [`ReportError::Malformed`] when it is not JSON or has no `parts`.
+pub fn read_report(path: &Path) -> Result<Vec<PartDeviation>, ReportError> {
+    let text = std::fs::read_to_string(path).map_err(|source| ReportError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let malformed = |detail: String| ReportError::Malformed {
+        path: path.to_path_buf(),
+        detail,
+    };
+    let json: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| malformed(e.to_string()))?;
+    parse_report(&json).ok_or_else(|| malformed("no `parts` list with names and figures".into()))
+}
+
+/// The deviations of a parsed report, `None` when it has no `parts` list.
+pub fn parse_report(json: &serde_json::Value) -> Option<Vec<PartDeviation>> {
+    let num = |v: &serde_json::Value, k: &str| v.get(k).and_then(|x| x.as_f64()).unwrap_or(0.0);
+    json.get("parts")?
+        .as_array()?
+        .iter()
+        .map(|p| {
+            let overall = p.get("overall")?;
+            Some(PartDeviation {
+                name: p.get("name")?.as_str()?.to_owned(),
+                max_outside: num(overall, "max_outside"),
+                mean_outside: num(overall, "mean_outside"),
+                fraction_outside: num(overall, "fraction_outside"),
+                key_max_outside: p
+                    .get("keys")
+                    .and_then(|k| k.as_array())
+                    .map(|k| k.iter().map(|d| num(d, "max_outside")).collect())
+                    .unwrap_or_default(),
+            })
+        })
+        .collect()
+}
+
+fn length(m: f64) -> String {
+    if m < 0.01 {
+        format!("{:.0} mm", m * 1000.0)
+    } else {
+        format!("{:.0} cm", m * 100.0)
+    }
+}
+
+/// The panel's lines for the current state.
+pub fn panel_lines(scene: &ViewerScene, viewer: &Viewer, deviations: &[PartDeviation]) -> Vec<String> {
+    let mut lines = vec![scene.title.clone()];
+    let key = viewer.key.and_then(|k| scene.keys.get(k));
+    lines.push(match key {
+        Some(k) => format!("{} of {}", k.label, scene.keys.len()),
+        None if scene.keys.is_empty() => "no key timings".to_owned(),
+        None => format!("all {} key timings", scene.keys.len()),
+    });
+    if scene.has_comparison {
+        lines.push(
+            match viewer.comparison {
+                ComparisonView::Overlay => "reference and compared sets overlaid",
+                ComparisonView::Reference => "reference set",
+                ComparisonView::Compared => "compared set",
+            }
+            .to_owned(),
+        );
+    }
+    for (g, name) in scene.groups.iter().enumerate() {
+        let mark = if g == viewer.selected_group { ">" } else { " " };
+        let shown = if viewer.group_visible[g] {
+            "shown"
+        } else {
+            "hidden"
+        };
+        lines.push(format!("{mark} {name}: {shown}"));
+    }
+    for d in deviations {
+        let at_key = key
+            .and_then(|k| d.key_max_outside.get(k.index))
+            .map(|m| format!("; {} at this key", length(*m)))
+            .unwrap_or_default();
+        lines.push(format!(
+            "{}: {} outside at most, mean {}, {:.0}% of samples outside{at_key}",
+            d.name,
+            length(d.max_outside),
+            length(d.mean_outside),
+            100.0 * d.fraction_outside
+        ));
+    }
+    lines
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::interaction::ScaleMode;
+    use crate::scene::group_scene;
+    use mosculp::mesh::{Mesh, Part, Scene};
+    use nalgebra::Point3;
+
+    #[test]
+    fn panel_lists_groups_and_deviations() {
+        let m = Mesh::new(
+            vec![Point3::origin(), Point3::new(1.0, 0.0, 0.0), Point3::new(0.0, 1.0, 0.0)],
+            vec![[0, 1, 2]],
+        );
+        let scene = group_scene(
+            Scene {
+                parts: vec![
+                    Part::new("volume right hand", m.clone(), [1.0; 4]),
+                    Part::new("key 1 primary take 1", m, [1.0; 4]),
+                ],
+            },
+            "jumps".into(),
+        )
+        .unwrap();
+        let mut v = Viewer::new(&scene, ScaleMode::TABLETOP);
+        v.key = Some(0);
+        v.group_visible[1] = false;
+        let json = serde_json::json!({"parts": [{"name": "right hand", "overall":
+            {"max_outside": 0.12, "mean_outside": 0.03, "fraction_outside": 0.4},
+            "keys": [{"max_outside": 0.05}]}]});
+        let d = parse_report(&json).unwrap();
+        let lines = panel_lines(&scene, &v, &d);
+        assert_eq!(lines[0], "jumps");
+        assert_eq!(lines[1], "key 1 of 1");
+        assert_eq!(lines[2], "> volumes: shown");
+        assert_eq!(lines[3], "  keyposes: hidden");
+        assert_eq!(
+            lines[4],
+            "right hand: 12 cm outside at most, mean 3 cm, 40% of samples outside; 5 cm at this key"
+        );
+        assert!(parse_report(&serde_json::json!({"x": 1})).is_none());
+    }
+}

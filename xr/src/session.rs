@@ -1,0 +1,656 @@
+//! The OpenXR side: instance, actions with suggested bindings, the session and its frame
+//! loop, on `openxr` 0.22 with the Khronos loader linked in (`static`).
+//!
+//! The session state machine follows the runtime's events: READY -> `xrBeginSession`,
+//! STOPPING -> `xrEndSession`, EXITING or LOSS_PENDING -> leave. After `max_frames` frames
+//! the viewer asks to leave (`xrRequestExitSession`) and follows the runtime down through
+//! STOPPING. Sessions are `XR_MND_headless`: each eye is drawn offscreen through
+//! `mosculp::render` (see [`crate::eyes`]).
+
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use nalgebra::{Similarity3, Vector2};
+use openxr as xr;
+
+use crate::convert::pose_from_sys;
+use crate::eyes::{eye_camera, EyeRenderer, EyeView};
+use crate::interaction::{FrameInput, ScaleMode, Viewer, ViewerEvent};
+use crate::panel::{panel_lines, PartDeviation};
+use crate::scene::ViewerScene;
+
+/// The runtimes a user can install, for the message when none is found.
+pub const RUNTIMES: &str = "Monado (start monado-service), SteamVR (SteamVR > Settings > \
+     OpenXR > Set SteamVR as OpenXR runtime) or Meta's runtime (Meta Quest Link app > \
+     Settings > General > OpenXR Runtime)";
+
+/// Interaction profiles with suggested bindings.
+pub const PROFILES: [&str; 3] = [
+    "/interaction_profiles/khr/simple_controller",
+    "/interaction_profiles/oculus/touch_controller",
+    "/interaction_profiles/valve/index_controller",
+];
+
+/// What can go wrong in a session.
+#[derive(Debug, thiserror::Error)]
+pub enum XrError {
+    /// No OpenXR runtime could be loaded.
+    #[error(
+        "no OpenXR runtime is available ({detail}). Install and start one and make it the \
+         active runtime: {RUNTIMES}; or set XR_RUNTIME_JSON to a runtime's manifest file \
+         (e.g. XR_RUNTIME_JSON=/usr/share/openxr/1/openxr_monado.json)"
+    )]
+    NoRuntime {
+        /// What the loader said.
+        detail: String,
+    },
+    /// The runtime lacks something this viewer needs.
+    #[error(
+        "the OpenXR runtime {runtime:?} does not offer {what}; this build of mosculp-xr \
+         draws XR_MND_headless sessions only (Vulkan swapchains are not implemented yet)"
+    )]
+    Unsupported {
+        /// Runtime name.
+        runtime: String,
+        /// What is missing.
+        what: String,
+    },
+    /// An OpenXR call failed.
+    #[error("OpenXR call {call} failed: {result}")]
+    Call {
+        /// The call.
+        call: &'static str,
+        /// Its result.
+        result: xr::sys::Result,
+    },
+    /// Rendering an eye failed.
+    #[error("rendering an eye failed: {0}")]
+    Render(#[from] mosculp::render::RenderError),
+    /// Writing an eye picture failed.
+    #[error("cannot write {path}: {detail}")]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        detail: String,
+    },
+}
+
+trait Call<T> {
+    fn call(self, call: &'static str) -> Result<T, XrError>;
+}
+
+impl<T> Call<T> for xr::Result<T> {
+    fn call(self, call: &'static str) -> Result<T, XrError> {
+        self.map_err(|result| XrError::Call { call, result })
+    }
+}
+
+/// How a session runs.
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    /// First placement. Default [`ScaleMode::TABLETOP`].
+    pub mode: ScaleMode,
+    /// Ask to leave after this many frames; `None` runs until the runtime stops the
+    /// session. Default `None`.
+    pub max_frames: Option<u64>,
+    /// Draw the eyes every this many frames (1 = every frame, 0 = never). Default 1.
+    pub render_every: u64,
+    /// Eye picture size in pixels; `None` takes the runtime's recommendation. Default `None`.
+    pub eye_size: Option<(u32, u32)>,
+    /// Folder for the eye pictures of the first and last drawn frames. Default `None`.
+    pub eyes_dir: Option<PathBuf>,
+    /// Deviation figures for the panel. Default empty.
+    pub deviations: Vec<PartDeviation>,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        RunOptions {
+            mode: ScaleMode::TABLETOP,
+            max_frames: None,
+            render_every: 1,
+            eye_size: None,
+            eyes_dir: None,
+            deviations: Vec::new(),
+        }
+    }
+}
+
+/// What a session did (printed as JSON by `mosculp-xr --summary`).
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct RunSummary {
+    /// Runtime name and version.
+    pub runtime: String,
+    /// System name.
+    pub system: String,
+    /// Interaction profile of the right hand, once known.
+    pub profile: Option<String>,
+    /// Session states in the order they came.
+    pub states: Vec<String>,
+    /// Whether the session ended through STOPPING, `xrEndSession` and EXITING.
+    pub ended_cleanly: bool,
+    /// Frames run (waited, begun and ended).
+    pub frames: u64,
+    /// Frames whose eyes were drawn.
+    pub rendered_frames: u64,
+    /// Mean CPU time per frame outside waiting and eye drawing (input, state, views), ms.
+    pub frame_ms: f64,
+    /// Mean time to draw both eyes, ms (0 when none were drawn).
+    pub eyes_ms: f64,
+    /// The adapter that drew the eyes.
+    pub adapter: Option<String>,
+    /// Model transform at the start, column-major 4x4 (stage metres, Z-up).
+    pub initial_model: Vec<f64>,
+    /// Model transform at the end.
+    pub final_model: Vec<f64>,
+    /// Part groups and whether each is shown at the end.
+    pub groups: Vec<(String, bool)>,
+    /// Names of the parts shown at the end.
+    pub visible_parts: Vec<String>,
+    /// What the user did: `frame: event`.
+    pub events: Vec<String>,
+    /// The panel's lines at the end.
+    pub panel: Vec<String>,
+    /// Eye pictures written.
+    pub eye_images: Vec<PathBuf>,
+    /// The last drawn eyes: pose (column-major 4x4, Z-up stage) and field of view.
+    pub last_eyes: Vec<(Vec<f64>, [f64; 4])>,
+}
+
+fn matrix(m: &Similarity3<f64>) -> Vec<f64> {
+    m.to_homogeneous().as_slice().to_vec()
+}
+
+fn state_name(s: xr::SessionState) -> String {
+    match s {
+        xr::SessionState::IDLE => "IDLE",
+        xr::SessionState::READY => "READY",
+        xr::SessionState::SYNCHRONIZED => "SYNCHRONIZED",
+        xr::SessionState::VISIBLE => "VISIBLE",
+        xr::SessionState::FOCUSED => "FOCUSED",
+        xr::SessionState::STOPPING => "STOPPING",
+        xr::SessionState::LOSS_PENDING => "LOSS_PENDING",
+        xr::SessionState::EXITING => "EXITING",
+        _ => "UNKNOWN",
+    }
+    .to_owned()
+}
+
+/// The viewer's actions.
+struct Actions {
+    set: xr::ActionSet,
+    hands: [xr::Path; 2],
+    grab: xr::Action<bool>,
+    pose: xr::Action<xr::Posef>,
+    stick: xr::Action<xr::Vector2f>,
+    toggle: xr::Action<bool>,
+    next_group: xr::Action<bool>,
+    switch_set: xr::Action<bool>,
+    panel: xr::Action<bool>,
+}
+
+impl Actions {
+    fn new(instance: &xr::Instance) -> Result<Actions, XrError> {
+        let set = instance
+            .create_action_set("viewer", "Sculpture viewer", 0)
+            .call("xrCreateActionSet")?;
+        let hands = [
+            instance
+                .string_to_path("/user/hand/left")
+                .call("xrStringToPath")?,
+            instance
+                .string_to_path("/user/hand/right")
+                .call("xrStringToPath")?,
+        ];
+        let a = Actions {
+            grab: set
+                .create_action("grab", "Grab the sculpture", &hands)
+                .call("xrCreateAction")?,
+            pose: set
+                .create_action("hand_pose", "Hand pose", &hands)
+                .call("xrCreateAction")?,
+            stick: set
+                .create_action("step_keys", "Step through key timings", &hands)
+                .call("xrCreateAction")?,
+            toggle: set
+                .create_action("toggle_group", "Show or hide the part group", &[])
+                .call("xrCreateAction")?,
+            next_group: set
+                .create_action("next_group", "Select the next part group", &[])
+                .call("xrCreateAction")?,
+            switch_set: set
+                .create_action("switch_set", "Switch comparison sets", &[])
+                .call("xrCreateAction")?,
+            panel: set
+                .create_action("toggle_panel", "Show or hide the panel", &[])
+                .call("xrCreateAction")?,
+            hands,
+            set,
+        };
+        a.suggest(instance)?;
+        Ok(a)
+    }
+
+    fn suggest(&self, instance: &xr::Instance) -> Result<(), XrError> {
+        let p = |s: &str| instance.string_to_path(s).call("xrStringToPath");
+        let both = |suffix: &str| -> Result<[xr::Path; 2], XrError> {
+            Ok([
+                p(&format!("/user/hand/left/input/{suffix}"))?,
+                p(&format!("/user/hand/right/input/{suffix}"))?,
+            ])
+        };
+        for profile in PROFILES {
+            let mut b: Vec<xr::Binding> = Vec::new();
+            let pose = both("grip/pose")?;
+            let (grab, stick, buttons) = match profile {
+                "/interaction_profiles/khr/simple_controller" => (
+                    both("select/click")?,
+                    None,
+                    // toggle, next group, switch set, panel
+                    [None, Some(p("/user/hand/right/input/menu/click")?), Some(p("/user/hand/left/input/menu/click")?), None],
+                ),
+                "/interaction_profiles/oculus/touch_controller" => (
+                    both("squeeze/value")?,
+                    Some(both("thumbstick")?),
+                    [
+                        Some(p("/user/hand/right/input/a/click")?),
+                        Some(p("/user/hand/right/input/b/click")?),
+                        Some(p("/user/hand/left/input/x/click")?),
+                        Some(p("/user/hand/left/input/y/click")?),
+                    ],
+                ),
+                _ => (
+                    both("squeeze/value")?,
+                    Some(both("thumbstick")?),
+                    [
+                        Some(p("/user/hand/right/input/a/click")?),
+                        Some(p("/user/hand/right/input/b/click")?),
+                        Some(p("/user/hand/left/input/a/click")?),
+                        Some(p("/user/hand/left/input/b/click")?),
+                    ],
+                ),
+            };
+            for h in 0..2 {
+                b.push(xr::Binding::new(&self.pose, pose[h]));
+                b.push(xr::Binding::new(&self.grab, grab[h]));
+                if let Some(s) = stick {
+                    b.push(xr::Binding::new(&self.stick, s[h]));
+                }
+            }
+            let [toggle, next, switch, panel] = buttons;
+            for (action, path) in [
+                (&self.toggle, toggle),
+                (&self.next_group, next),
+                (&self.switch_set, switch),
+                (&self.panel, panel),
+            ] {
+                if let Some(path) = path {
+                    b.push(xr::Binding::new(action, path));
+                }
+            }
+            instance
+                .suggest_interaction_profile_bindings(p(profile)?, &b)
+                .call("xrSuggestInteractionProfileBindings")?;
+        }
+        Ok(())
+    }
+}
+
+/// Runs the viewer on the active OpenXR runtime until the session ends.
+///
+/// # Errors
+/// [`XrError::NoRuntime`] when no runtime can be loaded (the message names
+/// `XR_RUNTIME_JSON` and the runtimes to install), [`XrError::Unsupported`] when the
+/// runtime lacks `XR_MND_headless`, [`XrError::Call`] when a call fails,
+/// [`XrError::Render`] / [`XrError::Write`] for eye pictures.
+pub fn run(scene: &ViewerScene, options: &RunOptions) -> Result<RunSummary, XrError> {
+    let no_runtime = |r: xr::sys::Result| XrError::NoRuntime {
+        detail: format!("the loader says {r}"),
+    };
+    let entry = xr::Entry::linked(&()).map_err(no_runtime)?;
+    let available = entry.enumerate_extensions().map_err(no_runtime)?;
+    let mut extensions = xr::ExtensionSet::default();
+    extensions.mnd_headless = true;
+    if !available.mnd_headless {
+        // Name the runtime if it lets us make an instance at all.
+        let runtime = entry
+            .create_instance(&app_info(), &xr::ExtensionSet::default(), &[], &())
+            .and_then(|i| i.properties())
+            .map(|p| p.runtime_name)
+            .unwrap_or_else(|_| "?".to_owned());
+        return Err(XrError::Unsupported {
+            runtime,
+            what: "XR_MND_headless".into(),
+        });
+    }
+    let instance = entry
+        .create_instance(&app_info(), &extensions, &[], &())
+        .map_err(|r| match r {
+            xr::sys::Result::ERROR_RUNTIME_UNAVAILABLE
+            | xr::sys::Result::ERROR_RUNTIME_FAILURE
+            | xr::sys::Result::ERROR_INSTANCE_LOST => no_runtime(r),
+            result => XrError::Call {
+                call: "xrCreateInstance",
+                result,
+            },
+        })?;
+    let props = instance.properties().call("xrGetInstanceProperties")?;
+    let system = instance
+        .system(xr::FormFactor::HEAD_MOUNTED_DISPLAY)
+        .call("xrGetSystem")?;
+    let system_props = instance
+        .system_properties(system)
+        .call("xrGetSystemProperties")?;
+    let view_type = xr::ViewConfigurationType::PRIMARY_STEREO;
+    let config_views = instance
+        .enumerate_view_configuration_views(system, view_type)
+        .call("xrEnumerateViewConfigurationViews")?;
+    let blend_modes = instance
+        .enumerate_environment_blend_modes(system, view_type)
+        .call("xrEnumerateEnvironmentBlendModes")?;
+    let blend = if blend_modes.contains(&xr::EnvironmentBlendMode::OPAQUE) {
+        xr::EnvironmentBlendMode::OPAQUE
+    } else {
+        *blend_modes.first().ok_or(XrError::Unsupported {
+            runtime: props.runtime_name.clone(),
+            what: "an environment blend mode".into(),
+        })?
+    };
+    let actions = Actions::new(&instance)?;
+
+    // SAFETY: a headless session has no graphics objects whose lifetime could be violated.
+    let (session, mut waiter, mut stream) = unsafe {
+        instance.create_session::<xr::Headless>(system, &xr::headless::SessionCreateInfo {})
+    }
+    .call("xrCreateSession")?;
+    session
+        .attach_action_sets(&[&actions.set])
+        .call("xrAttachSessionActionSets")?;
+    let spaces = session
+        .enumerate_reference_spaces()
+        .call("xrEnumerateReferenceSpaces")?;
+    let base_type = if spaces.contains(&xr::ReferenceSpaceType::STAGE) {
+        xr::ReferenceSpaceType::STAGE
+    } else {
+        xr::ReferenceSpaceType::LOCAL
+    };
+    let stage = session
+        .create_reference_space(base_type, xr::Posef::IDENTITY)
+        .call("xrCreateReferenceSpace")?;
+    let hand_spaces = [
+        actions
+            .pose
+            .create_space(&session, actions.hands[0], xr::Posef::IDENTITY)
+            .call("xrCreateActionSpace")?,
+        actions
+            .pose
+            .create_space(&session, actions.hands[1], xr::Posef::IDENTITY)
+            .call("xrCreateActionSpace")?,
+    ];
+
+    let mut viewer = Viewer::new(scene, options.mode);
+    let initial_model = matrix(&viewer.model);
+    let (w, h) = options.eye_size.unwrap_or_else(|| {
+        config_views.first().map_or((512, 512), |v| {
+            (
+                v.recommended_image_rect_width.max(1),
+                v.recommended_image_rect_height.max(1),
+            )
+        })
+    });
+    let mut eyes: Option<EyeRenderer> = None;
+    let mut summary = RunSummary {
+        runtime: format!("{} {}", props.runtime_name, props.runtime_version),
+        system: system_props.system_name.clone(),
+        profile: None,
+        states: Vec::new(),
+        ended_cleanly: false,
+        frames: 0,
+        rendered_frames: 0,
+        frame_ms: 0.0,
+        eyes_ms: 0.0,
+        adapter: None,
+        initial_model,
+        final_model: Vec::new(),
+        groups: Vec::new(),
+        visible_parts: Vec::new(),
+        events: Vec::new(),
+        panel: Vec::new(),
+        eye_images: Vec::new(),
+        last_eyes: Vec::new(),
+    };
+    let mut event_buffer = xr::EventDataBuffer::new();
+    let mut running = false;
+    let mut ended = false;
+    let mut exit_requested = false;
+    let mut frame_time = Duration::ZERO;
+    let mut eyes_time = Duration::ZERO;
+    let mut last_images = Vec::new();
+    'frames: loop {
+        while let Some(event) = instance
+            .poll_event(&mut event_buffer)
+            .call("xrPollEvent")?
+        {
+            match event {
+                xr::Event::SessionStateChanged(e) => {
+                    let state = e.state();
+                    summary.states.push(state_name(state));
+                    match state {
+                        xr::SessionState::READY => {
+                            session.begin(view_type).call("xrBeginSession")?;
+                            running = true;
+                        }
+                        xr::SessionState::STOPPING => {
+                            session.end().call("xrEndSession")?;
+                            running = false;
+                            ended = true;
+                        }
+                        xr::SessionState::EXITING => {
+                            summary.ended_cleanly = ended;
+                            break 'frames;
+                        }
+                        xr::SessionState::LOSS_PENDING => break 'frames,
+                        _ => {}
+                    }
+                }
+                xr::Event::InstanceLossPending(_) => break 'frames,
+                xr::Event::InteractionProfileChanged(_) => {
+                    let p = session
+                        .current_interaction_profile(actions.hands[1])
+                        .call("xrGetCurrentInteractionProfile")?;
+                    summary.profile = (p != xr::Path::NULL)
+                        .then(|| instance.path_to_string(p).ok())
+                        .flatten();
+                }
+                _ => {}
+            }
+        }
+        if !running {
+            std::thread::sleep(Duration::from_millis(5));
+            continue;
+        }
+        let frame_state = waiter.wait().call("xrWaitFrame")?;
+        let started = Instant::now();
+        stream.begin().call("xrBeginFrame")?;
+        let time = frame_state.predicted_display_time;
+
+        session
+            .sync_actions(&[xr::ActiveActionSet::new(&actions.set)])
+            .call("xrSyncActions")?;
+        let mut input = FrameInput::default();
+        for hand in 0..2 {
+            let path = actions.hands[hand];
+            let grab = actions.grab.state(&session, path).call("xrGetActionStateBoolean")?;
+            let stick = actions
+                .stick
+                .state(&session, path)
+                .call("xrGetActionStateVector2f")?;
+            let loc = hand_spaces[hand].locate(&stage, time).call("xrLocateSpace")?;
+            let valid = xr::SpaceLocationFlags::POSITION_VALID
+                | xr::SpaceLocationFlags::ORIENTATION_VALID;
+            input.hands[hand].pose = loc
+                .location_flags
+                .contains(valid)
+                .then(|| pose_from_sys(&loc.pose));
+            input.hands[hand].grab = grab.is_active && grab.current_state;
+            if stick.is_active {
+                input.hands[hand].thumbstick = Vector2::new(
+                    f64::from(stick.current_state.x),
+                    f64::from(stick.current_state.y),
+                );
+            }
+        }
+        let button = |a: &xr::Action<bool>| -> Result<bool, XrError> {
+            let s = a
+                .state(&session, xr::Path::NULL)
+                .call("xrGetActionStateBoolean")?;
+            Ok(s.is_active && s.current_state)
+        };
+        input.toggle_group = button(&actions.toggle)?;
+        input.next_group = button(&actions.next_group)?;
+        input.switch_set = button(&actions.switch_set)?;
+        input.toggle_panel = button(&actions.panel)?;
+        viewer.update(&input);
+
+        let draw = options.render_every > 0
+            && frame_state.should_render
+            && summary.frames % options.render_every == 0;
+        let mut eye_views = Vec::new();
+        if frame_state.should_render {
+            let (flags, views) = session
+                .locate_views(view_type, time, &stage)
+                .call("xrLocateViews")?;
+            let valid =
+                xr::ViewStateFlags::POSITION_VALID | xr::ViewStateFlags::ORIENTATION_VALID;
+            if flags.contains(valid) {
+                eye_views = views
+                    .iter()
+                    .map(|v| EyeView {
+                        pose: pose_from_sys(&v.pose),
+                        fov: [v.fov.angle_left, v.fov.angle_right, v.fov.angle_up, v.fov.angle_down]
+                            .map(f64::from),
+                    })
+                    .collect();
+            }
+        }
+        let visible = viewer.visible_parts(scene);
+        // The eye cameras (the per-frame CPU work of drawing, short of the rasteriser).
+        let aspect = w as f64 / h as f64;
+        let _cameras: Vec<_> = eye_views
+            .iter()
+            .map(|e| eye_camera(e, &viewer.model, aspect))
+            .collect();
+        frame_time += started.elapsed();
+        if draw && !eye_views.is_empty() {
+            let t0 = Instant::now();
+            let renderer = match &mut eyes {
+                Some(r) => r,
+                None => {
+                    let r = EyeRenderer::new(w, h, mosculp::render::Style::default())?;
+                    summary.adapter = Some(r.adapter().to_owned());
+                    eyes.insert(r)
+                }
+            };
+            let images = renderer.render(scene, &visible, &viewer.model, &eye_views)?;
+            eyes_time += t0.elapsed();
+            summary.rendered_frames += 1;
+            summary.last_eyes = eye_views
+                .iter()
+                .map(|e| (e.pose.to_homogeneous().as_slice().to_vec(), e.fov))
+                .collect();
+            if let Some(dir) = &options.eyes_dir {
+                if summary.rendered_frames == 1 {
+                    save_eyes(dir, "first", &images, &mut summary.eye_images)?;
+                }
+                last_images = images;
+            }
+        }
+        stream.end(time, blend, &[]).call("xrEndFrame")?;
+        summary.frames += 1;
+        if !exit_requested && options.max_frames.is_some_and(|m| summary.frames >= m) {
+            session.request_exit().call("xrRequestExitSession")?;
+            exit_requested = true;
+        }
+    }
+    if let Some(dir) = &options.eyes_dir {
+        save_eyes(dir, "last", &last_images, &mut summary.eye_images)?;
+    }
+    let frames = summary.frames.max(1) as f64;
+    summary.frame_ms = frame_time.as_secs_f64() * 1000.0 / frames;
+    summary.eyes_ms = if summary.rendered_frames > 0 {
+        eyes_time.as_secs_f64() * 1000.0 / summary.rendered_frames as f64
+    } else {
+        0.0
+    };
+    summary.final_model = matrix(&viewer.model);
+    summary.groups = scene
+        .groups
+        .iter()
+        .cloned()
+        .zip(viewer.group_visible.iter().copied())
+        .collect();
+    summary.visible_parts = viewer
+        .visible_parts(scene)
+        .into_iter()
+        .map(|i| scene.parts[i].part.name.clone())
+        .collect();
+    summary.events = viewer
+        .events
+        .iter()
+        .map(|(f, e)| format!("{f}: {}", describe(scene, e)))
+        .collect();
+    summary.panel = panel_lines(scene, &viewer, &options.deviations);
+    Ok(summary)
+}
+
+fn app_info() -> xr::ApplicationInfo<'static> {
+    xr::ApplicationInfo {
+        application_name: "mosculp-xr",
+        application_version: 1,
+        engine_name: "mosculp",
+        engine_version: 1,
+        api_version: xr::Version::new(1, 0, 0),
+    }
+}
+
+fn save_eyes(
+    dir: &std::path::Path,
+    tag: &str,
+    images: &[mosculp::render::RgbaImage],
+    out: &mut Vec<PathBuf>,
+) -> Result<(), XrError> {
+    std::fs::create_dir_all(dir).map_err(|e| XrError::Write {
+        path: dir.to_path_buf(),
+        detail: e.to_string(),
+    })?;
+    for (i, image) in images.iter().enumerate() {
+        let eye = if i == 0 { "left" } else { "right" };
+        let path = dir.join(format!("{tag}-{eye}.png"));
+        image.save(&path).map_err(|e| XrError::Write {
+            path: path.clone(),
+            detail: e.to_string(),
+        })?;
+        out.push(path);
+    }
+    Ok(())
+}
+
+fn describe(scene: &ViewerScene, e: &ViewerEvent) -> String {
+    let group = |g: &usize| scene.groups.get(*g).cloned().unwrap_or_default();
+    match e {
+        ViewerEvent::GrabStarted(h) => format!("grab {}", if *h == 0 { "left" } else { "right" }),
+        ViewerEvent::TwoHandStarted => "two-hand grab".into(),
+        ViewerEvent::Released => "released".into(),
+        ViewerEvent::GroupToggled(g, shown) => {
+            format!("{} {}", group(g), if *shown { "shown" } else { "hidden" })
+        }
+        ViewerEvent::GroupSelected(g) => format!("selected {}", group(g)),
+        ViewerEvent::KeySelected(k) => match k.and_then(|k| scene.keys.get(k)) {
+            Some(t) => format!("key {}", t.label),
+            None => "all keys".into(),
+        },
+        ViewerEvent::SetShown(v) => format!("comparison {v:?}"),
+        ViewerEvent::PanelShown(s) => format!("panel {}", if *s { "shown" } else { "hidden" }),
+    }
+}
