@@ -1,0 +1,224 @@
+//! The harness for running `mosculp-xr` against the scripted test runtime through the real
+//! Khronos loader with the core validation layer on.
+//!
+//! Needs the layer (Debian `openxr-layer-corevalidation`; `.ci/install-xr.sh`) and the test
+//! runtime cdylib (built with the workspace). Without the layer a test skips with a notice,
+//! unless `MOSCULP_REQUIRE_CLIENTS=1` (as CI sets it), where it fails.
+
+#![allow(dead_code)]
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use mosculp::mesh::{Mesh, Part, Scene};
+use nalgebra::Point3;
+
+/// Name of the Khronos validation layer.
+pub const LAYER: &str = "XR_APILAYER_LUNARG_core_validation";
+
+/// Where Debian installs the layer's manifest (override with `MOSCULP_XR_LAYER_PATH`).
+pub const DEBIAN_LAYER_DIR: &str = "/usr/share/openxr/1/api_layers/explicit.d";
+
+/// Whether outside clients must be present (CI).
+pub fn required() -> bool {
+    std::env::var("MOSCULP_REQUIRE_CLIENTS").as_deref() == Ok("1")
+}
+
+/// What a run needs: the layer manifest folder and the runtime library.
+pub struct Harness {
+    /// Folder with the layer's manifest JSON.
+    pub layer_dir: PathBuf,
+    /// The test runtime cdylib.
+    pub runtime: PathBuf,
+}
+
+fn skip(what: &str) -> Option<Harness> {
+    if required() {
+        panic!("{what} and MOSCULP_REQUIRE_CLIENTS=1");
+    }
+    let _ = writeln!(
+        std::io::stderr(),
+        "SKIPPED: {what} (run .ci/install-xr.sh; set MOSCULP_REQUIRE_CLIENTS=1 to fail instead)"
+    );
+    None
+}
+
+/// The harness, or `None` (after a notice) when the layer is missing.
+pub fn harness() -> Option<Harness> {
+    let layer_dir = std::env::var_os("MOSCULP_XR_LAYER_PATH")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(DEBIAN_LAYER_DIR));
+    let has_layer = std::fs::read_dir(&layer_dir)
+        .map(|d| {
+            d.flatten().any(|e| {
+                std::fs::read_to_string(e.path()).is_ok_and(|t| t.contains(LAYER))
+            })
+        })
+        .unwrap_or(false);
+    if !has_layer {
+        return skip(&format!(
+            "the OpenXR validation layer {LAYER} is not installed in {}",
+            layer_dir.display()
+        ));
+    }
+    Some(Harness {
+        layer_dir,
+        runtime: runtime_library(),
+    })
+}
+
+/// The test runtime cdylib beside the test binary (`target/<profile>/` or its `deps/`),
+/// built with cargo if it is not there yet.
+pub fn runtime_library() -> PathBuf {
+    let name = "libmosculp_xr_test_runtime.so";
+    let exe = std::env::current_exe().expect("test binary path");
+    let deps = exe.parent().expect("deps folder").to_path_buf();
+    let profile = deps.parent().expect("profile folder").to_path_buf();
+    let find = || {
+        [profile.join(name), deps.join(name)]
+            .into_iter()
+            .find(|p| p.exists())
+    };
+    if let Some(p) = find() {
+        return p;
+    }
+    let mut cmd = Command::new(env!("CARGO"));
+    cmd.args(["build", "-p", "mosculp-xr-test-runtime"]);
+    if !cfg!(debug_assertions) {
+        cmd.arg("--release");
+    }
+    let ok = cmd.status().map(|s| s.success()).unwrap_or(false);
+    assert!(ok, "building the test runtime failed");
+    find().unwrap_or_else(|| panic!("{name} not found in {}", profile.display()))
+}
+
+/// What one viewer run gave.
+pub struct Outcome {
+    /// Exit code.
+    pub code: i32,
+    /// Standard error.
+    pub stderr: String,
+    /// Standard output (the loader's `XR_LOADER_DEBUG` messages go there).
+    pub stdout: String,
+    /// Lines the validation layer wrote.
+    pub validation: String,
+    /// The runtime's log.
+    pub runtime_log: String,
+    /// The summary JSON, when written.
+    pub summary: Option<serde_json::Value>,
+}
+
+impl Outcome {
+    /// Validation messages of severity error.
+    pub fn validation_errors(&self) -> Vec<&str> {
+        self.validation
+            .lines()
+            .filter(|l| l.contains("VALID_ERROR"))
+            .collect()
+    }
+}
+
+impl Harness {
+    /// Writes the runtime manifest into `dir` and returns the environment for a run.
+    pub fn env(&self, dir: &Path, script: &str) -> Vec<(String, PathBuf)> {
+        let manifest = dir.join("runtime.json");
+        let json = serde_json::json!({
+            "file_format_version": "1.0.0",
+            "runtime": {
+                "name": "mosculp test runtime",
+                "library_path": self.runtime,
+            }
+        });
+        std::fs::write(&manifest, json.to_string()).unwrap();
+        let script_path = dir.join("script.txt");
+        std::fs::write(&script_path, script).unwrap();
+        vec![
+            ("XR_RUNTIME_JSON".into(), manifest),
+            ("XR_ENABLE_API_LAYERS".into(), LAYER.into()),
+            ("XR_API_LAYER_PATH".into(), self.layer_dir.clone()),
+            ("XR_CORE_VALIDATION_EXPORT_TYPE".into(), "text".into()),
+            ("XR_CORE_VALIDATION_FILE_NAME".into(), dir.join("validation.txt")),
+            ("MOSCULP_XR_TEST_SCRIPT".into(), script_path),
+            ("MOSCULP_XR_TEST_LOG".into(), dir.join("runtime.log")),
+            ("XR_LOADER_DEBUG".into(), "info".into()),
+        ]
+    }
+
+    /// Runs `mosculp-xr` in `dir` with `args` (a `--summary` is added) under `script`.
+    pub fn run(&self, dir: &Path, script: &str, args: &[&str]) -> Outcome {
+        let summary = dir.join("summary.json");
+        let out = Command::new(env!("CARGO_BIN_EXE_mosculp-xr"))
+            .current_dir(dir)
+            .envs(self.env(dir, script))
+            .env_remove("XR_RUNTIME_JSON_OVERRIDE")
+            .args(args)
+            .arg("--summary")
+            .arg(&summary)
+            .output()
+            .expect("mosculp-xr runs");
+        let read = |p: PathBuf| std::fs::read_to_string(p).unwrap_or_default();
+        Outcome {
+            code: out.status.code().unwrap_or(-1),
+            stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+            stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+            validation: read(dir.join("validation.txt")),
+            runtime_log: read(dir.join("runtime.log")),
+            summary: std::fs::read_to_string(&summary)
+                .ok()
+                .map(|t| serde_json::from_str(&t).expect("summary is JSON")),
+        }
+    }
+}
+
+/// An axis-aligned box from `lo` to `hi` (12 triangles, outward).
+pub fn cuboid(lo: [f64; 3], hi: [f64; 3]) -> Mesh {
+    let p = |i: usize| {
+        Point3::new(
+            if i & 1 == 0 { lo[0] } else { hi[0] },
+            if i & 2 == 0 { lo[1] } else { hi[1] },
+            if i & 4 == 0 { lo[2] } else { hi[2] },
+        )
+    };
+    let faces: [[u32; 4]; 6] = [
+        [0, 2, 3, 1],
+        [4, 5, 7, 6],
+        [0, 1, 5, 4],
+        [2, 6, 7, 3],
+        [0, 4, 6, 2],
+        [1, 3, 7, 5],
+    ];
+    let triangles = faces
+        .iter()
+        .flat_map(|f| [[f[0], f[1], f[2]], [f[0], f[2], f[3]]])
+        .collect();
+    Mesh::new((0..8).map(p).collect(), triangles)
+}
+
+/// A small comparison scene named like `mosculp volumes` names its parts.
+pub fn volumes_scene() -> Scene {
+    Scene {
+        parts: vec![
+            Part::new(
+                "volume right hand",
+                cuboid([0.0, 0.0, 0.0], [0.6, 0.4, 1.0]),
+                [0.9, 0.3, 0.2, 0.45],
+            ),
+            Part::new(
+                "key 1 primary take 1",
+                cuboid([0.1, 0.1, 0.0], [0.2, 0.2, 1.6]),
+                [0.2, 0.4, 0.9, 1.0],
+            ),
+            Part::new(
+                "key 2 primary take 1",
+                cuboid([0.4, 0.1, 0.0], [0.5, 0.2, 1.6]),
+                [0.2, 0.4, 0.9, 1.0],
+            ),
+            Part::new(
+                "compared key 1 primary take 1",
+                cuboid([0.12, 0.25, 0.0], [0.22, 0.35, 1.5]),
+                [0.9, 0.8, 0.2, 1.0],
+            ),
+        ],
+    }
+}
