@@ -174,6 +174,28 @@ fn scripted_session_grabs_toggles_and_ends_cleanly() {
 }
 
 #[test]
+fn runs_without_the_layer_too() {
+    let Some(h) = common::harness() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    write_glb(
+        &common::volumes_scene(),
+        &dir.path().join("v.glb"),
+        &GlbMetadata::default(),
+    )
+    .unwrap();
+    let out = h.run_with(
+        dir.path(),
+        "frames 40\n",
+        &["v.glb", "--render-every", "0"],
+        false,
+    );
+    assert_eq!(out.code, 0, "{}\n{}", out.stderr, out.runtime_log);
+    let s = out.summary.expect("summary written");
+    assert_eq!(s["frames"], 40);
+    assert_eq!(s["ended_cleanly"], true);
+}
+
+#[test]
 fn no_runtime_says_which_variable_and_runtimes() {
     let dir = tempfile::tempdir().unwrap();
     let glb = dir.path().join("s.glb");

@@ -509,6 +509,19 @@ unsafe extern "system" fn get_instance_proc_addr(
         "xrBeginFrame" => begin_frame as BeginFrame,
         "xrEndFrame" => end_frame as EndFrame,
         "xrLocateViews" => locate_views as LocateViews,
+        "xrEnumerateApiLayerProperties" => api_layers as EnumerateApiLayerProperties,
+        "xrEnumerateSwapchainFormats" => swapchain_formats as EnumerateSwapchainFormats,
+        "xrCreateSwapchain" => create_swapchain as CreateSwapchain,
+        "xrDestroySwapchain" => destroy_swapchain as DestroySwapchain,
+        "xrEnumerateSwapchainImages" => swapchain_images as EnumerateSwapchainImages,
+        "xrAcquireSwapchainImage" => acquire_image as AcquireSwapchainImage,
+        "xrWaitSwapchainImage" => wait_image as WaitSwapchainImage,
+        "xrReleaseSwapchainImage" => release_image as ReleaseSwapchainImage,
+        "xrApplyHapticFeedback" => apply_haptics as ApplyHapticFeedback,
+        "xrStopHapticFeedback" => stop_haptics as StopHapticFeedback,
+        "xrGetReferenceSpaceBoundsRect" => bounds_rect as GetReferenceSpaceBoundsRect,
+        "xrEnumerateBoundSourcesForAction" => bound_sources as EnumerateBoundSourcesForAction,
+        "xrGetInputSourceLocalizedName" => localized_name as GetInputSourceLocalizedName,
     })
 }
 
@@ -1429,6 +1442,129 @@ unsafe extern "system" fn end_frame(
         }
         sys::Result::SUCCESS
     })
+}
+
+// ---- the rest of the core API: headless has no swapchains, the controllers no haptics ----
+
+unsafe extern "system" fn api_layers(
+    cap: u32,
+    count: *mut u32,
+    out: *mut sys::ApiLayerProperties,
+) -> sys::Result {
+    fill(cap, count, out, &[])
+}
+
+unsafe extern "system" fn swapchain_formats(
+    _session: sys::Session,
+    cap: u32,
+    count: *mut u32,
+    out: *mut i64,
+) -> sys::Result {
+    // XR_MND_headless: no formats.
+    fill(cap, count, out, &[])
+}
+
+unsafe extern "system" fn create_swapchain(
+    _session: sys::Session,
+    _info: *const sys::SwapchainCreateInfo,
+    _out: *mut sys::Swapchain,
+) -> sys::Result {
+    sys::Result::ERROR_SWAPCHAIN_FORMAT_UNSUPPORTED
+}
+
+unsafe extern "system" fn destroy_swapchain(_swapchain: sys::Swapchain) -> sys::Result {
+    sys::Result::ERROR_HANDLE_INVALID
+}
+
+unsafe extern "system" fn swapchain_images(
+    _swapchain: sys::Swapchain,
+    _cap: u32,
+    _count: *mut u32,
+    _out: *mut sys::SwapchainImageBaseHeader,
+) -> sys::Result {
+    sys::Result::ERROR_HANDLE_INVALID
+}
+
+unsafe extern "system" fn acquire_image(
+    _swapchain: sys::Swapchain,
+    _info: *const sys::SwapchainImageAcquireInfo,
+    _index: *mut u32,
+) -> sys::Result {
+    sys::Result::ERROR_HANDLE_INVALID
+}
+
+unsafe extern "system" fn wait_image(
+    _swapchain: sys::Swapchain,
+    _info: *const sys::SwapchainImageWaitInfo,
+) -> sys::Result {
+    sys::Result::ERROR_HANDLE_INVALID
+}
+
+unsafe extern "system" fn release_image(
+    _swapchain: sys::Swapchain,
+    _info: *const sys::SwapchainImageReleaseInfo,
+) -> sys::Result {
+    sys::Result::ERROR_HANDLE_INVALID
+}
+
+unsafe extern "system" fn apply_haptics(
+    _session: sys::Session,
+    _info: *const sys::HapticActionInfo,
+    _feedback: *const sys::HapticBaseHeader,
+) -> sys::Result {
+    sys::Result::SUCCESS
+}
+
+unsafe extern "system" fn stop_haptics(
+    _session: sys::Session,
+    _info: *const sys::HapticActionInfo,
+) -> sys::Result {
+    sys::Result::SUCCESS
+}
+
+unsafe extern "system" fn bounds_rect(
+    _session: sys::Session,
+    _ty: sys::ReferenceSpaceType,
+    bounds: *mut sys::Extent2Df,
+) -> sys::Result {
+    *bounds = sys::Extent2Df {
+        width: 0.0,
+        height: 0.0,
+    };
+    sys::Result::SPACE_BOUNDS_UNAVAILABLE
+}
+
+unsafe extern "system" fn bound_sources(
+    _session: sys::Session,
+    info: *const sys::BoundSourcesForActionEnumerateInfo,
+    cap: u32,
+    count: *mut u32,
+    out: *mut sys::Path,
+) -> sys::Result {
+    let paths: Vec<sys::Path> = with_rt(|rt| {
+        let bound = rt.bound((*info).action.into_raw(), 0);
+        bound
+            .iter()
+            .map(|b| sys::Path::from_raw(rt.path(b)))
+            .collect()
+    });
+    fill(cap, count, out, &paths)
+}
+
+unsafe extern "system" fn localized_name(
+    _session: sys::Session,
+    info: *const sys::InputSourceLocalizedNameGetInfo,
+    cap: u32,
+    count: *mut u32,
+    buffer: *mut c_char,
+) -> sys::Result {
+    let Some(s) = with_rt(|rt| rt.path_str((*info).source_path.into_raw()).map(str::to_owned))
+    else {
+        return sys::Result::ERROR_PATH_INVALID;
+    };
+    let mut bytes: Vec<c_char> = s.bytes().map(|b| b as c_char).collect();
+    bytes.push(0);
+    fill(cap, count, buffer, &bytes)
 }
 
 #[cfg(test)]

@@ -147,10 +147,21 @@ impl Harness {
 
     /// Runs `mosculp-xr` in `dir` with `args` (a `--summary` is added) under `script`.
     pub fn run(&self, dir: &Path, script: &str, args: &[&str]) -> Outcome {
+        self.run_with(dir, script, args, true)
+    }
+
+    /// [`Harness::run`], with or without the validation layer (a runtime must work without
+    /// it: the layer answers some calls itself).
+    pub fn run_with(&self, dir: &Path, script: &str, args: &[&str], layer: bool) -> Outcome {
         let summary = dir.join("summary.json");
+        let env = self
+            .env(dir, script)
+            .into_iter()
+            .filter(|(k, _)| layer || k != "XR_ENABLE_API_LAYERS");
         let out = Command::new(env!("CARGO_BIN_EXE_mosculp-xr"))
             .current_dir(dir)
-            .envs(self.env(dir, script))
+            .env_remove("XR_ENABLE_API_LAYERS")
+            .envs(env)
             .env_remove("XR_RUNTIME_JSON_OVERRIDE")
             .args(args)
             .arg("--summary")
