@@ -32,15 +32,21 @@ fn sphere(centre: Point3<f64>, radius: f64, rings: u32, segments: u32) -> Mesh {
             m.positions.push(
                 centre
                     + radius
-                        * Vector3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos()),
+                        * Vector3::new(
+                            theta.sin() * phi.cos(),
+                            theta.sin() * phi.sin(),
+                            theta.cos(),
+                        ),
             );
         }
     }
     let idx = |i: u32, j: u32| i * segments + j % segments;
     for i in 0..rings {
         for j in 0..segments {
-            m.triangles.push([idx(i, j), idx(i + 1, j), idx(i + 1, j + 1)]);
-            m.triangles.push([idx(i, j), idx(i + 1, j + 1), idx(i, j + 1)]);
+            m.triangles
+                .push([idx(i, j), idx(i + 1, j), idx(i + 1, j + 1)]);
+            m.triangles
+                .push([idx(i, j), idx(i + 1, j + 1), idx(i, j + 1)]);
         }
     }
     m
@@ -65,7 +71,11 @@ fn scene_500k() -> Scene {
             .enumerate()
             .map(|(i, n)| {
                 let c = Point3::new((i % 5) as f64 * 0.5, (i / 5) as f64 * 0.5, 0.3);
-                Part::new(*n, sphere(c, 0.25, 125, 200), [0.3 + 0.07 * i as f32, 0.5, 0.8, 1.0])
+                Part::new(
+                    *n,
+                    sphere(c, 0.25, 125, 200),
+                    [0.3 + 0.07 * i as f32, 0.5, 0.8, 1.0],
+                )
             })
             .collect(),
     }
@@ -179,7 +189,10 @@ fn session_env() -> Option<(Vec<(String, String)>, tempfile::TempDir)> {
     Some((
         vec![
             ("XR_RUNTIME_JSON".into(), manifest.display().to_string()),
-            ("MOSCULP_XR_TEST_SCRIPT".into(), script.display().to_string()),
+            (
+                "MOSCULP_XR_TEST_SCRIPT".into(),
+                script.display().to_string(),
+            ),
         ],
         dir,
     ))

@@ -99,7 +99,10 @@ impl EyeRenderer {
         }
         if self.uploaded.as_ref().map(|u| u.0.as_slice()) != Some(visible) {
             let shown = Scene {
-                parts: visible.iter().map(|&i| scene.parts[i].part.clone()).collect(),
+                parts: visible
+                    .iter()
+                    .map(|&i| scene.parts[i].part.clone())
+                    .collect(),
             };
             let prepared = self.renderer.prepare(&shown, &self.style)?;
             self.uploaded = Some((visible.to_vec(), prepared));
@@ -112,7 +115,8 @@ impl EyeRenderer {
         eyes.iter()
             .map(|eye| {
                 let camera = eye_camera(eye, model, aspect);
-                self.renderer.render_camera(prepared, &camera, &self.options)
+                self.renderer
+                    .render_camera(prepared, &camera, &self.options)
             })
             .collect()
     }

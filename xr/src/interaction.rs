@@ -287,12 +287,15 @@ impl Viewer {
                 };
                 self.log(ViewerEvent::GrabStarted(h));
             }
-            (_, Grab::Two {
-                model,
-                mid,
-                distance,
-                heading,
-            }) => {
+            (
+                _,
+                Grab::Two {
+                    model,
+                    mid,
+                    distance,
+                    heading,
+                },
+            ) => {
                 let (m, d, a) = two_hand_frame(&pose(0), &pose(1));
                 let total = model.scaling() * d / distance;
                 let s = total.clamp(SCALE_RANGE.0, SCALE_RANGE.1) / model.scaling();
@@ -406,11 +409,13 @@ mod tests {
 
     #[test]
     fn tabletop_places_the_base_on_the_table() {
-        let m = ScaleMode::TABLETOP.place((Point3::new(-1.0, -1.0, 0.0), Point3::new(1.0, 1.0, 2.0)));
+        let m =
+            ScaleMode::TABLETOP.place((Point3::new(-1.0, -1.0, 0.0), Point3::new(1.0, 1.0, 2.0)));
         assert!((m.scaling() - 0.25).abs() < 1e-12);
         let base = m * Point3::new(0.0, 0.0, 0.0);
         assert!((base - Point3::new(0.0, 0.6, 0.8)).norm() < 1e-12);
-        let life = ScaleMode::LIFE_SIZE.place((Point3::new(0.0, 0.0, 0.5), Point3::new(2.0, 2.0, 1.0)));
+        let life =
+            ScaleMode::LIFE_SIZE.place((Point3::new(0.0, 0.0, 0.5), Point3::new(2.0, 2.0, 1.0)));
         assert_eq!(life.scaling(), 1.0);
         assert!((life * Point3::new(1.0, 1.0, 0.5) - Point3::new(0.0, 1.5, 0.0)).norm() < 1e-12);
     }

@@ -48,7 +48,12 @@ struct Args {
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
     let (w, h) = s.split_once('x').ok_or("expected WIDTHxHEIGHT")?;
-    let n = |v: &str| v.parse::<u32>().ok().filter(|&n| n > 0).ok_or("sizes are positive integers");
+    let n = |v: &str| {
+        v.parse::<u32>()
+            .ok()
+            .filter(|&n| n > 0)
+            .ok_or("sizes are positive integers")
+    };
     Ok((n(w)?, n(h)?))
 }
 

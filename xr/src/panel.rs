@@ -97,7 +97,11 @@ fn length(m: f64) -> String {
 }
 
 /// The panel's lines for the current state.
-pub fn panel_lines(scene: &ViewerScene, viewer: &Viewer, deviations: &[PartDeviation]) -> Vec<String> {
+pub fn panel_lines(
+    scene: &ViewerScene,
+    viewer: &Viewer,
+    deviations: &[PartDeviation],
+) -> Vec<String> {
     let mut lines = vec![scene.title.clone()];
     let key = viewer.key.and_then(|k| scene.keys.get(k));
     lines.push(match key {
@@ -151,7 +155,11 @@ mod tests {
     #[test]
     fn panel_lists_groups_and_deviations() {
         let m = Mesh::new(
-            vec![Point3::origin(), Point3::new(1.0, 0.0, 0.0), Point3::new(0.0, 1.0, 0.0)],
+            vec![
+                Point3::origin(),
+                Point3::new(1.0, 0.0, 0.0),
+                Point3::new(0.0, 1.0, 0.0),
+            ],
             vec![[0, 1, 2]],
         );
         let scene = group_scene(

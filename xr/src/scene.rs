@@ -237,7 +237,10 @@ mod tests {
         assert_eq!(c.key, Some((2, "key 3".to_owned())));
         assert_eq!(c.set, ComparisonSet::Reference);
         let c = classify("compared tube right hand take 1");
-        assert_eq!((c.group.as_str(), c.set), ("tubes", ComparisonSet::Compared));
+        assert_eq!(
+            (c.group.as_str(), c.set),
+            ("tubes", ComparisonSet::Compared)
+        );
         assert_eq!(
             classify("orientation volumes pelvis").group,
             "orientation volumes"

@@ -248,7 +248,12 @@ impl Actions {
                     both("select/click")?,
                     None,
                     // toggle, next group, switch set, panel
-                    [None, Some(p("/user/hand/right/input/menu/click")?), Some(p("/user/hand/left/input/menu/click")?), None],
+                    [
+                        None,
+                        Some(p("/user/hand/right/input/menu/click")?),
+                        Some(p("/user/hand/left/input/menu/click")?),
+                        None,
+                    ],
                 ),
                 "/interaction_profiles/oculus/touch_controller" => (
                     both("squeeze/value")?,
@@ -428,10 +433,7 @@ pub fn run(scene: &ViewerScene, options: &RunOptions) -> Result<RunSummary, XrEr
     let mut eyes_time = Duration::ZERO;
     let mut last_images = Vec::new();
     'frames: loop {
-        while let Some(event) = instance
-            .poll_event(&mut event_buffer)
-            .call("xrPollEvent")?
-        {
+        while let Some(event) = instance.poll_event(&mut event_buffer).call("xrPollEvent")? {
             match event {
                 xr::Event::SessionStateChanged(e) => {
                     let state = e.state();
@@ -479,16 +481,18 @@ pub fn run(scene: &ViewerScene, options: &RunOptions) -> Result<RunSummary, XrEr
             .sync_actions(&[xr::ActiveActionSet::new(&actions.set)])
             .call("xrSyncActions")?;
         let mut input = FrameInput::default();
-        for hand in 0..2 {
-            let path = actions.hands[hand];
-            let grab = actions.grab.state(&session, path).call("xrGetActionStateBoolean")?;
+        for (hand, (&path, space)) in actions.hands.iter().zip(&hand_spaces).enumerate() {
+            let grab = actions
+                .grab
+                .state(&session, path)
+                .call("xrGetActionStateBoolean")?;
             let stick = actions
                 .stick
                 .state(&session, path)
                 .call("xrGetActionStateVector2f")?;
-            let loc = hand_spaces[hand].locate(&stage, time).call("xrLocateSpace")?;
-            let valid = xr::SpaceLocationFlags::POSITION_VALID
-                | xr::SpaceLocationFlags::ORIENTATION_VALID;
+            let loc = space.locate(&stage, time).call("xrLocateSpace")?;
+            let valid =
+                xr::SpaceLocationFlags::POSITION_VALID | xr::SpaceLocationFlags::ORIENTATION_VALID;
             input.hands[hand].pose = loc
                 .location_flags
                 .contains(valid)
@@ -521,15 +525,19 @@ pub fn run(scene: &ViewerScene, options: &RunOptions) -> Result<RunSummary, XrEr
             let (flags, views) = session
                 .locate_views(view_type, time, &stage)
                 .call("xrLocateViews")?;
-            let valid =
-                xr::ViewStateFlags::POSITION_VALID | xr::ViewStateFlags::ORIENTATION_VALID;
+            let valid = xr::ViewStateFlags::POSITION_VALID | xr::ViewStateFlags::ORIENTATION_VALID;
             if flags.contains(valid) {
                 eye_views = views
                     .iter()
                     .map(|v| EyeView {
                         pose: pose_from_sys(&v.pose),
-                        fov: [v.fov.angle_left, v.fov.angle_right, v.fov.angle_up, v.fov.angle_down]
-                            .map(f64::from),
+                        fov: [
+                            v.fov.angle_left,
+                            v.fov.angle_right,
+                            v.fov.angle_up,
+                            v.fov.angle_down,
+                        ]
+                        .map(f64::from),
                     })
                     .collect();
             }

@@ -70,7 +70,12 @@ fn scripted_session_grabs_toggles_and_ends_cleanly() {
         out.stdout,
         out.stderr
     );
-    assert_eq!(out.validation_errors(), Vec::<&str>::new(), "{}", out.validation);
+    assert_eq!(
+        out.validation_errors(),
+        Vec::<&str>::new(),
+        "{}",
+        out.validation
+    );
     let s = out.summary.expect("summary written");
 
     // Session states, in order, ending through STOPPING.
@@ -115,7 +120,10 @@ fn scripted_session_grabs_toggles_and_ends_cleanly() {
     // Toggling hid the volumes; the thumbstick stepped to key 1.
     let events = strings(&s["events"]);
     for e in ["grab right", "released", "volumes hidden", "key key 1"] {
-        assert!(events.iter().any(|x| x.ends_with(e)), "{e:?} not in {events:?}");
+        assert!(
+            events.iter().any(|x| x.ends_with(e)),
+            "{e:?} not in {events:?}"
+        );
     }
     assert_eq!(
         s["groups"],
@@ -132,8 +140,12 @@ fn scripted_session_grabs_toggles_and_ends_cleanly() {
     // Eyes were drawn through mosculp::render; the last left eye matches an offscreen
     // render of the same view, and the two eyes differ (stereo).
     assert_eq!(s["rendered_frames"], 2);
-    let left = image::open(dir.path().join("eyes/last-left.png")).unwrap().to_rgba8();
-    let right = image::open(dir.path().join("eyes/last-right.png")).unwrap().to_rgba8();
+    let left = image::open(dir.path().join("eyes/last-left.png"))
+        .unwrap()
+        .to_rgba8();
+    let right = image::open(dir.path().join("eyes/last-right.png"))
+        .unwrap()
+        .to_rgba8();
     assert_ne!(left, right);
     let eye: (Vec<f64>, [f64; 4]) = serde_json::from_value(s["last_eyes"][0].clone()).unwrap();
     let pose_m = Matrix4::from_column_slice(&eye.0);
@@ -157,7 +169,9 @@ fn scripted_session_grabs_toggles_and_ends_cleanly() {
         shadow_map_size: 1024,
         ..mosculp::render::RenderOptions::with_size(96, 96)
     };
-    let reference: RgbaImage = renderer.render_camera(&prepared, &camera, &options).unwrap();
+    let reference: RgbaImage = renderer
+        .render_camera(&prepared, &camera, &options)
+        .unwrap();
     let diff = left
         .pixels()
         .zip(reference.pixels())
@@ -170,7 +184,10 @@ fn scripted_session_grabs_toggles_and_ends_cleanly() {
         })
         .max()
         .unwrap();
-    assert!(diff <= 2, "eye picture differs from the offscreen render by {diff}");
+    assert!(
+        diff <= 2,
+        "eye picture differs from the offscreen render by {diff}"
+    );
 }
 
 #[test]
@@ -210,7 +227,13 @@ fn no_runtime_says_which_variable_and_runtimes() {
         .unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(3), "{err}");
-    for word in ["no OpenXR runtime", "XR_RUNTIME_JSON", "Monado", "SteamVR", "Meta"] {
+    for word in [
+        "no OpenXR runtime",
+        "XR_RUNTIME_JSON",
+        "Monado",
+        "SteamVR",
+        "Meta",
+    ] {
         assert!(err.contains(word), "{word:?} missing from {err}");
     }
     assert!(!err.contains("panicked"), "{err}");
@@ -239,7 +262,10 @@ fn unreadable_and_empty_scenes_are_clear_errors() {
     for (file, words) in [
         (&garbage, vec!["cannot read the scene", "garbage.glb"]),
         (&empty, vec!["no meshes", "empty.glb"]),
-        (&dir.path().join("missing.glb"), vec!["cannot read the scene", "missing.glb"]),
+        (
+            &dir.path().join("missing.glb"),
+            vec!["cannot read the scene", "missing.glb"],
+        ),
     ] {
         let out = std::process::Command::new(env!("CARGO_BIN_EXE_mosculp-xr"))
             .arg(file)

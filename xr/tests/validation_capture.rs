@@ -23,12 +23,16 @@ fn a_bad_call_is_reported_by_the_layer() {
         ..Default::default()
     };
     let instance = entry.create_instance(&app, &ext, &[], &()).unwrap();
-    let system = instance.system(xr::FormFactor::HEAD_MOUNTED_DISPLAY).unwrap();
+    let system = instance
+        .system(xr::FormFactor::HEAD_MOUNTED_DISPLAY)
+        .unwrap();
     let bad = xr::ViewConfigurationType::from_raw(999);
     let _ = instance.enumerate_environment_blend_modes(system, bad);
     drop(instance);
     let out = std::fs::read_to_string(dir.path().join("validation.txt")).unwrap_or_default();
     let errors: Vec<&str> = out.lines().filter(|l| l.contains("VALID_ERROR")).collect();
     assert_eq!(errors.len(), 1, "{out}");
-    assert!(errors[0].contains("VUID-xrEnumerateEnvironmentBlendModes-viewConfigurationType-parameter"));
+    assert!(
+        errors[0].contains("VUID-xrEnumerateEnvironmentBlendModes-viewConfigurationType-parameter")
+    );
 }

@@ -309,10 +309,7 @@ impl Rt {
             .map(|b| {
                 b.iter()
                     .filter(|(a, p)| {
-                        *a == action
-                            && sub
-                                .as_ref()
-                                .is_none_or(|s| p.starts_with(&format!("{s}/")))
+                        *a == action && sub.as_ref().is_none_or(|s| p.starts_with(&format!("{s}/")))
                     })
                     .map(|(_, p)| p.clone())
                     .collect()
@@ -892,7 +889,8 @@ unsafe extern "system" fn attach_action_sets(
         }
         s.attached = sets;
         if has_profile {
-            rt.events.push_back(Event::ProfileChanged(session.into_raw()));
+            rt.events
+                .push_back(Event::ProfileChanged(session.into_raw()));
         }
         sys::Result::SUCCESS
     })
@@ -946,12 +944,15 @@ unsafe extern "system" fn sync_actions(
 }
 
 /// `(current values, previous values, active)` of an action's bound inputs.
+type BoundValues = (Vec<Vec<f32>>, Vec<Vec<f32>>, bool);
+
+/// The [`BoundValues`] of an action.
 fn action_values(
     rt: &Rt,
     session: sys::Session,
     info: &sys::ActionStateGetInfo,
     ty: sys::ActionType,
-) -> Result<(Vec<Vec<f32>>, Vec<Vec<f32>>, bool), sys::Result> {
+) -> Result<BoundValues, sys::Result> {
     let s = rt
         .sessions
         .get(&session.into_raw())
@@ -1004,8 +1005,8 @@ unsafe extern "system" fn state_boolean(
     info: *const sys::ActionStateGetInfo,
     out: *mut sys::ActionStateBoolean,
 ) -> sys::Result {
-    with_rt(|rt| {
-        match action_values(rt, session, &*info, sys::ActionType::BOOLEAN_INPUT) {
+    with_rt(
+        |rt| match action_values(rt, session, &*info, sys::ActionType::BOOLEAN_INPUT) {
             Ok((cur, prev, active)) => {
                 let o = &mut *out;
                 let (c, p) = (pressed(&cur) && active, pressed(&prev));
@@ -1016,8 +1017,8 @@ unsafe extern "system" fn state_boolean(
                 sys::Result::SUCCESS
             }
             Err(e) => e,
-        }
-    })
+        },
+    )
 }
 
 unsafe extern "system" fn state_float(
@@ -1025,8 +1026,8 @@ unsafe extern "system" fn state_float(
     info: *const sys::ActionStateGetInfo,
     out: *mut sys::ActionStateFloat,
 ) -> sys::Result {
-    with_rt(|rt| {
-        match action_values(rt, session, &*info, sys::ActionType::FLOAT_INPUT) {
+    with_rt(
+        |rt| match action_values(rt, session, &*info, sys::ActionType::FLOAT_INPUT) {
             Ok((cur, prev, active)) => {
                 let o = &mut *out;
                 let c = if active { largest(&cur) } else { 0.0 };
@@ -1037,8 +1038,8 @@ unsafe extern "system" fn state_float(
                 sys::Result::SUCCESS
             }
             Err(e) => e,
-        }
-    })
+        },
+    )
 }
 
 unsafe extern "system" fn state_vector2(
@@ -1046,8 +1047,8 @@ unsafe extern "system" fn state_vector2(
     info: *const sys::ActionStateGetInfo,
     out: *mut sys::ActionStateVector2f,
 ) -> sys::Result {
-    with_rt(|rt| {
-        match action_values(rt, session, &*info, sys::ActionType::VECTOR2F_INPUT) {
+    with_rt(
+        |rt| match action_values(rt, session, &*info, sys::ActionType::VECTOR2F_INPUT) {
             Ok((cur, prev, active)) => {
                 let o = &mut *out;
                 let c = if active { stick(&cur) } else { [0.0; 2] };
@@ -1058,8 +1059,8 @@ unsafe extern "system" fn state_vector2(
                 sys::Result::SUCCESS
             }
             Err(e) => e,
-        }
-    })
+        },
+    )
 }
 
 unsafe extern "system" fn state_pose(
@@ -1067,15 +1068,15 @@ unsafe extern "system" fn state_pose(
     info: *const sys::ActionStateGetInfo,
     out: *mut sys::ActionStatePose,
 ) -> sys::Result {
-    with_rt(|rt| {
-        match action_values(rt, session, &*info, sys::ActionType::POSE_INPUT) {
+    with_rt(
+        |rt| match action_values(rt, session, &*info, sys::ActionType::POSE_INPUT) {
             Ok((cur, _, active)) => {
                 (*out).is_active = (active && cur.iter().any(|v| v.len() >= 7)).into();
                 sys::Result::SUCCESS
             }
             Err(e) => e,
-        }
-    })
+        },
+    )
 }
 
 // ---- session and spaces -----------------------------------------------------------------
@@ -1255,12 +1256,14 @@ unsafe extern "system" fn locate_space(
     out: *mut sys::SpaceLocation,
 ) -> sys::Result {
     with_rt(|rt| {
-        if !rt.spaces.contains_key(&space.into_raw()) || !rt.spaces.contains_key(&base.into_raw())
-        {
+        if !rt.spaces.contains_key(&space.into_raw()) || !rt.spaces.contains_key(&base.into_raw()) {
             return sys::Result::ERROR_HANDLE_INVALID;
         }
         let o = &mut *out;
-        match (rt.space_pose(space.into_raw()), rt.space_pose(base.into_raw())) {
+        match (
+            rt.space_pose(space.into_raw()),
+            rt.space_pose(base.into_raw()),
+        ) {
             (Some(s), Some(b)) => {
                 o.pose = b.inverse().then(s).to_sys();
                 o.location_flags = sys::SpaceLocationFlags::ORIENTATION_VALID
@@ -1558,8 +1561,10 @@ unsafe extern "system" fn localized_name(
     count: *mut u32,
     buffer: *mut c_char,
 ) -> sys::Result {
-    let Some(s) = with_rt(|rt| rt.path_str((*info).source_path.into_raw()).map(str::to_owned))
-    else {
+    let Some(s) = with_rt(|rt| {
+        rt.path_str((*info).source_path.into_raw())
+            .map(str::to_owned)
+    }) else {
         return sys::Result::ERROR_PATH_INVALID;
     };
     let mut bytes: Vec<c_char> = s.bytes().map(|b| b as c_char).collect();

@@ -51,9 +51,8 @@ pub fn harness() -> Option<Harness> {
         .unwrap_or_else(|| PathBuf::from(DEBIAN_LAYER_DIR));
     let has_layer = std::fs::read_dir(&layer_dir)
         .map(|d| {
-            d.flatten().any(|e| {
-                std::fs::read_to_string(e.path()).is_ok_and(|t| t.contains(LAYER))
-            })
+            d.flatten()
+                .any(|e| std::fs::read_to_string(e.path()).is_ok_and(|t| t.contains(LAYER)))
         })
         .unwrap_or(false);
     if !has_layer {
@@ -138,7 +137,10 @@ impl Harness {
             ("XR_ENABLE_API_LAYERS".into(), LAYER.into()),
             ("XR_API_LAYER_PATH".into(), self.layer_dir.clone()),
             ("XR_CORE_VALIDATION_EXPORT_TYPE".into(), "text".into()),
-            ("XR_CORE_VALIDATION_FILE_NAME".into(), dir.join("validation.txt")),
+            (
+                "XR_CORE_VALIDATION_FILE_NAME".into(),
+                dir.join("validation.txt"),
+            ),
             ("MOSCULP_XR_TEST_SCRIPT".into(), script_path),
             ("MOSCULP_XR_TEST_LOG".into(), dir.join("runtime.log")),
             ("XR_LOADER_DEBUG".into(), "info".into()),
