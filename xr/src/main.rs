@@ -76,6 +76,12 @@ fn main() -> ExitCode {
 }
 
 fn run_cli(args: &Args) -> anyhow::Result<()> {
+    if !(args.table_size.is_finite() && args.table_size > 0.0) {
+        anyhow::bail!(
+            "--table-size must be a positive number of metres, not {}",
+            args.table_size
+        );
+    }
     let scene = load_scene(&args.scene)?;
     let deviations = match &args.report {
         Some(p) => read_report(p)?,

@@ -12,7 +12,8 @@ use nalgebra::{Isometry3, Matrix4, Similarity3, Translation3, UnitQuaternion, Ve
 /// Head looking 40 degrees down; right hand grabs at frame 50, moves 10 cm right and 10 cm
 /// up while turning 45 degrees about the vertical by frame 60, lets go at 80, then moves
 /// away (no effect); A at 120 hides the selected group (volumes); thumbstick right at 150
-/// steps to key 1.
+/// steps to key 1; both hands grab at frame 170 and move apart from 40 cm to 60 cm by 180
+/// (scale 1.5 about their midpoint), letting go at 190.
 const SCRIPT: &str = "\
 profile /interaction_profiles/oculus/touch_controller
 frames 300
@@ -27,6 +28,13 @@ at 120 /user/hand/right/input/a/click 1
 at 125 /user/hand/right/input/a/click 0
 at 150 /user/hand/right/input/thumbstick 0.9 0
 at 155 /user/hand/right/input/thumbstick 0 0
+at 160 /user/hand/right/input/grip/pose 0.2 1.0 -0.4  0 0 0 1
+at 170 /user/hand/right/input/squeeze/value 1
+at 170 /user/hand/left/input/squeeze/value 1
+at 180 /user/hand/right/input/grip/pose 0.3 1.0 -0.4  0 0 0 1
+at 180 /user/hand/left/input/grip/pose -0.3 1.0 -0.4  0 0 0 1
+at 190 /user/hand/right/input/squeeze/value 0
+at 190 /user/hand/left/input/squeeze/value 0
 ";
 
 fn matrix(v: &serde_json::Value) -> Matrix4<f64> {
@@ -109,7 +117,13 @@ fn scripted_session_grabs_toggles_and_ends_cleanly() {
         Translation3::new(0.3, 0.4, 1.1),
         UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::FRAC_PI_4),
     );
-    let expected = (h1 * h0.inverse()).to_homogeneous() * m0;
+    let grabbed = (h1 * h0.inverse()).to_homogeneous() * m0;
+    // Then two hands: scale 1.5 about their midpoint, OpenXR (0, 1, -0.4).
+    let mid = Vector3::new(0.0, 0.4, 1.0);
+    let scale = Matrix4::new_translation(&mid)
+        * Matrix4::new_scaling(1.5)
+        * Matrix4::new_translation(&-mid);
+    let expected = scale * grabbed;
     let got = matrix(&s["final_model"]);
     assert!(
         (got - expected).abs().max() < 1e-5,
@@ -119,7 +133,13 @@ fn scripted_session_grabs_toggles_and_ends_cleanly() {
 
     // Toggling hid the volumes; the thumbstick stepped to key 1.
     let events = strings(&s["events"]);
-    for e in ["grab right", "released", "volumes hidden", "key key 1"] {
+    for e in [
+        "grab right",
+        "released",
+        "volumes hidden",
+        "key key 1",
+        "two-hand grab",
+    ] {
         assert!(
             events.iter().any(|x| x.ends_with(e)),
             "{e:?} not in {events:?}"
