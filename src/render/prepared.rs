@@ -6,6 +6,7 @@
 use image::RgbaImage;
 
 use super::camera::{Camera, View};
+use super::gpu::Gpu;
 use super::renderer::{GpuScene, Renderer};
 use super::style::Style;
 use super::{RenderError, RenderOptions};
@@ -25,6 +26,34 @@ impl PreparedScene {
 }
 
 impl Renderer {
+    /// A renderer on a device opened elsewhere, e.g. the one an OpenXR runtime asks for
+    /// (made through `wgpu-hal`'s `from_raw`), so that pictures can go into its swapchains.
+    ///
+    /// # Errors
+    /// None today; a `Result` for the checks a device may need.
+    pub fn from_device(
+        device: wgpu::Device,
+        queue: wgpu::Queue,
+        adapter: &wgpu::AdapterInfo,
+    ) -> Result<Renderer, RenderError> {
+        Renderer::with_gpu(Gpu {
+            device,
+            queue,
+            adapter: format!("{} on {:?}", adapter.name, adapter.backend),
+            software: adapter.device_type == wgpu::DeviceType::Cpu,
+        })
+    }
+
+    /// The device the renderer draws on.
+    pub fn device(&self) -> &wgpu::Device {
+        &self.gpu.device
+    }
+
+    /// The device's queue.
+    pub fn queue(&self) -> &wgpu::Queue {
+        &self.gpu.queue
+    }
+
     /// Checks `style` and uploads `scene` for drawing from any number of cameras.
     ///
     /// # Errors

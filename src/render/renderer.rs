@@ -26,7 +26,7 @@ const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// driver); [`Renderer::shared`] keeps one for the whole process. Safe to use from several
 /// threads.
 pub struct Renderer {
-    gpu: Gpu,
+    pub(super) gpu: Gpu,
     shader: wgpu::ShaderModule,
     globals_layout: wgpu::BindGroupLayout,
     textures_layout: wgpu::BindGroupLayout,
@@ -105,7 +105,11 @@ impl Renderer {
     /// # Errors
     /// [`RenderError::NoAdapter`] (with the packages to install) or [`RenderError::Device`].
     pub fn new() -> Result<Renderer, RenderError> {
-        let gpu = gpu::open()?;
+        Renderer::with_gpu(gpu::open()?)
+    }
+
+    /// Builds the shaders on an open device.
+    pub(crate) fn with_gpu(gpu: Gpu) -> Result<Renderer, RenderError> {
         let device = &gpu.device;
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("scene.wgsl"),

@@ -65,8 +65,24 @@ impl EyeRenderer {
     /// # Errors
     /// As [`Renderer::shared`].
     pub fn new(width: u32, height: u32, style: Style) -> Result<EyeRenderer, RenderError> {
-        Ok(EyeRenderer {
-            renderer: Renderer::shared()?,
+        Ok(EyeRenderer::with_renderer(
+            Renderer::shared()?,
+            width,
+            height,
+            style,
+        ))
+    }
+
+    /// [`EyeRenderer::new`] on a given renderer (e.g. on the device an OpenXR runtime asks
+    /// for).
+    pub fn with_renderer(
+        renderer: Arc<Renderer>,
+        width: u32,
+        height: u32,
+        style: Style,
+    ) -> EyeRenderer {
+        EyeRenderer {
+            renderer,
             style,
             options: RenderOptions {
                 samples: 1,
@@ -75,7 +91,7 @@ impl EyeRenderer {
             },
             uploaded: None,
             uploads: 0,
-        })
+        }
     }
 
     /// The adapter in use.

@@ -26,6 +26,7 @@ pub mod interaction;
 pub mod panel;
 pub mod scene;
 pub mod session;
+pub mod vulkan;
 
 pub use interaction::{FrameInput, HandInput, ScaleMode, Viewer};
 pub use scene::{load_scene, SceneError, ViewerScene};

@@ -6,6 +6,7 @@ use std::process::ExitCode;
 use anyhow::Context;
 use clap::Parser;
 use mosculp_xr::panel::read_report;
+use mosculp_xr::session::GraphicsChoice;
 use mosculp_xr::{load_scene, run, RunOptions, ScaleMode, SceneError, XrError};
 
 /// View a mosculp scene (GLB from `mosculp sculpt`, `mosculp volumes`...) in a headset.
@@ -41,9 +42,20 @@ struct Args {
     /// Save the first and last eye pictures (PNG) in this folder.
     #[arg(long)]
     eyes_dir: Option<PathBuf>,
+    /// Kind of session: vulkan (drawn into the headset's swapchains), headless (no
+    /// swapchains: eyes drawn offscreen only), or auto (vulkan when the runtime offers it).
+    #[arg(long, value_enum, default_value_t = Graphics::Auto)]
+    graphics: Graphics,
     /// Write a JSON summary of the session (states, transforms, events) to this file.
     #[arg(long)]
     summary: Option<PathBuf>,
+}
+
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum Graphics {
+    Auto,
+    Vulkan,
+    Headless,
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -110,6 +122,11 @@ fn run_cli(args: &Args) -> anyhow::Result<()> {
         eye_size: args.eye_size,
         eyes_dir: args.eyes_dir.clone(),
         deviations,
+        graphics: match args.graphics {
+            Graphics::Auto => GraphicsChoice::Auto,
+            Graphics::Vulkan => GraphicsChoice::Vulkan,
+            Graphics::Headless => GraphicsChoice::Headless,
+        },
     };
     let summary = run(&scene, &options)?;
     eprintln!(

@@ -14,6 +14,10 @@ use nalgebra::{Similarity3, Vector2};
 use openxr as xr;
 
 use crate::convert::pose_from_sys;
+use std::sync::Arc;
+
+use mosculp::render::{Renderer, RgbaImage};
+
 use crate::eyes::{eye_camera, EyeRenderer, EyeView};
 use crate::interaction::{FrameInput, ScaleMode, Viewer, ViewerEvent};
 use crate::panel::{panel_lines, PartDeviation};
@@ -63,6 +67,9 @@ pub enum XrError {
         /// Its result.
         result: xr::sys::Result,
     },
+    /// Setting up Vulkan or a swapchain failed.
+    #[error("Vulkan: {0}")]
+    Vulkan(String),
     /// Rendering an eye failed.
     #[error("rendering an eye failed: {0}")]
     Render(#[from] mosculp::render::RenderError),
@@ -102,6 +109,20 @@ pub struct RunOptions {
     pub eyes_dir: Option<PathBuf>,
     /// Deviation figures for the panel. Default empty.
     pub deviations: Vec<PartDeviation>,
+    /// Which kind of session. Default [`GraphicsChoice::Auto`].
+    pub graphics: GraphicsChoice,
+}
+
+/// Which kind of session to ask the runtime for.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum GraphicsChoice {
+    /// Vulkan when the runtime offers `XR_KHR_vulkan_enable2`, else headless.
+    #[default]
+    Auto,
+    /// `XR_KHR_vulkan_enable2`: eyes drawn into the runtime's swapchains.
+    Vulkan,
+    /// `XR_MND_headless`: no swapchains; eyes drawn offscreen only.
+    Headless,
 }
 
 impl Default for RunOptions {
@@ -113,6 +134,7 @@ impl Default for RunOptions {
             eye_size: None,
             eyes_dir: None,
             deviations: Vec::new(),
+            graphics: GraphicsChoice::Auto,
         }
     }
 }
@@ -140,6 +162,10 @@ pub struct RunSummary {
     pub eyes_ms: f64,
     /// The adapter that drew the eyes.
     pub adapter: Option<String>,
+    /// `vulkan` or `headless`.
+    pub graphics: String,
+    /// Frames that submitted a projection layer (Vulkan sessions).
+    pub layers_submitted: u64,
     /// Model transform at the start, column-major 4x4 (stage metres, Z-up).
     pub initial_model: Vec<f64>,
     /// Model transform at the end.
@@ -315,9 +341,20 @@ pub fn run(scene: &ViewerScene, options: &RunOptions) -> Result<RunSummary, XrEr
     };
     let entry = xr::Entry::linked(&()).map_err(no_runtime)?;
     let available = entry.enumerate_extensions().map_err(no_runtime)?;
+    let vulkan = match options.graphics {
+        GraphicsChoice::Vulkan => true,
+        GraphicsChoice::Headless => false,
+        GraphicsChoice::Auto => available.khr_vulkan_enable2,
+    };
     let mut extensions = xr::ExtensionSet::default();
-    extensions.mnd_headless = true;
-    if !available.mnd_headless {
+    let (has, what) = if vulkan {
+        extensions.khr_vulkan_enable2 = true;
+        (available.khr_vulkan_enable2, "XR_KHR_vulkan_enable2")
+    } else {
+        extensions.mnd_headless = true;
+        (available.mnd_headless, "XR_MND_headless")
+    };
+    if !has {
         // Name the runtime if it lets us make an instance at all.
         let runtime = entry
             .create_instance(&app_info(), &xr::ExtensionSet::default(), &[], &())
@@ -326,7 +363,7 @@ pub fn run(scene: &ViewerScene, options: &RunOptions) -> Result<RunSummary, XrEr
             .unwrap_or_else(|_| "?".to_owned());
         return Err(XrError::Unsupported {
             runtime,
-            what: "XR_MND_headless".into(),
+            what: what.into(),
         });
     }
     let instance = entry
@@ -364,11 +401,192 @@ pub fn run(scene: &ViewerScene, options: &RunOptions) -> Result<RunSummary, XrEr
     };
     let actions = Actions::new(&instance)?;
 
-    // SAFETY: a headless session has no graphics objects whose lifetime could be violated.
-    let (session, mut waiter, mut stream) = unsafe {
-        instance.create_session::<xr::Headless>(system, &xr::headless::SessionCreateInfo {})
+    let cx = Context {
+        instance: &instance,
+        props: &props,
+        system_name: system_props.system_name.clone(),
+        view_type,
+        config_views: &config_views,
+        blend,
+        actions: &actions,
+        scene,
+        options,
+    };
+    if vulkan {
+        // SAFETY: the instance has XR_KHR_vulkan_enable2; the device outlives the session
+        // (dropped after it, in `drive`'s caller order below).
+        let device = unsafe { crate::vulkan::open(&instance, system)? };
+        let (session, waiter, stream) = unsafe {
+            instance.create_session::<xr::Vulkan>(system, &device.session_info)
+        }
+        .call("xrCreateSession")?;
+        let size = eye_size(&cx);
+        let swapchains = (0..2)
+            .map(|_| crate::vulkan::EyeSwapchain::new(&session, &device.renderer, size))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut out = VulkanOut {
+            renderer: device.renderer.clone(),
+            swapchains,
+        };
+        let summary = drive(&cx, session, waiter, stream, &mut out);
+        drop(out);
+        drop(device);
+        summary
+    } else {
+        // SAFETY: a headless session has no graphics objects whose lifetime could be violated.
+        let (session, waiter, stream) = unsafe {
+            instance.create_session::<xr::Headless>(system, &xr::headless::SessionCreateInfo {})
+        }
+        .call("xrCreateSession")?;
+        drive(&cx, session, waiter, stream, &mut HeadlessOut)
     }
-    .call("xrCreateSession")?;
+}
+
+/// What a session needs from the instance.
+struct Context<'a> {
+    instance: &'a xr::Instance,
+    props: &'a xr::InstanceProperties,
+    system_name: String,
+    view_type: xr::ViewConfigurationType,
+    config_views: &'a [xr::ViewConfigurationView],
+    blend: xr::EnvironmentBlendMode,
+    actions: &'a Actions,
+    scene: &'a ViewerScene,
+    options: &'a RunOptions,
+}
+
+fn eye_size(cx: &Context<'_>) -> (u32, u32) {
+    cx.options.eye_size.unwrap_or_else(|| {
+        cx.config_views.first().map_or((512, 512), |v| {
+            (
+                v.recommended_image_rect_width.max(1),
+                v.recommended_image_rect_height.max(1),
+            )
+        })
+    })
+}
+
+/// Where the eye pictures go at the end of a frame.
+trait Present<G: xr::Graphics> {
+    /// The renderer to draw with (`None`: the process's shared one).
+    fn renderer(&self) -> Option<Arc<Renderer>>;
+    /// `vulkan` or `headless`.
+    fn kind(&self) -> &'static str;
+    /// Ends the frame, with the pictures of `views` when there are any; returns whether a
+    /// layer was submitted.
+    fn end(
+        &mut self,
+        stream: &mut xr::FrameStream<G>,
+        stage: &xr::Space,
+        time: xr::Time,
+        blend: xr::EnvironmentBlendMode,
+        views: &[xr::View],
+        images: &[RgbaImage],
+    ) -> Result<bool, XrError>;
+}
+
+struct HeadlessOut;
+
+impl Present<xr::Headless> for HeadlessOut {
+    fn renderer(&self) -> Option<Arc<Renderer>> {
+        None
+    }
+
+    fn kind(&self) -> &'static str {
+        "headless"
+    }
+
+    fn end(
+        &mut self,
+        stream: &mut xr::FrameStream<xr::Headless>,
+        _stage: &xr::Space,
+        time: xr::Time,
+        blend: xr::EnvironmentBlendMode,
+        _views: &[xr::View],
+        _images: &[RgbaImage],
+    ) -> Result<bool, XrError> {
+        stream.end(time, blend, &[]).call("xrEndFrame")?;
+        Ok(false)
+    }
+}
+
+struct VulkanOut {
+    renderer: Arc<Renderer>,
+    swapchains: Vec<crate::vulkan::EyeSwapchain>,
+}
+
+impl Present<xr::Vulkan> for VulkanOut {
+    fn renderer(&self) -> Option<Arc<Renderer>> {
+        Some(self.renderer.clone())
+    }
+
+    fn kind(&self) -> &'static str {
+        "vulkan"
+    }
+
+    fn end(
+        &mut self,
+        stream: &mut xr::FrameStream<xr::Vulkan>,
+        stage: &xr::Space,
+        time: xr::Time,
+        blend: xr::EnvironmentBlendMode,
+        views: &[xr::View],
+        images: &[RgbaImage],
+    ) -> Result<bool, XrError> {
+        if images.len() != 2 || views.len() != 2 {
+            stream.end(time, blend, &[]).call("xrEndFrame")?;
+            return Ok(false);
+        }
+        for (chain, image) in self.swapchains.iter_mut().zip(images) {
+            chain.present(&self.renderer, image)?;
+        }
+        let projection: Vec<xr::CompositionLayerProjectionView<'_, xr::Vulkan>> = views
+            .iter()
+            .zip(&self.swapchains)
+            .map(|(v, chain)| {
+                xr::CompositionLayerProjectionView::new()
+                    .pose(v.pose)
+                    .fov(v.fov)
+                    .sub_image(
+                        xr::SwapchainSubImage::new()
+                            .swapchain(&chain.swapchain)
+                            .image_array_index(0)
+                            .image_rect(xr::Rect2Di {
+                                offset: xr::Offset2Di { x: 0, y: 0 },
+                                extent: xr::Extent2Di {
+                                    width: chain.size.0 as i32,
+                                    height: chain.size.1 as i32,
+                                },
+                            }),
+                    )
+            })
+            .collect();
+        let layer = xr::CompositionLayerProjection::new()
+            .space(stage)
+            .views(&projection);
+        stream.end(time, blend, &[&layer]).call("xrEndFrame")?;
+        Ok(true)
+    }
+}
+
+/// The session's frame loop, for any kind of graphics.
+fn drive<G: xr::Graphics, P: Present<G>>(
+    cx: &Context<'_>,
+    session: xr::Session<G>,
+    mut waiter: xr::FrameWaiter,
+    mut stream: xr::FrameStream<G>,
+    out: &mut P,
+) -> Result<RunSummary, XrError> {
+    let Context {
+        instance,
+        props,
+        view_type,
+        blend,
+        actions,
+        scene,
+        options,
+        ..
+    } = *cx;
     session
         .attach_action_sets(&[&actions.set])
         .call("xrAttachSessionActionSets")?;
@@ -396,18 +614,11 @@ pub fn run(scene: &ViewerScene, options: &RunOptions) -> Result<RunSummary, XrEr
 
     let mut viewer = Viewer::new(scene, options.mode);
     let initial_model = matrix(&viewer.model);
-    let (w, h) = options.eye_size.unwrap_or_else(|| {
-        config_views.first().map_or((512, 512), |v| {
-            (
-                v.recommended_image_rect_width.max(1),
-                v.recommended_image_rect_height.max(1),
-            )
-        })
-    });
+    let (w, h) = eye_size(cx);
     let mut eyes: Option<EyeRenderer> = None;
     let mut summary = RunSummary {
         runtime: format!("{} {}", props.runtime_name, props.runtime_version),
-        system: system_props.system_name.clone(),
+        system: cx.system_name.clone(),
         profile: None,
         states: Vec::new(),
         ended_cleanly: false,
@@ -416,6 +627,8 @@ pub fn run(scene: &ViewerScene, options: &RunOptions) -> Result<RunSummary, XrEr
         frame_ms: 0.0,
         eyes_ms: 0.0,
         adapter: None,
+        graphics: out.kind().to_owned(),
+        layers_submitted: 0,
         initial_model,
         final_model: Vec::new(),
         groups: Vec::new(),
@@ -521,6 +734,7 @@ pub fn run(scene: &ViewerScene, options: &RunOptions) -> Result<RunSummary, XrEr
             && frame_state.should_render
             && summary.frames % options.render_every == 0;
         let mut eye_views = Vec::new();
+        let mut xr_views = Vec::new();
         if frame_state.should_render {
             let (flags, views) = session
                 .locate_views(view_type, time, &stage)
@@ -540,6 +754,7 @@ pub fn run(scene: &ViewerScene, options: &RunOptions) -> Result<RunSummary, XrEr
                         .map(f64::from),
                     })
                     .collect();
+                xr_views = views;
             }
         }
         let visible = viewer.visible_parts(scene);
@@ -550,17 +765,22 @@ pub fn run(scene: &ViewerScene, options: &RunOptions) -> Result<RunSummary, XrEr
             .map(|e| eye_camera(e, &viewer.model, aspect))
             .collect();
         frame_time += started.elapsed();
+        let mut images = Vec::new();
         if draw && !eye_views.is_empty() {
             let t0 = Instant::now();
             let renderer = match &mut eyes {
                 Some(r) => r,
                 None => {
-                    let r = EyeRenderer::new(w, h, mosculp::render::Style::default())?;
+                    let style = mosculp::render::Style::default();
+                    let r = match out.renderer() {
+                        Some(renderer) => EyeRenderer::with_renderer(renderer, w, h, style),
+                        None => EyeRenderer::new(w, h, style)?,
+                    };
                     summary.adapter = Some(r.adapter().to_owned());
                     eyes.insert(r)
                 }
             };
-            let images = renderer.render(scene, &visible, &viewer.model, &eye_views)?;
+            images = renderer.render(scene, &visible, &viewer.model, &eye_views)?;
             eyes_time += t0.elapsed();
             summary.rendered_frames += 1;
             summary.last_eyes = eye_views
@@ -571,10 +791,12 @@ pub fn run(scene: &ViewerScene, options: &RunOptions) -> Result<RunSummary, XrEr
                 if summary.rendered_frames == 1 {
                     save_eyes(dir, "first", &images, &mut summary.eye_images)?;
                 }
-                last_images = images;
+                last_images = images.clone();
             }
         }
-        stream.end(time, blend, &[]).call("xrEndFrame")?;
+        if out.end(&mut stream, &stage, time, blend, &xr_views, &images)? {
+            summary.layers_submitted += 1;
+        }
         summary.frames += 1;
         if !exit_requested && options.max_frames.is_some_and(|m| summary.frames >= m) {
             session.request_exit().call("xrRequestExitSession")?;
