@@ -33,9 +33,22 @@ pub unsafe fn open(instance: &xr::Instance, system: xr::SystemId) -> Result<Vulk
     let req = instance
         .graphics_requirements::<xr::Vulkan>(system)
         .map_err(|r| failed("xrGetVulkanGraphicsRequirements2KHR", r))?;
-    let api_version = vk::make_api_version(0, 1, 1, 0);
-    let want = xr::Version::new(1, 1, 0);
-    if req.min_api_version_supported > want || req.max_api_version_supported.major() < 1 {
+    let entry = unsafe { ash::Entry::load() }.map_err(|e| failed("loading libvulkan", e))?;
+    // The newest Vulkan up to 1.3 that the loader and the runtime take (wgpu uses 1.2's
+    // timeline semaphores when they are there).
+    let loader = unsafe { entry.try_enumerate_instance_version() }
+        .ok()
+        .flatten()
+        .unwrap_or(vk::API_VERSION_1_0);
+    let max = req.max_api_version_supported;
+    let runtime_max = vk::make_api_version(0, u32::from(max.major()), u32::from(max.minor()), 0);
+    let api_version = loader.min(runtime_max).min(vk::API_VERSION_1_3);
+    let want = xr::Version::new(
+        vk::api_version_major(api_version) as u16,
+        vk::api_version_minor(api_version) as u16,
+        0,
+    );
+    if req.min_api_version_supported > want || api_version < vk::API_VERSION_1_1 {
         return Err(failed(
             "Vulkan version",
             format!(
@@ -44,7 +57,6 @@ pub unsafe fn open(instance: &xr::Instance, system: xr::SystemId) -> Result<Vulk
             ),
         ));
     }
-    let entry = unsafe { ash::Entry::load() }.map_err(|e| failed("loading libvulkan", e))?;
     let flags = wgpu::InstanceFlags::empty();
     let extensions = hal::vulkan::Instance::desired_extensions(&entry, api_version, flags)
         .map_err(|e| failed("Vulkan instance extensions", e))?;
@@ -162,9 +174,10 @@ pub unsafe fn open(instance: &xr::Instance, system: xr::SystemId) -> Result<Vulk
 
 /// One eye's swapchain with its images as wgpu textures.
 pub struct EyeSwapchain {
+    // Dropped before the swapchain that owns their images.
+    textures: Vec<wgpu::Texture>,
     /// The OpenXR swapchain.
     pub swapchain: xr::Swapchain<xr::Vulkan>,
-    textures: Vec<wgpu::Texture>,
     /// Size in pixels.
     pub size: (u32, u32),
 }
@@ -231,7 +244,8 @@ impl EyeSwapchain {
                     hal_device.texture_from_raw(
                         vk::Image::from_raw(image),
                         &hal_desc,
-                        None,
+                        // The runtime owns the image: wgpu must not destroy it.
+                        Some(Box::new(|| {})),
                         hal::vulkan::TextureMemory::External,
                     )
                 };

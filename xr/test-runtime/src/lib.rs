@@ -5,7 +5,11 @@
 //! on every call goes loader -> API layers (the core validation layer in the tests) -> here.
 //!
 //! What it implements: one instance, one head-mounted system with a stereo view
-//! configuration, `XR_MND_headless` sessions (no graphics binding, no swapchains), reference
+//! configuration, `XR_MND_headless` sessions (no graphics binding, no swapchains) and
+//! `XR_KHR_vulkan_enable2` sessions (the Vulkan instance and device made for the
+//! application on the first physical device, swapchains of real `VkImage`s; each submitted
+//! projection layer's images are read back and, with `MOSCULP_XR_TEST_CAPTURE_DIR` set,
+//! written there as `eye-0.pam` and `eye-1.pam`, RGBA), reference
 //! and action spaces, paths, action sets, actions, suggested bindings, action states, events
 //! and the frame loop (`xrWaitFrame` never blocks: a fake clock advances one 90 Hz period
 //! per frame). The session goes IDLE, READY on creation; SYNCHRONIZED on the first
@@ -202,8 +206,27 @@ enum SpaceSt {
     Action { action: u64, sub: u64, offset: Pose },
 }
 
+/// The application's Vulkan device, for a Vulkan session.
+struct VkSt {
+    device: ash::Device,
+    instance: ash::Instance,
+    phd: ash::vk::PhysicalDevice,
+    queue: ash::vk::Queue,
+    family: u32,
+}
+
+struct SwapchainSt {
+    session: u64,
+    images: Vec<(ash::vk::Image, ash::vk::DeviceMemory)>,
+    size: (u32, u32),
+    next: u32,
+    acquired: VecDeque<u32>,
+    released: Option<u32>,
+}
+
 #[derive(Default)]
 struct SessionSt {
+    vk: Option<VkSt>,
     state: i32,
     running: bool,
     exit_requested: bool,
@@ -228,6 +251,12 @@ struct Rt {
     bindings: HashMap<String, Vec<(u64, String)>>,
     events: VecDeque<Event>,
     script: Script,
+    extensions: Vec<String>,
+    vk_entry: Option<ash::Entry>,
+    /// The Vulkan instance made by `xrCreateVulkanInstanceKHR`.
+    vk_app_instance: usize,
+    swapchains: HashMap<u64, SwapchainSt>,
+    layers_submitted: u64,
 }
 
 enum Event {
@@ -519,6 +548,10 @@ unsafe extern "system" fn get_instance_proc_addr(
         "xrGetReferenceSpaceBoundsRect" => bounds_rect as GetReferenceSpaceBoundsRect,
         "xrEnumerateBoundSourcesForAction" => bound_sources as EnumerateBoundSourcesForAction,
         "xrGetInputSourceLocalizedName" => localized_name as GetInputSourceLocalizedName,
+        "xrGetVulkanGraphicsRequirements2KHR" => vk_requirements as GetVulkanGraphicsRequirements2KHR,
+        "xrCreateVulkanInstanceKHR" => vk_create_instance as CreateVulkanInstanceKHR,
+        "xrGetVulkanGraphicsDevice2KHR" => vk_graphics_device as GetVulkanGraphicsDevice2KHR,
+        "xrCreateVulkanDeviceKHR" => vk_create_device as CreateVulkanDeviceKHR,
     })
 }
 
@@ -536,13 +569,22 @@ unsafe extern "system" fn enumerate_extensions(
     if count.is_null() {
         return sys::Result::ERROR_VALIDATION_FAILURE;
     }
-    *count = 1;
+    let exts = [
+        ("XR_MND_headless", sys::MND_headless_SPEC_VERSION),
+        ("XR_KHR_vulkan_enable2", sys::KHR_vulkan_enable2_SPEC_VERSION),
+    ];
+    *count = exts.len() as u32;
     if cap == 0 {
         return sys::Result::SUCCESS;
     }
-    let p = &mut *out;
-    put_str(&mut p.extension_name, "XR_MND_headless");
-    p.extension_version = sys::MND_headless_SPEC_VERSION;
+    if (cap as usize) < exts.len() {
+        return sys::Result::ERROR_SIZE_INSUFFICIENT;
+    }
+    for (i, (name, version)) in exts.iter().enumerate() {
+        let p = &mut *out.add(i);
+        put_str(&mut p.extension_name, name);
+        p.extension_version = *version;
+    }
     sys::Result::SUCCESS
 }
 
@@ -551,11 +593,13 @@ unsafe extern "system" fn create_instance(
     instance: *mut sys::Instance,
 ) -> sys::Result {
     let info = &*info;
+    let mut extensions = Vec::new();
     for i in 0..info.enabled_extension_count as usize {
         let name = cstr(*info.enabled_extension_names.add(i));
-        if name != "XR_MND_headless" {
+        if name != "XR_MND_headless" && name != "XR_KHR_vulkan_enable2" {
             return sys::Result::ERROR_EXTENSION_NOT_PRESENT;
         }
+        extensions.push(name);
     }
     if info.application_info.api_version.major() != 1 {
         return sys::Result::ERROR_API_VERSION_UNSUPPORTED;
@@ -583,6 +627,7 @@ unsafe extern "system" fn create_instance(
         *rt = Rt {
             next_handle: rt.next_handle,
             script,
+            extensions,
             ..Rt::default()
         };
         rt.instance = rt.handle();
@@ -1086,16 +1131,30 @@ unsafe extern "system" fn create_session(
     info: *const sys::SessionCreateInfo,
     out: *mut sys::Session,
 ) -> sys::Result {
-    if !(*info).next.is_null() {
-        // A graphics binding: this runtime only does XR_MND_headless.
-        return sys::Result::ERROR_GRAPHICS_DEVICE_INVALID;
-    }
     if (*info).system_id.into_raw() != SYSTEM_ID {
         return sys::Result::ERROR_SYSTEM_INVALID;
     }
+    let binding = (*info).next as *const sys::GraphicsBindingVulkanKHR;
     with_rt(|rt| {
+        let mut st = SessionSt::default();
+        if binding.is_null() {
+            if !rt.extensions.iter().any(|e| e == "XR_MND_headless") {
+                return sys::Result::ERROR_GRAPHICS_DEVICE_INVALID;
+            }
+        } else {
+            let b = &*binding;
+            if b.ty != sys::GraphicsBindingVulkanKHR::TYPE
+                || !rt.extensions.iter().any(|e| e == "XR_KHR_vulkan_enable2")
+            {
+                return sys::Result::ERROR_GRAPHICS_DEVICE_INVALID;
+            }
+            match vk_session(rt, b) {
+                Some(v) => st.vk = Some(v),
+                None => return sys::Result::ERROR_GRAPHICS_DEVICE_INVALID,
+            }
+        }
         let h = rt.handle();
-        rt.sessions.insert(h, SessionSt::default());
+        rt.sessions.insert(h, st);
         *out = sys::Session::from_raw(h);
         rt.set_state(h, sys::SessionState::IDLE);
         rt.set_state(h, sys::SessionState::READY);
@@ -1412,12 +1471,18 @@ unsafe extern "system" fn end_frame(
     if info.environment_blend_mode != sys::EnvironmentBlendMode::OPAQUE {
         return sys::Result::ERROR_ENVIRONMENT_BLEND_MODE_UNSUPPORTED;
     }
-    if info.layer_count > 0 {
-        // Headless: no swapchains, so no layer can be valid.
-        return sys::Result::ERROR_LAYER_INVALID;
-    }
     with_rt(|rt| {
         let h = session.into_raw();
+        for i in 0..info.layer_count as usize {
+            let r = take_layer(rt, h, *info.layers.add(i));
+            if r != sys::Result::SUCCESS {
+                log(&format!("layer rejected: {r:?}"));
+                return r;
+            }
+        }
+        if info.layer_count > 0 {
+            log(&format!("frame {} layers {}", rt.layers_submitted, info.layer_count));
+        }
         let state = rt.state(h);
         let frames_limit = rt.script.frames;
         let Some(s) = rt.sessions.get_mut(&h) else {
@@ -1458,56 +1523,462 @@ unsafe extern "system" fn api_layers(
 }
 
 unsafe extern "system" fn swapchain_formats(
-    _session: sys::Session,
+    session: sys::Session,
     cap: u32,
     count: *mut u32,
     out: *mut i64,
 ) -> sys::Result {
-    // XR_MND_headless: no formats.
-    fill(cap, count, out, &[])
+    let vulkan = with_rt(|rt| {
+        rt.sessions
+            .get(&session.into_raw())
+            .map(|s| s.vk.is_some())
+    });
+    match vulkan {
+        None => sys::Result::ERROR_HANDLE_INVALID,
+        // XR_MND_headless: no formats.
+        Some(false) => fill(cap, count, out, &[]),
+        Some(true) => fill(
+            cap,
+            count,
+            out,
+            &[
+                i64::from(ash::vk::Format::R8G8B8A8_SRGB.as_raw()),
+                i64::from(ash::vk::Format::B8G8R8A8_SRGB.as_raw()),
+            ],
+        ),
+    }
 }
 
 unsafe extern "system" fn create_swapchain(
-    _session: sys::Session,
-    _info: *const sys::SwapchainCreateInfo,
-    _out: *mut sys::Swapchain,
+    session: sys::Session,
+    info: *const sys::SwapchainCreateInfo,
+    out: *mut sys::Swapchain,
 ) -> sys::Result {
-    sys::Result::ERROR_SWAPCHAIN_FORMAT_UNSUPPORTED
+    use ash::vk;
+    let info = &*info;
+    with_rt(|rt| {
+        let Some(s) = rt.sessions.get(&session.into_raw()) else {
+            return sys::Result::ERROR_HANDLE_INVALID;
+        };
+        let Some(v) = &s.vk else {
+            return sys::Result::ERROR_SWAPCHAIN_FORMAT_UNSUPPORTED;
+        };
+        let format = vk::Format::from_raw(info.format as i32);
+        if ![vk::Format::R8G8B8A8_SRGB, vk::Format::B8G8R8A8_SRGB].contains(&format) {
+            return sys::Result::ERROR_SWAPCHAIN_FORMAT_UNSUPPORTED;
+        }
+        if info.width == 0 || info.height == 0 || info.width > 2048 || info.height > 2048 {
+            return sys::Result::ERROR_SIZE_INSUFFICIENT;
+        }
+        let memory_types = v.instance.get_physical_device_memory_properties(v.phd);
+        let mut images = Vec::new();
+        for _ in 0..3 {
+            let create = vk::ImageCreateInfo::default()
+                .image_type(vk::ImageType::TYPE_2D)
+                .format(format)
+                .extent(vk::Extent3D {
+                    width: info.width,
+                    height: info.height,
+                    depth: 1,
+                })
+                .mip_levels(1)
+                .array_layers(1)
+                .samples(vk::SampleCountFlags::TYPE_1)
+                .tiling(vk::ImageTiling::OPTIMAL)
+                .usage(
+                    vk::ImageUsageFlags::COLOR_ATTACHMENT
+                        | vk::ImageUsageFlags::TRANSFER_SRC
+                        | vk::ImageUsageFlags::TRANSFER_DST
+                        | vk::ImageUsageFlags::SAMPLED,
+                )
+                .initial_layout(vk::ImageLayout::UNDEFINED);
+            let Ok(image) = v.device.create_image(&create, None) else {
+                return sys::Result::ERROR_RUNTIME_FAILURE;
+            };
+            let req = v.device.get_image_memory_requirements(image);
+            let Some(kind) = memory_type(&memory_types, req.memory_type_bits, vk::MemoryPropertyFlags::DEVICE_LOCAL) else {
+                return sys::Result::ERROR_RUNTIME_FAILURE;
+            };
+            let alloc = vk::MemoryAllocateInfo::default()
+                .allocation_size(req.size)
+                .memory_type_index(kind);
+            let Ok(memory) = v.device.allocate_memory(&alloc, None) else {
+                return sys::Result::ERROR_RUNTIME_FAILURE;
+            };
+            if v.device.bind_image_memory(image, memory, 0).is_err() {
+                return sys::Result::ERROR_RUNTIME_FAILURE;
+            }
+            images.push((image, memory));
+        }
+        let h = rt.handle();
+        rt.swapchains.insert(
+            h,
+            SwapchainSt {
+                session: session.into_raw(),
+                images,
+                size: (info.width, info.height),
+                next: 0,
+                acquired: VecDeque::new(),
+                released: None,
+            },
+        );
+        *out = sys::Swapchain::from_raw(h);
+        sys::Result::SUCCESS
+    })
 }
 
-unsafe extern "system" fn destroy_swapchain(_swapchain: sys::Swapchain) -> sys::Result {
-    sys::Result::ERROR_HANDLE_INVALID
+fn memory_type(
+    props: &ash::vk::PhysicalDeviceMemoryProperties,
+    bits: u32,
+    want: ash::vk::MemoryPropertyFlags,
+) -> Option<u32> {
+    (0..props.memory_type_count).find(|&i| {
+        bits & (1 << i) != 0 && props.memory_types[i as usize].property_flags.contains(want)
+    })
+}
+
+unsafe extern "system" fn destroy_swapchain(swapchain: sys::Swapchain) -> sys::Result {
+    with_rt(|rt| {
+        let Some(sc) = rt.swapchains.remove(&swapchain.into_raw()) else {
+            return sys::Result::ERROR_HANDLE_INVALID;
+        };
+        if let Some(v) = rt.sessions.get(&sc.session).and_then(|s| s.vk.as_ref()) {
+            let _ = v.device.device_wait_idle();
+            for (image, memory) in sc.images {
+                v.device.destroy_image(image, None);
+                v.device.free_memory(memory, None);
+            }
+        }
+        sys::Result::SUCCESS
+    })
 }
 
 unsafe extern "system" fn swapchain_images(
-    _swapchain: sys::Swapchain,
-    _cap: u32,
-    _count: *mut u32,
-    _out: *mut sys::SwapchainImageBaseHeader,
+    swapchain: sys::Swapchain,
+    cap: u32,
+    count: *mut u32,
+    out: *mut sys::SwapchainImageBaseHeader,
 ) -> sys::Result {
-    sys::Result::ERROR_HANDLE_INVALID
+    use ash::vk::Handle as _;
+    with_rt(|rt| {
+        let Some(sc) = rt.swapchains.get(&swapchain.into_raw()) else {
+            return sys::Result::ERROR_HANDLE_INVALID;
+        };
+        *count = sc.images.len() as u32;
+        if cap == 0 {
+            return sys::Result::SUCCESS;
+        }
+        if (cap as usize) < sc.images.len() {
+            return sys::Result::ERROR_SIZE_INSUFFICIENT;
+        }
+        let out = out as *mut sys::SwapchainImageVulkanKHR;
+        for (i, (image, _)) in sc.images.iter().enumerate() {
+            let o = &mut *out.add(i);
+            if o.ty != sys::SwapchainImageVulkanKHR::TYPE {
+                return sys::Result::ERROR_VALIDATION_FAILURE;
+            }
+            o.image = image.as_raw();
+        }
+        sys::Result::SUCCESS
+    })
 }
 
 unsafe extern "system" fn acquire_image(
-    _swapchain: sys::Swapchain,
+    swapchain: sys::Swapchain,
     _info: *const sys::SwapchainImageAcquireInfo,
-    _index: *mut u32,
+    index: *mut u32,
 ) -> sys::Result {
-    sys::Result::ERROR_HANDLE_INVALID
+    with_rt(|rt| {
+        let Some(sc) = rt.swapchains.get_mut(&swapchain.into_raw()) else {
+            return sys::Result::ERROR_HANDLE_INVALID;
+        };
+        if sc.acquired.len() == sc.images.len() {
+            return sys::Result::ERROR_CALL_ORDER_INVALID;
+        }
+        let i = sc.next;
+        sc.next = (sc.next + 1) % sc.images.len() as u32;
+        sc.acquired.push_back(i);
+        *index = i;
+        sys::Result::SUCCESS
+    })
 }
 
 unsafe extern "system" fn wait_image(
-    _swapchain: sys::Swapchain,
+    swapchain: sys::Swapchain,
     _info: *const sys::SwapchainImageWaitInfo,
 ) -> sys::Result {
-    sys::Result::ERROR_HANDLE_INVALID
+    with_rt(|rt| match rt.swapchains.get(&swapchain.into_raw()) {
+        Some(sc) if !sc.acquired.is_empty() => sys::Result::SUCCESS,
+        Some(_) => sys::Result::ERROR_CALL_ORDER_INVALID,
+        None => sys::Result::ERROR_HANDLE_INVALID,
+    })
 }
 
 unsafe extern "system" fn release_image(
-    _swapchain: sys::Swapchain,
+    swapchain: sys::Swapchain,
     _info: *const sys::SwapchainImageReleaseInfo,
 ) -> sys::Result {
-    sys::Result::ERROR_HANDLE_INVALID
+    with_rt(|rt| {
+        let Some(sc) = rt.swapchains.get_mut(&swapchain.into_raw()) else {
+            return sys::Result::ERROR_HANDLE_INVALID;
+        };
+        match sc.acquired.pop_front() {
+            Some(i) => {
+                sc.released = Some(i);
+                sys::Result::SUCCESS
+            }
+            None => sys::Result::ERROR_CALL_ORDER_INVALID,
+        }
+    })
+}
+
+// ---- XR_KHR_vulkan_enable2 ----------------------------------------------------------------
+
+unsafe extern "system" fn vk_requirements(
+    _instance: sys::Instance,
+    _system: sys::SystemId,
+    out: *mut sys::GraphicsRequirementsVulkanKHR,
+) -> sys::Result {
+    (*out).min_api_version_supported = sys::Version::new(1, 0, 0);
+    (*out).max_api_version_supported = sys::Version::new(1, 3, 0);
+    sys::Result::SUCCESS
+}
+
+unsafe extern "system" fn vk_create_instance(
+    _instance: sys::Instance,
+    info: *const sys::VulkanInstanceCreateInfoKHR,
+    out: *mut sys::platform::VkInstance,
+    vk_result: *mut sys::platform::VkResult,
+) -> sys::Result {
+    use ash::vk;
+    let info = &*info;
+    let Some(gipa) = info.pfn_get_instance_proc_addr else {
+        return sys::Result::ERROR_VALIDATION_FAILURE;
+    };
+    let Some(f) = gipa(std::ptr::null(), c"vkCreateInstance".as_ptr()) else {
+        return sys::Result::ERROR_RUNTIME_FAILURE;
+    };
+    let create: vk::PFN_vkCreateInstance = std::mem::transmute(f);
+    let mut instance = vk::Instance::null();
+    let r = create(
+        info.vulkan_create_info as *const vk::InstanceCreateInfo,
+        info.vulkan_allocator as *const vk::AllocationCallbacks,
+        &mut instance,
+    );
+    *vk_result = r.as_raw();
+    let raw = ash::vk::Handle::as_raw(instance) as usize;
+    with_rt(|rt| rt.vk_app_instance = raw);
+    *out = raw as _;
+    sys::Result::SUCCESS
+}
+
+/// The Vulkan instance functions of `instance` (loaded from the system's libvulkan).
+fn vk_instance(rt: &mut Rt, instance: sys::platform::VkInstance) -> Option<ash::Instance> {
+    use ash::vk::Handle as _;
+    if rt.vk_entry.is_none() {
+        rt.vk_entry = unsafe { ash::Entry::load() }.ok();
+    }
+    let entry = rt.vk_entry.as_ref()?;
+    let handle = ash::vk::Instance::from_raw(instance as usize as u64);
+    Some(unsafe { ash::Instance::load(entry.static_fn(), handle) })
+}
+
+unsafe extern "system" fn vk_graphics_device(
+    _instance: sys::Instance,
+    info: *const sys::VulkanGraphicsDeviceGetInfoKHR,
+    out: *mut sys::platform::VkPhysicalDevice,
+) -> sys::Result {
+    use ash::vk::Handle as _;
+    with_rt(|rt| {
+        let Some(instance) = vk_instance(rt, (*info).vulkan_instance) else {
+            return sys::Result::ERROR_RUNTIME_FAILURE;
+        };
+        match instance.enumerate_physical_devices() {
+            Ok(list) if !list.is_empty() => {
+                *out = list[0].as_raw() as usize as _;
+                sys::Result::SUCCESS
+            }
+            _ => sys::Result::ERROR_RUNTIME_FAILURE,
+        }
+    })
+}
+
+unsafe extern "system" fn vk_create_device(
+    _instance: sys::Instance,
+    info: *const sys::VulkanDeviceCreateInfoKHR,
+    out: *mut sys::platform::VkDevice,
+    vk_result: *mut sys::platform::VkResult,
+) -> sys::Result {
+    use ash::vk;
+    let info = &*info;
+    let Some(gipa) = info.pfn_get_instance_proc_addr else {
+        return sys::Result::ERROR_VALIDATION_FAILURE;
+    };
+    // vkCreateDevice is an instance-level function: found through the instance made by
+    // xrCreateVulkanInstanceKHR.
+    let instance = with_rt(|rt| rt.vk_app_instance);
+    if instance == 0 {
+        return sys::Result::ERROR_CALL_ORDER_INVALID;
+    }
+    let Some(f) = gipa(instance as _, c"vkCreateDevice".as_ptr()) else {
+        return sys::Result::ERROR_RUNTIME_FAILURE;
+    };
+    let create: vk::PFN_vkCreateDevice = std::mem::transmute(f);
+    let mut device = vk::Device::null();
+    let r = create(
+        vk::Handle::from_raw(info.vulkan_physical_device as usize as u64),
+        info.vulkan_create_info as *const vk::DeviceCreateInfo,
+        info.vulkan_allocator as *const vk::AllocationCallbacks,
+        &mut device,
+    );
+    *vk_result = r.as_raw();
+    *out = vk::Handle::as_raw(device) as usize as _;
+    sys::Result::SUCCESS
+}
+
+/// The session's view of the application's device.
+unsafe fn vk_session(rt: &mut Rt, b: &sys::GraphicsBindingVulkanKHR) -> Option<VkSt> {
+    use ash::vk::Handle as _;
+    let instance = vk_instance(rt, b.instance)?;
+    let device = ash::Device::load(
+        instance.fp_v1_0(),
+        ash::vk::Device::from_raw(b.device as usize as u64),
+    );
+    let queue = device.get_device_queue(b.queue_family_index, b.queue_index);
+    Some(VkSt {
+        device,
+        instance,
+        phd: ash::vk::PhysicalDevice::from_raw(b.physical_device as usize as u64),
+        queue,
+        family: b.queue_family_index,
+    })
+}
+
+/// Reads a swapchain image back as RGBA bytes (row after row).
+///
+/// Lavapipe keeps no image layouts, so the copy reads the image as GENERAL whatever layout
+/// the application left it in; a runtime for real GPUs would have to honour the layout
+/// OpenXR prescribes (COLOR_ATTACHMENT_OPTIMAL on release).
+unsafe fn read_image(v: &VkSt, image: ash::vk::Image, (w, h): (u32, u32)) -> Option<Vec<u8>> {
+    use ash::vk;
+    let d = &v.device;
+    let size = u64::from(w) * u64::from(h) * 4;
+    let buffer = d
+        .create_buffer(
+            &vk::BufferCreateInfo::default()
+                .size(size)
+                .usage(vk::BufferUsageFlags::TRANSFER_DST),
+            None,
+        )
+        .ok()?;
+    let req = d.get_buffer_memory_requirements(buffer);
+    let props = v.instance.get_physical_device_memory_properties(v.phd);
+    let kind = memory_type(
+        &props,
+        req.memory_type_bits,
+        vk::MemoryPropertyFlags::HOST_VISIBLE | vk::MemoryPropertyFlags::HOST_COHERENT,
+    )?;
+    let memory = d
+        .allocate_memory(
+            &vk::MemoryAllocateInfo::default()
+                .allocation_size(req.size)
+                .memory_type_index(kind),
+            None,
+        )
+        .ok()?;
+    d.bind_buffer_memory(buffer, memory, 0).ok()?;
+    let pool = d
+        .create_command_pool(
+            &vk::CommandPoolCreateInfo::default().queue_family_index(v.family),
+            None,
+        )
+        .ok()?;
+    let cmd = d
+        .allocate_command_buffers(
+            &vk::CommandBufferAllocateInfo::default()
+                .command_pool(pool)
+                .level(vk::CommandBufferLevel::PRIMARY)
+                .command_buffer_count(1),
+        )
+        .ok()?[0];
+    d.begin_command_buffer(cmd, &vk::CommandBufferBeginInfo::default())
+        .ok()?;
+    let region = vk::BufferImageCopy::default()
+        .image_subresource(vk::ImageSubresourceLayers {
+            aspect_mask: vk::ImageAspectFlags::COLOR,
+            mip_level: 0,
+            base_array_layer: 0,
+            layer_count: 1,
+        })
+        .image_extent(vk::Extent3D {
+            width: w,
+            height: h,
+            depth: 1,
+        });
+    d.cmd_copy_image_to_buffer(cmd, image, vk::ImageLayout::GENERAL, buffer, &[region]);
+    d.end_command_buffer(cmd).ok()?;
+    let cmds = [cmd];
+    let submit = vk::SubmitInfo::default().command_buffers(&cmds);
+    d.queue_submit(v.queue, &[submit], vk::Fence::null()).ok()?;
+    d.queue_wait_idle(v.queue).ok()?;
+    let ptr = d
+        .map_memory(memory, 0, size, vk::MemoryMapFlags::empty())
+        .ok()? as *const u8;
+    let data = std::slice::from_raw_parts(ptr, size as usize).to_vec();
+    d.unmap_memory(memory);
+    d.destroy_command_pool(pool, None);
+    d.destroy_buffer(buffer, None);
+    d.free_memory(memory, None);
+    Some(data)
+}
+
+/// Checks a submitted projection layer and reads its images back.
+unsafe fn take_layer(rt: &mut Rt, session: u64, layer: *const sys::CompositionLayerBaseHeader) -> sys::Result {
+    if layer.is_null() || (*layer).ty != sys::CompositionLayerProjection::TYPE {
+        return sys::Result::ERROR_LAYER_INVALID;
+    }
+    let p = &*(layer as *const sys::CompositionLayerProjection);
+    if p.view_count != 2 || !rt.spaces.contains_key(&p.space.into_raw()) {
+        return sys::Result::ERROR_VALIDATION_FAILURE;
+    }
+    let capture = std::env::var_os("MOSCULP_XR_TEST_CAPTURE_DIR").map(std::path::PathBuf::from);
+    for i in 0..2 {
+        let view = &*p.views.add(i);
+        let Some(sc) = rt.swapchains.get(&view.sub_image.swapchain.into_raw()) else {
+            return sys::Result::ERROR_HANDLE_INVALID;
+        };
+        let Some(released) = sc.released else {
+            return sys::Result::ERROR_LAYER_INVALID;
+        };
+        let r = view.sub_image.image_rect;
+        if r.offset.x < 0
+            || r.offset.y < 0
+            || r.extent.width <= 0
+            || r.extent.height <= 0
+            || (r.offset.x + r.extent.width) as u32 > sc.size.0
+            || (r.offset.y + r.extent.height) as u32 > sc.size.1
+        {
+            return sys::Result::ERROR_SWAPCHAIN_RECT_INVALID;
+        }
+        let (image, size) = (sc.images[released as usize].0, sc.size);
+        let Some(v) = rt.sessions.get(&session).and_then(|s| s.vk.as_ref()) else {
+            return sys::Result::ERROR_LAYER_INVALID;
+        };
+        if let Some(dir) = &capture {
+            let Some(pixels) = read_image(v, image, size) else {
+                return sys::Result::ERROR_RUNTIME_FAILURE;
+            };
+            let mut file = format!(
+                "P7\nWIDTH {}\nHEIGHT {}\nDEPTH 4\nMAXVAL 255\nTUPLTYPE RGB_ALPHA\nENDHDR\n",
+                size.0, size.1
+            )
+            .into_bytes();
+            file.extend_from_slice(&pixels);
+            let _ = std::fs::write(dir.join(format!("eye-{i}.pam")), file);
+        }
+    }
+    rt.layers_submitted += 1;
+    sys::Result::SUCCESS
 }
 
 unsafe extern "system" fn apply_haptics(
