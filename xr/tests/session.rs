@@ -47,7 +47,17 @@ fn strings(v: &serde_json::Value) -> Vec<String> {
 }
 
 #[test]
-fn scripted_session_grabs_toggles_and_ends_cleanly() {
+fn scripted_headless_session_grabs_toggles_and_ends_cleanly() {
+    scripted_session("headless");
+}
+
+#[test]
+fn scripted_vulkan_session_draws_into_swapchains() {
+    scripted_session("vulkan");
+}
+
+/// The acceptance run, in a headless or a Vulkan session.
+fn scripted_session(graphics: &str) {
     let Some(h) = common::harness() else { return };
     let dir = tempfile::tempdir().unwrap();
     let glb = dir.path().join("volumes.glb");
@@ -67,6 +77,8 @@ fn scripted_session_grabs_toggles_and_ends_cleanly() {
             "96x96",
             "--eyes-dir",
             "eyes",
+            "--graphics",
+            graphics,
         ],
     );
     assert_eq!(out.code, 0, "{}\n{}", out.stderr, out.runtime_log);
@@ -104,6 +116,7 @@ fn scripted_session_grabs_toggles_and_ends_cleanly() {
     );
     assert_eq!(s["ended_cleanly"], true);
     assert_eq!(s["frames"], 300);
+    assert_eq!(s["graphics"], graphics);
     assert_eq!(
         s["profile"],
         "/interaction_profiles/oculus/touch_controller"

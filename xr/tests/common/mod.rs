@@ -132,6 +132,8 @@ impl Harness {
         std::fs::write(&manifest, json.to_string()).unwrap();
         let script_path = dir.join("script.txt");
         std::fs::write(&script_path, script).unwrap();
+        let captured = dir.join("captured");
+        std::fs::create_dir_all(&captured).unwrap();
         vec![
             ("XR_RUNTIME_JSON".into(), manifest),
             ("XR_ENABLE_API_LAYERS".into(), LAYER.into()),
@@ -143,6 +145,7 @@ impl Harness {
             ),
             ("MOSCULP_XR_TEST_SCRIPT".into(), script_path),
             ("MOSCULP_XR_TEST_LOG".into(), dir.join("runtime.log")),
+            ("MOSCULP_XR_TEST_CAPTURE_DIR".into(), captured),
             ("XR_LOADER_DEBUG".into(), "info".into()),
         ]
     }
