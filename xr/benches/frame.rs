@@ -132,6 +132,7 @@ fn bench(c: &mut Criterion) {
                 let options = RunOptions {
                     max_frames: Some(iters.max(1)),
                     render_every: 0,
+                    graphics: mosculp_xr::session::GraphicsChoice::Headless,
                     ..RunOptions::default()
                 };
                 let s = mosculp_xr::run(&scene, &options).expect("session runs");

@@ -14,7 +14,9 @@
 //! - [`eyes`]: eye pose + field of view -> a `mosculp::render` camera; pictures through the
 //!   same renderer as `mosculp render` (materials, lights, floor, shadows);
 //! - [`session`]: the OpenXR instance, actions and suggested bindings (Khronos simple
-//!   controller, Oculus Touch, Valve Index), the session state machine and frame loop.
+//!   controller, Oculus Touch, Valve Index), the session state machine and frame loop;
+//! - [`vulkan`]: `XR_KHR_vulkan_enable2`: wgpu on the Vulkan device the runtime asks for,
+//!   swapchain images as wgpu textures.
 //!
 //! Conventions as in the `mosculp` crate: metres, radians, +Z up inside.
 

@@ -4,8 +4,10 @@
 //! The session state machine follows the runtime's events: READY -> `xrBeginSession`,
 //! STOPPING -> `xrEndSession`, EXITING or LOSS_PENDING -> leave. After `max_frames` frames
 //! the viewer asks to leave (`xrRequestExitSession`) and follows the runtime down through
-//! STOPPING. Sessions are `XR_MND_headless`: each eye is drawn offscreen through
-//! `mosculp::render` (see [`crate::eyes`]).
+//! STOPPING. Each eye is drawn through `mosculp::render` (see [`crate::eyes`]); in a Vulkan
+//! session (`XR_KHR_vulkan_enable2`, see [`crate::vulkan`]) on the device the runtime asks
+//! for and into its swapchains, submitted as a projection layer; in an `XR_MND_headless`
+//! session offscreen only.
 
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
@@ -50,8 +52,8 @@ pub enum XrError {
     },
     /// The runtime lacks something this viewer needs.
     #[error(
-        "the OpenXR runtime {runtime:?} does not offer {what}; this build of mosculp-xr \
-         draws XR_MND_headless sessions only (Vulkan swapchains are not implemented yet)"
+        "the OpenXR runtime {runtime:?} does not offer {what}, which mosculp-xr needs \
+         (--graphics vulkan: XR_KHR_vulkan_enable2; --graphics headless: XR_MND_headless)"
     )]
     Unsupported {
         /// Runtime name.
@@ -333,7 +335,8 @@ impl Actions {
 /// # Errors
 /// [`XrError::NoRuntime`] when no runtime can be loaded (the message names
 /// `XR_RUNTIME_JSON` and the runtimes to install), [`XrError::Unsupported`] when the
-/// runtime lacks `XR_MND_headless`, [`XrError::Call`] when a call fails,
+/// runtime lacks the graphics extension asked for, [`XrError::Vulkan`] when the Vulkan
+/// device or a swapchain cannot be set up, [`XrError::Call`] when a call fails,
 /// [`XrError::Render`] / [`XrError::Write`] for eye pictures.
 pub fn run(scene: &ViewerScene, options: &RunOptions) -> Result<RunSummary, XrError> {
     let no_runtime = |r: xr::sys::Result| XrError::NoRuntime {
@@ -416,10 +419,9 @@ pub fn run(scene: &ViewerScene, options: &RunOptions) -> Result<RunSummary, XrEr
         // SAFETY: the instance has XR_KHR_vulkan_enable2; the device outlives the session
         // (dropped after it, in `drive`'s caller order below).
         let device = unsafe { crate::vulkan::open(&instance, system)? };
-        let (session, waiter, stream) = unsafe {
-            instance.create_session::<xr::Vulkan>(system, &device.session_info)
-        }
-        .call("xrCreateSession")?;
+        let (session, waiter, stream) =
+            unsafe { instance.create_session::<xr::Vulkan>(system, &device.session_info) }
+                .call("xrCreateSession")?;
         let size = eye_size(&cx);
         let swapchains = (0..2)
             .map(|_| crate::vulkan::EyeSwapchain::new(&session, &device.renderer, size))

@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use ash::vk;
 use ash::vk::Handle as _;
-use mosculp::render::{RgbaImage, Renderer};
+use mosculp::render::{Renderer, RgbaImage};
 use openxr as xr;
 use wgpu::hal;
 
@@ -128,8 +128,12 @@ pub unsafe fn open(instance: &xr::Instance, system: xr::SystemId) -> Result<Vulk
     }
     .map_err(|r| failed("xrCreateVulkanDeviceKHR", r))?
     .map_err(|r| failed("vkCreateDevice", vk::Result::from_raw(r)))?;
-    let ash_device =
-        unsafe { ash::Device::load(ash_instance.fp_v1_0(), vk::Device::from_raw(raw_device as u64)) };
+    let ash_device = unsafe {
+        ash::Device::load(
+            ash_instance.fp_v1_0(),
+            vk::Device::from_raw(raw_device as u64),
+        )
+    };
     let limits = exposed.capabilities.limits.clone();
     let open = unsafe {
         exposed.adapter.device_from_raw(
@@ -199,7 +203,10 @@ impl EyeSwapchain {
             .enumerate_swapchain_formats()
             .map_err(|r| failed("xrEnumerateSwapchainFormats", r))?;
         if !formats.contains(&(FORMAT.as_raw() as u32)) {
-            return Err(failed("swapchain format", "the runtime offers no R8G8B8A8_SRGB"));
+            return Err(failed(
+                "swapchain format",
+                "the runtime offers no R8G8B8A8_SRGB",
+            ));
         }
         let swapchain = session
             .create_swapchain(&xr::SwapchainCreateInfo {

@@ -571,7 +571,10 @@ unsafe extern "system" fn enumerate_extensions(
     }
     let exts = [
         ("XR_MND_headless", sys::MND_headless_SPEC_VERSION),
-        ("XR_KHR_vulkan_enable2", sys::KHR_vulkan_enable2_SPEC_VERSION),
+        (
+            "XR_KHR_vulkan_enable2",
+            sys::KHR_vulkan_enable2_SPEC_VERSION,
+        ),
     ];
     *count = exts.len() as u32;
     if cap == 0 {
@@ -1481,7 +1484,10 @@ unsafe extern "system" fn end_frame(
             }
         }
         if info.layer_count > 0 {
-            log(&format!("frame {} layers {}", rt.layers_submitted, info.layer_count));
+            log(&format!(
+                "frame {} layers {}",
+                rt.layers_submitted, info.layer_count
+            ));
         }
         let state = rt.state(h);
         let frames_limit = rt.script.frames;
@@ -1528,11 +1534,7 @@ unsafe extern "system" fn swapchain_formats(
     count: *mut u32,
     out: *mut i64,
 ) -> sys::Result {
-    let vulkan = with_rt(|rt| {
-        rt.sessions
-            .get(&session.into_raw())
-            .map(|s| s.vk.is_some())
-    });
+    let vulkan = with_rt(|rt| rt.sessions.get(&session.into_raw()).map(|s| s.vk.is_some()));
     match vulkan {
         None => sys::Result::ERROR_HANDLE_INVALID,
         // XR_MND_headless: no formats.
@@ -1596,7 +1598,11 @@ unsafe extern "system" fn create_swapchain(
                 return sys::Result::ERROR_RUNTIME_FAILURE;
             };
             let req = v.device.get_image_memory_requirements(image);
-            let Some(kind) = memory_type(&memory_types, req.memory_type_bits, vk::MemoryPropertyFlags::DEVICE_LOCAL) else {
+            let Some(kind) = memory_type(
+                &memory_types,
+                req.memory_type_bits,
+                vk::MemoryPropertyFlags::DEVICE_LOCAL,
+            ) else {
                 return sys::Result::ERROR_RUNTIME_FAILURE;
             };
             let alloc = vk::MemoryAllocateInfo::default()
@@ -1933,7 +1939,11 @@ unsafe fn read_image(v: &VkSt, image: ash::vk::Image, (w, h): (u32, u32)) -> Opt
 }
 
 /// Checks a submitted projection layer and reads its images back.
-unsafe fn take_layer(rt: &mut Rt, session: u64, layer: *const sys::CompositionLayerBaseHeader) -> sys::Result {
+unsafe fn take_layer(
+    rt: &mut Rt,
+    session: u64,
+    layer: *const sys::CompositionLayerBaseHeader,
+) -> sys::Result {
     if layer.is_null() || (*layer).ty != sys::CompositionLayerProjection::TYPE {
         return sys::Result::ERROR_LAYER_INVALID;
     }
