@@ -316,7 +316,26 @@ impl EyeSwapchain {
                 depth_or_array_layers: 1,
             },
         );
-        let submission = renderer.queue().submit([]);
+        // An empty pass that keeps the picture leaves the image as a colour attachment
+        // (COLOR_ATTACHMENT_OPTIMAL), the layout OpenXR wants at release.
+        let view = texture.create_view(&Default::default());
+        let mut encoder = renderer
+            .device()
+            .create_command_encoder(&Default::default());
+        drop(encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("swapchain image to colour attachment"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Load,
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            ..Default::default()
+        }));
+        let submission = renderer.queue().submit([encoder.finish()]);
         renderer
             .device()
             .poll(wgpu::PollType::Wait {
