@@ -30,12 +30,12 @@ pub struct PartDeviation {
 #[derive(Debug, thiserror::Error)]
 pub enum ReportError {
     /// The file could not be read.
-    #[error("cannot read the report {path}: {source}")]
+    #[error("cannot read the report {path}: {cause}")]
     Io {
         /// The file.
         path: PathBuf,
-        /// The cause.
-        source: std::io::Error,
+        /// The cause (already in the message, so not a `source`).
+        cause: std::io::Error,
     },
     /// The file is not a comparison report.
     #[error("{path} is not a volumes comparison report: {detail}")]
@@ -52,9 +52,9 @@ pub enum ReportError {
 /// # Errors
 /// [`ReportError::Io`], or [`ReportError::Malformed`] when it is not JSON or has no `parts`.
 pub fn read_report(path: &Path) -> Result<Vec<PartDeviation>, ReportError> {
-    let text = std::fs::read_to_string(path).map_err(|source| ReportError::Io {
+    let text = std::fs::read_to_string(path).map_err(|cause| ReportError::Io {
         path: path.to_path_buf(),
-        source,
+        cause,
     })?;
     let malformed = |detail: String| ReportError::Malformed {
         path: path.to_path_buf(),

@@ -67,12 +67,12 @@ pub struct ViewerScene {
 #[derive(Debug, thiserror::Error)]
 pub enum SceneError {
     /// The file could not be read or parsed.
-    #[error("cannot read the scene {path}: {source}")]
+    #[error("cannot read the scene {path}: {cause}")]
     Read {
         /// The file.
         path: PathBuf,
-        /// The reader's error.
-        source: ExportError,
+        /// The reader's error (already in the message, so not a `source`).
+        cause: ExportError,
     },
     /// The file holds no triangles.
     #[error("the scene {path} has no meshes with triangles: nothing to show")]
@@ -88,9 +88,9 @@ pub enum SceneError {
 /// [`SceneError::Read`] for a missing or malformed file, [`SceneError::NoMeshes`] when no
 /// part has triangles.
 pub fn load_scene(path: &Path) -> Result<ViewerScene, SceneError> {
-    let scene = read_mesh_file(path).map_err(|source| SceneError::Read {
+    let scene = read_mesh_file(path).map_err(|cause| SceneError::Read {
         path: path.to_path_buf(),
-        source,
+        cause,
     })?;
     let title = glb_title(path).unwrap_or_else(|| {
         path.file_stem()

@@ -74,7 +74,7 @@ pub enum XrError {
     Vulkan(String),
     /// Rendering an eye failed.
     #[error("rendering an eye failed: {0}")]
-    Render(#[from] mosculp::render::RenderError),
+    Render(mosculp::render::RenderError),
     /// Writing an eye picture failed.
     #[error("cannot write {path}: {detail}")]
     Write {
@@ -776,13 +776,15 @@ fn drive<G: xr::Graphics, P: Present<G>>(
                     let style = mosculp::render::Style::default();
                     let r = match out.renderer() {
                         Some(renderer) => EyeRenderer::with_renderer(renderer, w, h, style),
-                        None => EyeRenderer::new(w, h, style)?,
+                        None => EyeRenderer::new(w, h, style).map_err(XrError::Render)?,
                     };
                     summary.adapter = Some(r.adapter().to_owned());
                     eyes.insert(r)
                 }
             };
-            images = renderer.render(scene, &visible, &viewer.model, &eye_views)?;
+            images = renderer
+                .render(scene, &visible, &viewer.model, &eye_views)
+                .map_err(XrError::Render)?;
             eyes_time += t0.elapsed();
             summary.rendered_frames += 1;
             summary.last_eyes = eye_views
