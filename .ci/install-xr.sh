@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Installs what the OpenXR viewer (xr/) needs to build and test on a fresh Debian 12: cmake
-# and g++ for the Khronos loader that the `openxr` crate builds (feature `static`), the
-# Vulkan headers, and the Khronos core validation layer (XR_APILAYER_LUNARG_core_validation,
-# manifest in /usr/share/openxr/1/api_layers/explicit.d) that the tests run with. Idempotent.
+# Installs what the OpenXR viewer's tests (xr/) need on a fresh Debian 12: the Khronos loader
+# (libopenxr_loader.so.1, which mosculp-xr opens at run time) and the Khronos core validation
+# layer (XR_APILAYER_LUNARG_core_validation, manifest in
+# /usr/share/openxr/1/api_layers/explicit.d) that the tests run with. Idempotent.
 set -euo pipefail
-pkgs=(cmake g++ libvulkan-dev openxr-layer-corevalidation)
+pkgs=(libopenxr-loader1 openxr-layer-corevalidation)
 missing=()
 for p in "${pkgs[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

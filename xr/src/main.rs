@@ -77,7 +77,10 @@ fn main() -> ExitCode {
             eprintln!("mosculp-xr: {e:#}");
             let code = if e.downcast_ref::<SceneError>().is_some() {
                 4
-            } else if matches!(e.downcast_ref::<XrError>(), Some(XrError::NoRuntime { .. })) {
+            } else if matches!(
+                e.downcast_ref::<XrError>(),
+                Some(XrError::NoRuntime { .. } | XrError::NoLoader { .. })
+            ) {
                 3
             } else {
                 1

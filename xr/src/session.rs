@@ -1,5 +1,5 @@
 //! The OpenXR side: instance, actions with suggested bindings, the session and its frame
-//! loop, on `openxr` 0.22 with the Khronos loader linked in (`static`).
+//! loop, on `openxr` 0.22 with the Khronos loader opened at run time ([`load_entry`]).
 //!
 //! The session state machine follows the runtime's events: READY -> `xrBeginSession`,
 //! STOPPING -> `xrEndSession`, EXITING or LOSS_PENDING -> leave. After `max_frames` frames
@@ -48,6 +48,18 @@ pub enum XrError {
     )]
     NoRuntime {
         /// What the loader said.
+        detail: String,
+    },
+    /// The Khronos OpenXR loader library could not be opened.
+    #[error(
+        "the OpenXR loader {library} could not be loaded ({detail}). Install it (Debian and \
+         Ubuntu: apt-get install libopenxr-loader1; Arch: openxr; it also comes with SteamVR \
+         and Monado) or set {LOADER_VARIABLE} to the loader library's path"
+    )]
+    NoLoader {
+        /// The library asked for.
+        library: String,
+        /// What the dynamic linker said.
         detail: String,
     },
     /// The runtime lacks something this viewer needs.
@@ -330,9 +342,38 @@ impl Actions {
     }
 }
 
+/// Environment variable naming the OpenXR loader library to use instead of the system's
+/// `libopenxr_loader.so.1` (for example the one a runtime ships).
+pub const LOADER_VARIABLE: &str = "MOSCULP_XR_LOADER";
+
+/// Opens the Khronos OpenXR loader: the library named by [`LOADER_VARIABLE`], else the
+/// system's. The loader is opened at run time rather than built in, so the workspace builds
+/// with nothing but Rust and a C compiler (the static loader needs cmake and g++), and a
+/// machine without OpenXR gets this clear error instead of a failed build.
+///
+/// # Errors
+/// [`XrError::NoLoader`] when the library cannot be opened or lacks the loader's symbols.
+pub fn load_entry() -> Result<xr::Entry, XrError> {
+    let custom = std::env::var_os(LOADER_VARIABLE).filter(|p| !p.is_empty());
+    // SAFETY: the library is the Khronos loader (or one the user named as such), which
+    // defines every core OpenXR entry point as the specification requires.
+    let loaded = match &custom {
+        Some(path) => unsafe { xr::Entry::load_from(std::path::Path::new(path), &()) },
+        None => unsafe { xr::Entry::load(&()) },
+    };
+    loaded.map_err(|e| XrError::NoLoader {
+        library: custom.map_or_else(
+            || "libopenxr_loader.so.1".to_owned(),
+            |p| p.to_string_lossy().into_owned(),
+        ),
+        detail: e.to_string(),
+    })
+}
+
 /// Runs the viewer on the active OpenXR runtime until the session ends.
 ///
 /// # Errors
+/// [`XrError::NoLoader`] when the OpenXR loader library is missing,
 /// [`XrError::NoRuntime`] when no runtime can be loaded (the message names
 /// `XR_RUNTIME_JSON` and the runtimes to install), [`XrError::Unsupported`] when the
 /// runtime lacks the graphics extension asked for, [`XrError::Vulkan`] when the Vulkan
@@ -342,7 +383,7 @@ pub fn run(scene: &ViewerScene, options: &RunOptions) -> Result<RunSummary, XrEr
     let no_runtime = |r: xr::sys::Result| XrError::NoRuntime {
         detail: format!("the loader says {r}"),
     };
-    let entry = xr::Entry::linked(&()).map_err(no_runtime)?;
+    let entry = load_entry()?;
     let available = entry.enumerate_extensions().map_err(no_runtime)?;
     let vulkan = match options.graphics {
         GraphicsChoice::Vulkan => true,

@@ -247,6 +247,9 @@ fn runs_without_the_layer_too() {
 
 #[test]
 fn no_runtime_says_which_variable_and_runtimes() {
+    if !common::loader_present() {
+        return;
+    }
     let dir = tempfile::tempdir().unwrap();
     let glb = dir.path().join("s.glb");
     write_glb(&common::volumes_scene(), &glb, &GlbMetadata::default()).unwrap();
@@ -266,6 +269,30 @@ fn no_runtime_says_which_variable_and_runtimes() {
         "Monado",
         "SteamVR",
         "Meta",
+    ] {
+        assert!(err.contains(word), "{word:?} missing from {err}");
+    }
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn no_loader_says_what_to_install() {
+    let dir = tempfile::tempdir().unwrap();
+    let glb = dir.path().join("s.glb");
+    write_glb(&common::volumes_scene(), &glb, &GlbMetadata::default()).unwrap();
+    let missing = dir.path().join("libopenxr_loader.so.1");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_mosculp-xr"))
+        .arg(&glb)
+        .env("MOSCULP_XR_LOADER", &missing)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{err}");
+    for word in [
+        "OpenXR loader",
+        missing.to_str().unwrap(),
+        "libopenxr-loader1",
+        "MOSCULP_XR_LOADER",
     ] {
         assert!(err.contains(word), "{word:?} missing from {err}");
     }

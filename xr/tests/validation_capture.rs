@@ -15,7 +15,7 @@ fn a_bad_call_is_reported_by_the_layer() {
     for (k, v) in h.env(dir.path(), "frames 10\n") {
         std::env::set_var(k, v);
     }
-    let entry = xr::Entry::linked(&()).unwrap();
+    let entry = mosculp_xr::session::load_entry().unwrap();
     let mut ext = xr::ExtensionSet::default();
     ext.mnd_headless = true;
     let app = xr::ApplicationInfo {

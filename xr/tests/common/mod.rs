@@ -44,8 +44,19 @@ fn skip(what: &str) -> Option<Harness> {
     None
 }
 
-/// The harness, or `None` (after a notice) when the layer is missing.
+/// Whether the Khronos loader library opens; `false` after a skip notice.
+pub fn loader_present() -> bool {
+    match mosculp_xr::session::load_entry() {
+        Ok(_) => true,
+        Err(e) => skip(&e.to_string()).is_some(),
+    }
+}
+
+/// The harness, or `None` (after a notice) when the loader or the layer is missing.
 pub fn harness() -> Option<Harness> {
+    if !loader_present() {
+        return None;
+    }
     let layer_dir = std::env::var_os("MOSCULP_XR_LAYER_PATH")
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(DEBIAN_LAYER_DIR));
