@@ -100,3 +100,103 @@ pub fn random_motion() -> impl Strategy<Value = RandomMotion> {
             RandomMotion { text, frames }
         })
 }
+
+/// One primitive of a random print scene, in millimetres at life size.
+#[derive(Clone, Debug)]
+pub enum Prim {
+    /// A sphere: centre, radius.
+    Sphere([f64; 3], f64),
+    /// A capsule: the ends of its axis, radius (a thin rod when the radius is small).
+    Capsule([f64; 3], [f64; 3], f64),
+    /// A box: centre, edge lengths, rotation (Euler angles, radians); a thin sheet when one
+    /// edge is small.
+    Box([f64; 3], [f64; 3], [f64; 3]),
+}
+
+/// A random small scene for print preparation, and the scale to print it at.
+#[derive(Clone, Debug)]
+pub struct PrintScene {
+    /// The primitives, one part each.
+    pub prims: Vec<Prim>,
+    /// `PrepareOptions::scale` (fraction of life size), or `None` for the default size.
+    pub scale: Option<f64>,
+}
+
+impl PrintScene {
+    /// The scene in metres: low-poly meshes (spheres and capsules of 6 bands x 8 sides).
+    pub fn scene(&self) -> mosculp::mesh::Scene {
+        use crate::common::shapes::{box_mesh, capsule, uv_sphere};
+        use nalgebra::{Rotation3, Vector3};
+        let parts = self
+            .prims
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let mut mesh = match *p {
+                    Prim::Sphere(c, r) => uv_sphere(c, r, 6, 8),
+                    Prim::Capsule(a, b, r) => capsule(a, b, r, 6, 8),
+                    Prim::Box(c, e, angles) => {
+                        let mut m = box_mesh(e.map(|x| -x / 2.0), e.map(|x| x / 2.0));
+                        let rot = Rotation3::from_euler_angles(angles[0], angles[1], angles[2]);
+                        for q in &mut m.positions {
+                            *q = rot.transform_point(q) + Vector3::from(c);
+                        }
+                        m
+                    }
+                };
+                mesh.scale(1e-3);
+                mosculp::mesh::Part::new(format!("prim {i}"), mesh, [0.7, 0.4, 0.2, 1.0])
+            })
+            .collect();
+        mosculp::mesh::Scene { parts }
+    }
+}
+
+fn point_mm(spread: f64) -> impl Strategy<Value = [f64; 3]> {
+    [-spread..spread, -spread..spread, -spread..spread]
+}
+
+/// Random primitives: spheres (radius 1.5-6 mm), capsules (radius 0.8-3 mm), boxes (2-12 mm
+/// edges), thin rods (radius 0.1-0.45 mm) and thin sheets (0.15-0.9 mm thick): the thin ones
+/// are below every built-in profile's minimum wall (0.6-1.0 mm) at scale 1. Centres within
+/// 12 mm of the origin, so some overlap and some float apart.
+pub fn random_prim() -> impl Strategy<Value = Prim> {
+    let angles = [0.0f64..6.3, 0.0f64..6.3, 0.0f64..6.3];
+    prop_oneof![
+        (point_mm(12.0), 1.5f64..6.0).prop_map(|(c, r)| Prim::Sphere(c, r)),
+        (point_mm(12.0), point_mm(6.0), 0.8f64..3.0).prop_map(|(c, d, r)| Prim::Capsule(
+            c,
+            [c[0] + d[0], c[1] + d[1], c[2] + d[2]],
+            r
+        )),
+        (
+            point_mm(12.0),
+            [2.0f64..12.0, 2.0f64..12.0, 2.0f64..12.0],
+            angles.clone()
+        )
+            .prop_map(|(c, e, a)| Prim::Box(c, e, a)),
+        (point_mm(12.0), point_mm(8.0), 0.1f64..0.45).prop_map(|(c, d, r)| Prim::Capsule(
+            c,
+            [c[0] + d[0], c[1] + d[1], c[2] + d[2]],
+            r
+        )),
+        (
+            point_mm(12.0),
+            4.0f64..14.0,
+            4.0f64..14.0,
+            0.15f64..0.9,
+            angles
+        )
+            .prop_map(|(c, x, y, t, a)| Prim::Box(c, [x, y, t], a)),
+    ]
+}
+
+/// 1-4 random primitives, printed at life size times 0.7-1.5, or (one case in four) at the
+/// default size (longest side 150 mm).
+pub fn random_print_scene() -> impl Strategy<Value = PrintScene> {
+    (
+        proptest::collection::vec(random_prim(), 1..=4),
+        prop_oneof![3 => (0.7f64..1.5).prop_map(Some), 1 => Just(None)],
+    )
+        .prop_map(|(prims, scale)| PrintScene { prims, scale })
+}

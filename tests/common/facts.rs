@@ -150,3 +150,62 @@ pub fn assert_solid(mesh: &Mesh, what: &str) {
         "{what}: not outward (volume <= 0)"
     );
 }
+
+/// Connected components through shared vertex indices (union-find over the triangles).
+pub fn components(mesh: &Mesh) -> usize {
+    let mut parent: Vec<usize> = (0..mesh.positions.len()).collect();
+    fn find(p: &mut [usize], mut i: usize) -> usize {
+        while p[i] != i {
+            p[i] = p[p[i]];
+            i = p[i];
+        }
+        i
+    }
+    for t in &mesh.triangles {
+        let a = find(&mut parent, t[0] as usize);
+        for &v in &t[1..] {
+            let b = find(&mut parent, v as usize);
+            parent[b] = a;
+        }
+    }
+    let mut roots: Vec<usize> = mesh
+        .triangles
+        .iter()
+        .map(|t| find(&mut parent, t[0] as usize))
+        .collect();
+    roots.sort_unstable();
+    roots.dedup();
+    roots.len()
+}
+
+/// The distance along the unit direction `dir` from `origin` to the nearest triangle the ray
+/// crosses beyond `t_min` (Moller-Trumbore, every triangle tried: no acceleration structure,
+/// so nothing is shared with the crate's or parry's ray casts). `None` if it crosses none.
+pub fn first_hit(mesh: &Mesh, origin: &Point3<f64>, dir: &Vector3<f64>, t_min: f64) -> Option<f64> {
+    let mut best: Option<f64> = None;
+    for t in &mesh.triangles {
+        let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
+        let (e1, e2) = (b - a, c - a);
+        let p = dir.cross(&e2);
+        let det = e1.dot(&p);
+        if det.abs() < 1e-300 {
+            continue;
+        }
+        let inv = 1.0 / det;
+        let s = origin - a;
+        let u = s.dot(&p) * inv;
+        if !(0.0..=1.0).contains(&u) {
+            continue;
+        }
+        let q = s.cross(&e1);
+        let v = dir.dot(&q) * inv;
+        if v < 0.0 || u + v > 1.0 {
+            continue;
+        }
+        let d = e2.dot(&q) * inv;
+        if d > t_min && best.is_none_or(|b| d < b) {
+            best = Some(d);
+        }
+    }
+    best
+}

@@ -15,3 +15,4 @@ pub mod cli;
 pub mod clients;
 pub mod corpus;
 pub mod facts;
+pub mod shapes;
