@@ -708,29 +708,34 @@ def write_binary_stl(path: Path, V, F):
         f.write(rec.tobytes())
 
 
-def gen_stl(corpus: Corpus, meshes):
-    """Binary STL is a triangle soup of float32: trimesh must merge vertices (process=True)
-    to see any topology; the facts are those of the merged mesh."""
+def stl_facts(name: str, path: Path):
+    """The facts of a binary STL (a float32 soup): trimesh must merge vertices
+    (process=True) to see any topology; the facts are those of the exact weld of the soup,
+    checked to have trimesh's counts (float32 values: an exact merge works)."""
     import trimesh
 
+    tm = trimesh.load(str(path), process=True, force="mesh")
+    Vm, Fm = np.asarray(tm.vertices, dtype=np.float64), np.asarray(tm.faces, dtype=np.int64)
+    soup = np.fromfile(path, dtype=np.uint8)[84:].view(
+        [("n", "<f4", 3), ("v", "<f4", (3, 3)), ("attr", "<u2")])
+    Vs = soup["v"].reshape(-1, 3).astype(np.float64)
+    Vw, Fw = weld_exact(Vs, np.arange(len(Vs)).reshape(-1, 3))
+    assert len(Vw) == len(Vm) and len(Fw) == len(Fm), (name, len(Vw), len(Vm))
+    facts = mesh_facts(name, Vw, Fw, with_samples=False)
+    facts["soup_vertex_count"] = len(Vs)
+    return facts
+
+
+def gen_stl(corpus: Corpus, meshes):
+    """Binary STL soups of corpus meshes, and their facts after merging (stl_facts)."""
     for src in ["torus", "sphere_ico3", "two_touching_boxes", "open_box"]:
         V, F, desc = meshes[src]
         name = f"{src}_stl"
         path = corpus.out / "stl" / f"{name}.stl"
         write_binary_stl(path, V, F)
-        tm = trimesh.load(str(path), process=True, force="mesh")
-        Vm, Fm = np.asarray(tm.vertices, dtype=np.float64), np.asarray(tm.faces, dtype=np.int64)
-        # exact weld of the soup, for the cross-check (STL values are float32: exact merge works)
-        soup = np.fromfile(path, dtype=np.uint8)[84:].view(
-            [("n", "<f4", 3), ("v", "<f4", (3, 3)), ("attr", "<u2")])
-        Vs = soup["v"].reshape(-1, 3).astype(np.float64)
-        Vw, Fw = weld_exact(Vs, np.arange(len(Vs)).reshape(-1, 3))
-        assert len(Vw) == len(Vm) and len(Fw) == len(Fm), (name, len(Vw), len(Vm))
-        facts = mesh_facts(name, Vw, Fw, with_samples=False)
-        facts["soup_vertex_count"] = len(Vs)
         corpus.add(f"stl/{name}.json", "stl",
                    f"binary STL (float32) of {src}; facts after exact vertex merging",
-                   {"stl": f"{name}.stl"}, facts)
+                   {"stl": f"{name}.stl"}, stl_facts(name, path))
 
 
 def gen_booleans(corpus: Corpus, meshes):
@@ -1201,6 +1206,9 @@ def lib3mf_wrapper():
     return lib3mf.Wrapper()
 
 
+TRIANGLE_PROPERTIES_LISTED = 2000
+
+
 def read_3mf_facts(path: Path):
     """What lib3mf reads from a 3MF: objects, counts, volumes, colours, warnings."""
     import lib3mf
@@ -1257,7 +1265,15 @@ def read_3mf_facts(path: Path):
             "is_manifold_and_oriented": bool(mo.IsManifoldAndOriented()),
             "bbox_min": V.min(0) if len(V) else [0, 0, 0],
             "bbox_max": V.max(0) if len(V) else [0, 0, 0],
-            "triangle_properties": tri_props,
+            # every triangle's (colour group, p1, p2, p3) for small objects; for large ones
+            # (prints: tens of thousands) a summary keeps the JSON small
+            **({"triangle_properties": tri_props} if len(tri_props) <= TRIANGLE_PROPERTIES_LISTED
+               else {"triangle_properties_summary": {
+                   "count": len(tri_props),
+                   "groups": sorted({p[0] for p in tri_props}),
+                   "distinct_property_ids": len({i for p in tri_props for i in p[1:]}),
+                   "first": tri_props[:8],
+               }}),
         })
     builds = []
     it = model.GetBuildItems()
@@ -1340,14 +1356,23 @@ def gen_threemf(corpus: Corpus, meshes):
                    read_3mf_facts(path))
 
 
+# What examples/write_reference_corpus.rs writes (a name not listed gets a generic line).
+RUST_DESCRIPTIONS = {
+    "jump_sculpture": "swept sculpture of the bundled CMU jump (assets/01_01_jump.bvh), voxel 6 cm, metres",
+    "cmu_01_01_sculpture": "swept sculpture of CMU 01_01 (first 240 frames), voxel 8 cm, metres",
+    "cmu_01_03_sculpture": "swept sculpture of CMU 01_03 (first 240 frames), voxel 8 cm, metres",
+    "jump_union_with_figures": "fab::union_parts of the jump's sweep and three keyframe figures, metres",
+    "jump_union_with_figures_soup": "the same union as a binary STL written by mosculp (merged by trimesh)",
+    "jump_print_j750": "fab::prepare_with of the jump sweep for the J750, 150 mm tall, read by lib3mf",
+}
+
+
 def gen_rust_hook(corpus: Corpus, src_dir: Path):
     """Meshes written by the Rust side (examples/write_reference_corpus.rs): whatever is in
     reference/corpus/rust is read with the independent readers."""
     rust = src_dir / "rust"
     if not rust.is_dir():
         return
-    import trimesh
-
     out = corpus.out / "rust"
     for path in sorted(rust.iterdir()):
         suffix = path.suffix.lower()
@@ -1359,16 +1384,16 @@ def gen_rust_hook(corpus: Corpus, src_dir: Path):
         name = path.stem
         if suffix == ".obj":
             V, F = read_obj(path)
-            corpus.add(f"rust/{name}.json", "mesh", "mesh written by mosculp",
+            corpus.add(f"rust/{name}.json", "mesh", RUST_DESCRIPTIONS.get(name, "mesh written by mosculp"),
                        {"mesh": path.name}, mesh_facts(name, V, F))
         elif suffix == ".stl":
-            tm = trimesh.load(str(path), process=True, force="mesh")
-            facts = mesh_facts(name, np.asarray(tm.vertices, dtype=np.float64),
-                               np.asarray(tm.faces, dtype=np.int64), with_samples=False)
-            corpus.add(f"rust/{name}.json", "stl", "STL written by mosculp (merged by trimesh)",
+            facts = stl_facts(name, path)
+            corpus.add(f"rust/{name}.json", "stl",
+                       RUST_DESCRIPTIONS.get(name, "STL written by mosculp (merged by trimesh)"),
                        {"stl": path.name}, facts)
         else:
-            corpus.add(f"rust/{name}.json", "threemf", "3MF written by mosculp, read by lib3mf",
+            corpus.add(f"rust/{name}.json", "threemf",
+                       RUST_DESCRIPTIONS.get(name, "3MF written by mosculp, read by lib3mf"),
                        {"3mf": path.name}, read_3mf_facts(path))
 
 
