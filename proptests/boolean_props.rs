@@ -8,13 +8,11 @@
 //! - vol(A - B) = vol(A) - vol(A n B)
 //! - vol(A u B) = vol(A - B) + vol(B - A) + vol(A n B)
 
-use manifold_rust::manifold::Manifold;
-use manifold_rust::types::MeshGL64;
 use mosculp::fab::union_parts;
 use mosculp::mesh::{Mesh, Part};
-use nalgebra::Point3;
 use proptest::prelude::*;
 
+use crate::common::engine::{manifold_of, mesh_of};
 use crate::common::facts;
 use crate::generators::{random_prim, Prim, PrintScene};
 
@@ -27,34 +25,6 @@ use crate::generators::{random_prim, Prim, PrintScene};
 /// sums themselves round at ~1e-15. 1e-9 leaves three orders of magnitude of room and still
 /// catches a dropped or doubled triangle (>= 1e-4 of the volume of these meshes).
 const IDENTITY_REL: f64 = 1e-9;
-
-fn manifold_of(m: &Mesh) -> Manifold {
-    let mesh = MeshGL64 {
-        num_prop: 3,
-        vert_properties: m.positions.iter().flat_map(|p| [p.x, p.y, p.z]).collect(),
-        tri_verts: m.triangles.iter().flatten().map(|&i| i as u64).collect(),
-        ..Default::default()
-    };
-    Manifold::from_mesh_gl64(&mesh)
-}
-
-fn mesh_of(m: &Manifold) -> Mesh {
-    let gl = m.get_mesh_gl64(-1);
-    let n = gl.num_prop as usize;
-    Mesh {
-        positions: gl
-            .vert_properties
-            .chunks_exact(n)
-            .map(|v| Point3::new(v[0], v[1], v[2]))
-            .collect(),
-        triangles: gl
-            .tri_verts
-            .chunks_exact(3)
-            .map(|t| [t[0] as u32, t[1] as u32, t[2] as u32])
-            .collect(),
-        colors: None,
-    }
-}
 
 /// A closed mesh of one primitive (metres: the scene's units).
 fn prim_mesh(p: &Prim) -> Mesh {

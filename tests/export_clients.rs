@@ -12,62 +12,18 @@ mod common;
 use std::process::Command;
 
 use common::clients::{available, clients_dir, python, run_json};
+use common::shapes::coloured_cube;
 
 use mosculp::export::{write_3mf, write_glb, GlbMetadata, ThreeMfMetadata};
 use mosculp::mesh::{Mesh, Part, Scene};
-use nalgebra::Point3;
+use nalgebra::Vector3;
 
-fn coloured_cube(s: f64) -> Mesh {
-    let positions = (0..8)
-        .map(|i| {
-            Point3::new(
-                s * (i & 1) as f64,
-                s * ((i >> 1) & 1) as f64,
-                s * ((i >> 2) & 1) as f64,
-            )
-        })
-        .collect();
-    let triangles = vec![
-        [0, 2, 1],
-        [1, 2, 3],
-        [4, 5, 6],
-        [5, 7, 6],
-        [0, 1, 4],
-        [1, 5, 4],
-        [2, 6, 3],
-        [3, 6, 7],
-        [0, 4, 2],
-        [2, 4, 6],
-        [1, 3, 5],
-        [3, 7, 5],
-    ];
-    let colors = (0..8)
-        .map(|i| {
-            if i < 4 {
-                [1.0, 0.0, 0.0, 1.0]
-            } else {
-                [0.0, 0.0, 1.0, 1.0]
-            }
-        })
-        .collect();
-    Mesh {
-        positions,
-        triangles,
-        colors: Some(colors),
-    }
-}
-
-fn tetra() -> Mesh {
-    Mesh {
-        positions: vec![
-            Point3::new(0.2, 0.0, 0.0),
-            Point3::new(0.3, 0.0, 0.0),
-            Point3::new(0.2, 0.1, 0.0),
-            Point3::new(0.2, 0.0, 0.1),
-        ],
-        triangles: vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]],
-        colors: None,
-    }
+/// The unit tetrahedron at a tenth of its size, moved 0.2 along x.
+fn small_tetra() -> Mesh {
+    let mut t = common::shapes::tetra();
+    t.scale(0.1);
+    t.translate(Vector3::new(0.2, 0.0, 0.0));
+    t
 }
 
 #[test]
@@ -156,7 +112,7 @@ fn gltf_validator_finds_no_errors_and_no_warnings() {
             },
             Part {
                 name: "tetra".into(),
-                mesh: tetra(),
+                mesh: small_tetra(),
                 color: [0.9, 0.5, 0.1, 0.5],
             },
         ],

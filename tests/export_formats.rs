@@ -3,6 +3,10 @@
 //! Expected values are closed forms (a cube's volume and face normals, the axis change, sRGB
 //! codes) or come from independent readers (`stl_io`, the `zip` crate, raw GLB JSON).
 
+mod common;
+
+use common::facts::signed_volume as volume;
+use common::shapes::{coloured_cube, cuboid, tetra};
 use std::fs;
 use std::io::Write;
 use std::path::Path;
@@ -13,80 +17,6 @@ use mosculp::export::{
 };
 use mosculp::mesh::{Mesh, Part, Rgba, Scene};
 use nalgebra::Point3;
-
-/// Axis-aligned box [0,a]x[0,b]x[0,c], 8 shared corners, 12 outward triangles; corner i has
-/// x = a*(i&1), y = b*(i>>1&1), z = c*(i>>2&1).
-fn cuboid(a: f64, b: f64, c: f64) -> Mesh {
-    let positions = (0..8)
-        .map(|i| {
-            Point3::new(
-                a * (i & 1) as f64,
-                b * ((i >> 1) & 1) as f64,
-                c * ((i >> 2) & 1) as f64,
-            )
-        })
-        .collect();
-    let triangles = vec![
-        [0, 2, 1],
-        [1, 2, 3],
-        [4, 5, 6],
-        [5, 7, 6],
-        [0, 1, 4],
-        [1, 5, 4],
-        [2, 6, 3],
-        [3, 6, 7],
-        [0, 4, 2],
-        [2, 4, 6],
-        [1, 3, 5],
-        [3, 7, 5],
-    ];
-    Mesh {
-        positions,
-        triangles,
-        colors: None,
-    }
-}
-
-/// The cube coloured red at the bottom (z = 0) and blue at the top, linear.
-fn coloured_cube(side: f64) -> Mesh {
-    let mut m = cuboid(side, side, side);
-    m.colors = Some(
-        (0..8)
-            .map(|i| {
-                if i < 4 {
-                    [1.0, 0.0, 0.0, 1.0]
-                } else {
-                    [0.0, 0.0, 1.0, 1.0]
-                }
-            })
-            .collect(),
-    );
-    m
-}
-
-fn tetra() -> Mesh {
-    Mesh {
-        positions: vec![
-            Point3::new(0.0, 0.0, 0.0),
-            Point3::new(1.0, 0.0, 0.0),
-            Point3::new(0.0, 1.0, 0.0),
-            Point3::new(0.0, 0.0, 1.0),
-        ],
-        triangles: vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]],
-        colors: None,
-    }
-}
-
-/// Signed volume by the divergence theorem (positive for outward winding).
-fn volume(m: &Mesh) -> f64 {
-    m.triangles
-        .iter()
-        .map(|t| {
-            let [a, b, c] = t.map(|i| m.positions[i as usize].coords);
-            a.dot(&b.cross(&c)) / 6.0
-        })
-        .sum()
-}
 
 /// Triangles as corner positions, for comparisons that do not depend on vertex numbering.
 fn corners(m: &Mesh) -> Vec<[[f64; 3]; 3]> {

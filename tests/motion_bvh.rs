@@ -1,32 +1,15 @@
 //! BVH reading, writing and forward kinematics against closed forms, hand-written fixtures and
 //! the real CMU clips (skipped with a notice when `assimp-testmodels` is not installed).
 
-use std::path::{Path, PathBuf};
+mod common;
+
+use common::bvh::{cmu_path, fixture};
 
 use mosculp::motion::{
     default_motion, parse_bvh, read_bvh, read_bvh_with, write_bvh, write_bvh_file, BvhOptions,
     Channel, LengthUnit, Motion, UpAxis, DEFAULT_MOTION_BVH,
 };
 use nalgebra::{Point3, Rotation3, Unit, Vector3};
-
-fn fixture(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/data/bvh")
-        .join(name)
-}
-
-fn cmu(name: &str) -> Option<PathBuf> {
-    let p = Path::new("/usr/share/assimp/models/BVH").join(name);
-    if p.exists() {
-        Some(p)
-    } else {
-        eprintln!(
-            "skipping: {} not found (install the Debian package assimp-testmodels)",
-            p.display()
-        );
-        None
-    }
-}
 
 fn close(a: &Point3<f64>, b: &Point3<f64>, tol: f64) -> bool {
     (a - b).norm() <= tol
@@ -213,7 +196,7 @@ fn max_gap(a: &Motion, b: &Motion) -> f64 {
 #[test]
 fn round_trip_cmu_clips_to_a_nanometre() {
     for name in ["01_01.bvh", "01_03.bvh"] {
-        let Some(path) = cmu(name) else { continue };
+        let Some(path) = cmu_path(name) else { continue };
         let m = read_bvh(&path).unwrap();
         assert_eq!(m.unit, LengthUnit::Cmu, "{name}");
         assert_eq!(m.up, UpAxis::Y, "{name}");
@@ -252,7 +235,9 @@ fn round_trip_cmu_clips_to_a_nanometre() {
 
 #[test]
 fn cmu_frame_counts_and_hips_height() {
-    let Some(path) = cmu("01_01.bvh") else { return };
+    let Some(path) = cmu_path("01_01.bvh") else {
+        return;
+    };
     let m = read_bvh(&path).unwrap();
     assert_eq!(m.frame_count(), 2752);
     assert!((m.duration() - 2752.0 / 120.0).abs() < 1e-9);
@@ -351,7 +336,9 @@ fn reread(m: &Motion) -> Motion {
 
 #[test]
 fn detects_units_of_the_cmu_skeleton_in_other_units() {
-    let Some(path) = cmu("01_01.bvh") else { return };
+    let Some(path) = cmu_path("01_01.bvh") else {
+        return;
+    };
     let m = read_bvh(&path)
         .unwrap()
         .slice(&mosculp::motion::FrameSpan::parse_frames("0..300").unwrap())
@@ -371,7 +358,9 @@ fn detects_units_of_the_cmu_skeleton_in_other_units() {
 
 #[test]
 fn detects_z_up_and_gives_the_same_world_positions() {
-    let Some(path) = cmu("01_01.bvh") else { return };
+    let Some(path) = cmu_path("01_01.bvh") else {
+        return;
+    };
     let m = read_bvh(&path)
         .unwrap()
         .slice(&mosculp::motion::FrameSpan::parse_frames("200..400").unwrap())
@@ -414,7 +403,7 @@ fn hand_written_skeletons_detect_unit_and_up() {
 fn boxing_file_frame_count_off_by_one_is_reported() {
     // A real exporter's file: 'Frames: 3069' but 3070 frame lines. That is an error naming the
     // first extra line; with the count corrected the file reads, in centimetres.
-    let Some(path) = cmu("Boxing_Toes.bvh") else {
+    let Some(path) = cmu_path("Boxing_Toes.bvh") else {
         return;
     };
     let msg = read_bvh(&path).unwrap_err().to_string();
@@ -501,7 +490,7 @@ fn default_motion_is_one_cmu_jump() {
     assert!(peak - stand > 0.15, "jump height {}", peak - stand);
     assert!((hips[hips.len() - 1] - stand).abs() < 0.1);
     // cut from the real file unchanged
-    if let Some(path) = cmu("01_01.bvh") {
+    if let Some(path) = cmu_path("01_01.bvh") {
         let full = read_bvh(&path).unwrap();
         assert_eq!(m.frames[..], full.frames[20..380]);
         assert_eq!(m.skeleton, full.skeleton);

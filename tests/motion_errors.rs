@@ -1,17 +1,13 @@
 //! Bad input: every case gives a clear error naming the source and the line (or the
 //! argument), never a panic.
 
-use std::path::{Path, PathBuf};
+mod common;
+
+use common::bvh::fixture;
 
 use mosculp::motion::{
     parse_bvh, parse_parts, read_bvh, BodyPart, BvhOptions, FrameSpan, MotionError,
 };
-
-fn fixture(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/data/bvh")
-        .join(name)
-}
 
 const GOOD: &str = "HIERARCHY
 ROOT Hips

@@ -1,27 +1,10 @@
 //! Canonical body parts found in real and hand-written skeletons with different naming.
 
-use std::path::{Path, PathBuf};
+mod common;
+
+use common::bvh::{cmu_path, fixture};
 
 use mosculp::motion::{parse_bvh, read_bvh, BodyPart, BvhOptions, Motion};
-
-fn fixture(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/data/bvh")
-        .join(name)
-}
-
-fn cmu(name: &str) -> Option<PathBuf> {
-    let p = Path::new("/usr/share/assimp/models/BVH").join(name);
-    if p.exists() {
-        Some(p)
-    } else {
-        eprintln!(
-            "skipping: {} not found (install the Debian package assimp-testmodels)",
-            p.display()
-        );
-        None
-    }
-}
 
 /// Asserts the joint names at both ends of every part.
 fn check_names(m: &Motion, expected: &[(BodyPart, &str, &str)]) {
@@ -46,7 +29,9 @@ fn check_names(m: &Motion, expected: &[(BodyPart, &str, &str)]) {
 
 #[test]
 fn every_part_on_the_cmu_skeleton() {
-    let Some(path) = cmu("01_01.bvh") else { return };
+    let Some(path) = cmu_path("01_01.bvh") else {
+        return;
+    };
     let m = read_bvh(&path).unwrap();
     use BodyPart::*;
     check_names(
@@ -79,7 +64,7 @@ fn every_part_on_the_cmu_skeleton() {
 
 #[test]
 fn every_part_on_the_boxing_skeleton() {
-    let Some(path) = cmu("Boxing_Toes.bvh") else {
+    let Some(path) = cmu_path("Boxing_Toes.bvh") else {
         return;
     };
     // the file declares one frame fewer than it holds; correct the count to read it

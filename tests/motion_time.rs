@@ -1,21 +1,10 @@
 //! Frame ranges and resampling on the real CMU clip and the bundled default motion.
 
-use std::path::Path;
+mod common;
 
-use mosculp::motion::{default_motion, read_bvh, FrameSpan, Motion};
+use common::bvh::cmu_motion;
 
-fn cmu_01_01() -> Option<Motion> {
-    let p = Path::new("/usr/share/assimp/models/BVH/01_01.bvh");
-    if p.exists() {
-        Some(read_bvh(p).unwrap())
-    } else {
-        eprintln!(
-            "skipping: {} not found (install the Debian package assimp-testmodels)",
-            p.display()
-        );
-        None
-    }
-}
+use mosculp::motion::{default_motion, FrameSpan};
 
 fn max_gap(a: &[Vec<nalgebra::Point3<f64>>], b: &[Vec<nalgebra::Point3<f64>>]) -> f64 {
     assert_eq!(a.len(), b.len());
@@ -27,7 +16,9 @@ fn max_gap(a: &[Vec<nalgebra::Point3<f64>>], b: &[Vec<nalgebra::Point3<f64>>]) -
 
 #[test]
 fn frames_and_time_ranges_agree_on_cmu() {
-    let Some(m) = cmu_01_01() else { return };
+    let Some(m) = cmu_motion("01_01.bvh") else {
+        return;
+    };
     let by_frames = m
         .slice(&FrameSpan::parse_frames("240..480").unwrap())
         .unwrap();

@@ -1,23 +1,11 @@
 //! Booleans: manifold-rust (the crate's boolean engine, a port of Manifold 3.5.4) against
 //! Python manifold3d 3.5.5 on the corpus pairs (overlapping, touching, nested, disjoint,
-//! linked). `fab`'s union is compared here too once it exists.
+//! linked), and `fab::union_parts` (the crate's union entry point) against manifold3d's union.
 
 mod common;
 
 use common::corpus::{self, assert_close, Tol};
-use manifold_rust::manifold::Manifold;
-use manifold_rust::types::MeshGL64;
-use mosculp::mesh::Mesh;
-
-fn manifold_of(m: &Mesh) -> Manifold {
-    let mesh = MeshGL64 {
-        num_prop: 3,
-        vert_properties: m.positions.iter().flat_map(|p| [p.x, p.y, p.z]).collect(),
-        tri_verts: m.triangles.iter().flatten().map(|&i| i as u64).collect(),
-        ..Default::default()
-    };
-    Manifold::from_mesh_gl64(&mesh)
-}
+use common::engine::manifold_of;
 
 /// Both run the same algorithm in f64 on the same input; results differ only where the
 /// port's arithmetic order differs from the C++ one: rounding of sums of triangle terms.
@@ -96,5 +84,36 @@ fn booleans_match_manifold3d() {
                 what("vertex and triangle counts")
             );
         }
+    }
+}
+
+/// `fab::union_parts` (which imports, repairs and unites through the same engine) gives
+/// manifold3d's union volume and genus on every corpus pair.
+#[test]
+fn fab_union_parts_matches_manifold3d() {
+    for c in corpus::cases(Some("boolean")) {
+        let part = |key: &str| {
+            mosculp::mesh::Part::new(
+                key,
+                corpus::read_obj_plain(&c.input_path(key)),
+                [0.5, 0.5, 0.5, 1.0],
+            )
+        };
+        let u = mosculp::fab::union_parts(&[part("a"), part("b")])
+            .unwrap_or_else(|e| panic!("{}: {e}", c.name));
+        let scale = c.f64("/volume_a") + c.f64("/volume_b");
+        assert_close(
+            &format!("{}: union_parts volume", c.name),
+            common::facts::signed_volume(&u),
+            c.f64("/union/volume"),
+            tol(scale),
+        );
+        let chi = common::facts::euler_characteristic(&u);
+        assert_eq!(
+            1 - chi / 2,
+            c.i64("/union/genus"),
+            "{}: union_parts genus",
+            c.name
+        );
     }
 }

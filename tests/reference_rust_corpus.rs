@@ -19,6 +19,7 @@
 
 mod common;
 
+#[allow(dead_code)] // the example's writing half is not used here
 #[path = "../examples/write_reference_corpus.rs"]
 mod writer;
 

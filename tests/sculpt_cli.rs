@@ -4,34 +4,11 @@
 
 mod common;
 
-use std::path::Path;
-
+use common::bvh::cmu_path;
 use common::cli::TestDir;
-use common::clients::{
-    admesh_number, admesh_output, clients_required, gltf_validator_report, trimesh_facts,
-};
+use common::clients::{admesh_number, admesh_output, gltf_validator_report, trimesh_facts};
 use common::facts::assert_solid;
 use mosculp::export::read_glb;
-
-const CMU_DIR: &str = "/usr/share/assimp/models/BVH";
-
-/// The full CMU clip `name`, or `None` (with a notice) when assimp-testmodels is absent.
-fn cmu_clip(name: &str) -> Option<std::path::PathBuf> {
-    let path = Path::new(CMU_DIR).join(name);
-    if path.exists() {
-        return Some(path);
-    }
-    assert!(
-        !clients_required(),
-        "{} missing and MOSCULP_REQUIRE_CLIENTS=1 (apt-get install assimp-testmodels)",
-        path.display()
-    );
-    eprintln!(
-        "SKIPPED: {} is missing (apt-get install assimp-testmodels)",
-        path.display()
-    );
-    None
-}
 
 #[test]
 fn default_sculpt_writes_a_valid_watertight_glb() {
@@ -130,7 +107,7 @@ fn ribbon_style_with_figures_gives_closed_parts() {
 #[test]
 fn full_cmu_clips_sculpt_whole_body_and_every_part() {
     for clip in ["01_01.bvh", "01_03.bvh"] {
-        let Some(path) = cmu_clip(clip) else { return };
+        let Some(path) = cmu_path(clip) else { return };
         let dir = TestDir::new();
         let path = path.to_str().unwrap();
         let mut parts = vec!["all".to_owned()];

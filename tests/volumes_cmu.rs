@@ -7,12 +7,11 @@
 
 mod common;
 
-use std::io::Write;
-use std::path::Path;
 use std::sync::OnceLock;
 
+use common::bvh::cmu_motion;
 use common::facts;
-use mosculp::motion::{read_bvh, BodyPart, Motion};
+use mosculp::motion::{BodyPart, Motion};
 use mosculp::volumes::{
     compare, convex_contains, motion_volumes, segment_repeats, takes_from_ranges, MotionVolumes,
     Outputs, SegmentOptions, Smoothing, VolumeOptions, DEFAULT_PARTS, LAPLACIAN_TOLERANCE,
@@ -21,30 +20,11 @@ use mosculp::volumes::{
 use nalgebra::Point3;
 use rayon::prelude::*;
 
-const CLIP: &str = "/usr/share/assimp/models/BVH/01_01.bvh";
-
-fn clip() -> Option<Motion> {
-    match read_bvh(Path::new(CLIP)) {
-        Ok(m) => Some(m),
-        Err(e) => {
-            if std::env::var("MOSCULP_REQUIRE_CLIENTS").as_deref() == Ok("1") {
-                panic!("{CLIP} cannot be read ({e}) and MOSCULP_REQUIRE_CLIENTS=1");
-            }
-            let _ = writeln!(
-                std::io::stderr(),
-                "SKIPPED: {CLIP} cannot be read ({e}); install assimp-testmodels \
-                 (set MOSCULP_REQUIRE_CLIENTS=1 to fail instead)"
-            );
-            None
-        }
-    }
-}
-
 /// The takes of 01_01 and their motion volumes, built once for all tests of this file.
 fn jumps() -> Option<&'static (Vec<Motion>, MotionVolumes)> {
     static CELL: OnceLock<Option<(Vec<Motion>, MotionVolumes)>> = OnceLock::new();
     CELL.get_or_init(|| {
-        let long = clip()?;
+        let long = cmu_motion("01_01.bvh")?;
         let ranges = segment_repeats(&long, &SegmentOptions::default()).unwrap();
         let takes = takes_from_ranges(&long, &ranges).unwrap();
         let v = motion_volumes(&takes, &VolumeOptions::default()).unwrap();
@@ -66,7 +46,9 @@ fn assert_solid(what: &str, mesh: &mosculp::mesh::Mesh) {
 
 #[test]
 fn segmentation_finds_the_jumps() {
-    let Some(long) = clip() else { return };
+    let Some(long) = cmu_motion("01_01.bvh") else {
+        return;
+    };
     let ranges = segment_repeats(&long, &SegmentOptions::default()).unwrap();
     eprintln!("takes: {ranges:?}");
     assert!(ranges.len() >= 6, "{ranges:?}");

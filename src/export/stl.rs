@@ -411,23 +411,11 @@ impl Welder {
 
 #[cfg(test)]
 mod tests {
+    use super::super::validate::tests::tetra;
     use super::*;
 
     fn p() -> &'static Path {
         Path::new("m.stl")
-    }
-
-    fn tetra() -> Mesh {
-        Mesh {
-            positions: vec![
-                Point3::new(0.0, 0.0, 0.0),
-                Point3::new(1.0, 0.0, 0.0),
-                Point3::new(0.0, 1.0, 0.0),
-                Point3::new(0.0, 0.0, 1.0),
-            ],
-            triangles: vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]],
-            colors: None,
-        }
     }
 
     fn binary(mesh: &Mesh) -> Vec<u8> {

@@ -138,12 +138,13 @@ pub(crate) fn check_closed_manifold(mesh: &Mesh, path: &Path) -> Result<(), Expo
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use nalgebra::Point3;
 
     use super::*;
 
-    fn tetra() -> Mesh {
+    /// The unit corner tetrahedron, outward (the export modules' test fixture).
+    pub(crate) fn tetra() -> Mesh {
         Mesh {
             positions: vec![
                 Point3::new(0.0, 0.0, 0.0),

@@ -7,12 +7,18 @@
 //! - [`facts`]: mesh facts computed here, independently of the crate (edge use, boundary,
 //!   orientation, signed volume, generalised winding number), and assertions on them.
 //! - [`cli`]: runs the `mosculp` binary in a fresh temporary folder.
+//! - [`bvh`]: the BVH fixtures and the CMU clips (skipped, or failed under
+//!   `MOSCULP_REQUIRE_CLIENTS=1`, when missing).
+//! - [`engine`]: meshes into and out of the boolean engine (manifold-rust).
+//! - [`shapes`]: small closed meshes (cuboid, coloured cube, tetrahedron, sphere, capsule).
 //!
 //! Each test binary uses a part of this, hence `allow(dead_code)`.
 #![allow(dead_code)]
 
+pub mod bvh;
 pub mod cli;
 pub mod clients;
 pub mod corpus;
+pub mod engine;
 pub mod facts;
 pub mod shapes;
