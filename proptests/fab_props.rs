@@ -8,6 +8,7 @@ use mosculp::mesh::{Mesh, Scene};
 use nalgebra::{Point3, Vector3};
 use parry3d_f64::query::{Ray, RayCast};
 use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
 use rayon::prelude::*;
 
 use crate::common::facts;
@@ -19,6 +20,10 @@ use crate::generators::{random_print_scene, PrintScene};
 /// what the samples saw. 2% of a 0.6-1.0 mm wall is 12-20 um: at or under one J750 layer
 /// (14-27 um) and a tenth of the printers' +-0.1 mm tolerance.
 const WALL_SLACK: f64 = 0.98;
+
+/// Triangles whose smallest height (twice the area over the longest edge) is under this
+/// many mm are not sampled: a tenth of a micrometre, 1/6000 of the smallest minimum wall.
+const SLIVER_MM: f64 = 1e-4;
 
 /// Surface points sampled per triangle: the centroid and two fixed interior points.
 const BARYCENTRIC: [[f64; 3]; 3] = [
@@ -32,7 +37,7 @@ const BARYCENTRIC: [[f64; 3]; 3] = [
 /// a BVH of the mesh (`fab` casts its own rays along vertex and face normals with its own
 /// start offsets; the points between its samples are only seen here). Returns the thinnest
 /// and where it was measured.
-fn thinnest_wall(mesh: &Mesh) -> (f64, Point3<f64>) {
+fn thinnest_wall(mesh: &Mesh) -> (f64, Point3<f64>, usize) {
     let tm = facts::parry_trimesh(mesh);
     let scale = mesh
         .positions
@@ -44,7 +49,14 @@ fn thinnest_wall(mesh: &Mesh) -> (f64, Point3<f64>) {
         .into_par_iter()
         .flat_map_iter(|t| {
             let [a, b, c] = mesh.triangles[t].map(|i| mesh.positions[i as usize]);
-            let inward = (b - a).cross(&(c - a)).try_normalize(1e-300).map(|n| -n);
+            let n = (b - a).cross(&(c - a));
+            let longest = (b - a).norm().max((c - b).norm()).max((a - c).norm());
+            // A sliver narrower than SLIVER_MM has no meaningful inward direction (seen: a
+            // 7e-10 mm^2 sliver in a crease whose ray grazes its neighbour at once); the
+            // triangles around it are sampled.
+            let inward = (n.norm() / longest.max(1e-300) >= SLIVER_MM)
+                .then(|| n.try_normalize(1e-300).map(|n| -n))
+                .flatten();
             let tm = &tm;
             BARYCENTRIC.iter().filter_map(move |w| {
                 let inward = inward?;
@@ -53,11 +65,11 @@ fn thinnest_wall(mesh: &Mesh) -> (f64, Point3<f64>) {
                 let d = tm
                     .cast_local_ray(&ray, f64::MAX, false)
                     .map_or(f64::INFINITY, |toi| toi + start);
-                Some((d, p))
+                Some((d, p, t))
             })
         })
         .min_by(|x, y| x.0.total_cmp(&y.0))
-        .unwrap_or((f64::INFINITY, Point3::origin()))
+        .unwrap_or((f64::INFINITY, Point3::origin(), 0))
 }
 
 fn options(s: &PrintScene) -> PrepareOptions {
@@ -72,8 +84,19 @@ fn strict() -> bool {
     std::env::var("MOSCULP_FAB_STRICT").as_deref() == Ok("1")
 }
 
+/// What one check found, when it passed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Outcome {
+    /// Every invariant holds.
+    Good,
+    /// Known bug 1: refused at the default size.
+    RefusedAtDefaultSize,
+    /// Known bug 2: a wall under the minimum, and the report says so.
+    ThinAndReported,
+}
+
 /// Checks one scene on one profile.
-fn check_print(s: &PrintScene, scene: &Scene, profile: &Profile) -> Result<(), TestCaseError> {
+fn check_print(s: &PrintScene, scene: &Scene, profile: &Profile) -> Result<Outcome, TestCaseError> {
     let name = &profile.name;
     let job = match prepare_with(scene, profile, &options(s)) {
         Ok(job) => job,
@@ -82,7 +105,7 @@ fn check_print(s: &PrintScene, scene: &Scene, profile: &Profile) -> Result<(), T
         // can round one ulp past the room, which `fits` then refuses.
         Err(PrepareError::DoesNotFit(msg)) if s.scale.is_none() && !strict() => {
             prop_assert!(msg.contains(" 0.0 mm too"), "{}: {}", name, msg);
-            return Ok(());
+            return Ok(Outcome::RefusedAtDefaultSize);
         }
         Err(e) => return Err(TestCaseError::fail(format!("{name}: prepare failed: {e}"))),
     };
@@ -115,7 +138,10 @@ fn check_print(s: &PrintScene, scene: &Scene, profile: &Profile) -> Result<(), T
         );
     }
     // The minimum wall, measured independently.
-    let (wall, at) = thinnest_wall(m);
+    let (wall, at, tri) = thinnest_wall(m);
+    let area = m
+        .triangle_points(tri)
+        .map_or(0.0, |[a, b, c]| (b - a).cross(&(c - a)).norm() / 2.0);
     let thin = wall < WALL_SLACK * profile.min_wall_mm;
     let fab_says = job.report.check("min_wall").expect("a min_wall check");
     // Known bug 2 (src/fab/thicken_walls.rs): a thin sheet of few, large triangles is
@@ -125,28 +151,56 @@ fn check_print(s: &PrintScene, scene: &Scene, profile: &Profile) -> Result<(), T
     let reported = !fab_says.pass && fab_says.measured < profile.min_wall_mm;
     prop_assert!(
         !thin || (reported && !strict()),
-        "{}: wall {:.4} mm at ({:.2}, {:.2}, {:.2}) under the minimum {} mm\n{}",
+        "{}: wall {:.4} mm at ({:.2}, {:.2}, {:.2}) on triangle {} ({:e} mm^2) under the minimum {} mm\n{}",
         name,
         wall,
         at.x,
         at.y,
         at.z,
+        tri,
+        area,
         profile.min_wall_mm,
         job.report
     );
-    Ok(())
+    Ok(if thin {
+        Outcome::ThinAndReported
+    } else {
+        Outcome::Good
+    })
 }
 
-proptest! {
-    #![proptest_config(crate::config())]
+/// The share of (scene, profile) runs in which a known bug may show. Measured on 259 scenes
+/// x 3 profiles: 16% thin-and-reported, 1% refused; with thickening off altogether, 40% are
+/// thin. The bound sits between (about 4 standard deviations of the scene sample from
+/// each), so a `fab` that stops thickening fails here although its report would be honest.
+const KNOWN_BUG_SHARE: f64 = 0.28;
 
-    #[test]
-    fn prepared_print_is_one_solid_in_the_tray_with_the_minimum_wall(s in random_print_scene()) {
+#[test]
+fn prepared_print_is_one_solid_in_the_tray_with_the_minimum_wall() {
+    let counts = std::sync::Mutex::new([0usize; 3]);
+    let mut runner = proptest::test_runner::TestRunner::new(crate::config());
+    let result = runner.run(&random_print_scene(), |s| {
         let scene = s.scene();
         for name in Profile::builtin_names() {
-            check_print(&s, &scene, &Profile::builtin(name).unwrap())?;
+            let outcome = check_print(&s, &scene, &Profile::builtin(name).unwrap())?;
+            counts.lock().unwrap()[outcome as usize] += 1;
         }
+        Ok(())
+    });
+    if let Err(e) = result {
+        panic!("{e}");
     }
+    let [good, refused, thin] = *counts.lock().unwrap();
+    let runs = good + refused + thin;
+    eprintln!(
+        "fab_props: {runs} runs: {good} good, {thin} thin walls reported (known bug 2), \
+         {refused} refused at the default size (known bug 1)"
+    );
+    assert!(
+        (refused + thin) as f64 <= KNOWN_BUG_SHARE * runs as f64,
+        "the known fab bugs showed in {} of {runs} runs, more than {KNOWN_BUG_SHARE}",
+        refused + thin
+    );
 }
 
 /// The smallest inputs proptest found for the two known bugs (run with `--ignored`; they
@@ -183,7 +237,7 @@ mod known_fab_bugs {
         };
         let form3 = Profile::builtin("form3").unwrap();
         let job = prepare_with(&s.scene(), &form3, &options(&s)).unwrap();
-        let (wall, _) = thinnest_wall(job.solid_mm.mesh());
+        let (wall, _, _) = thinnest_wall(job.solid_mm.mesh());
         assert!(
             wall >= WALL_SLACK * 0.6,
             "thinnest wall {wall} mm\n{}",
