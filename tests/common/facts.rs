@@ -177,35 +177,3 @@ pub fn components(mesh: &Mesh) -> usize {
     roots.dedup();
     roots.len()
 }
-
-/// The distance along the unit direction `dir` from `origin` to the nearest triangle the ray
-/// crosses beyond `t_min` (Moller-Trumbore, every triangle tried: no acceleration structure,
-/// so nothing is shared with the crate's or parry's ray casts). `None` if it crosses none.
-pub fn first_hit(mesh: &Mesh, origin: &Point3<f64>, dir: &Vector3<f64>, t_min: f64) -> Option<f64> {
-    let mut best: Option<f64> = None;
-    for t in &mesh.triangles {
-        let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
-        let (e1, e2) = (b - a, c - a);
-        let p = dir.cross(&e2);
-        let det = e1.dot(&p);
-        if det.abs() < 1e-300 {
-            continue;
-        }
-        let inv = 1.0 / det;
-        let s = origin - a;
-        let u = s.dot(&p) * inv;
-        if !(0.0..=1.0).contains(&u) {
-            continue;
-        }
-        let q = s.cross(&e1);
-        let v = dir.dot(&q) * inv;
-        if v < 0.0 || u + v > 1.0 {
-            continue;
-        }
-        let d = e2.dot(&q) * inv;
-        if d > t_min && best.is_none_or(|b| d < b) {
-            best = Some(d);
-        }
-    }
-    best
-}
