@@ -150,3 +150,30 @@ pub fn assert_solid(mesh: &Mesh, what: &str) {
         "{what}: not outward (volume <= 0)"
     );
 }
+
+/// Connected components through shared vertex indices (union-find over the triangles).
+pub fn components(mesh: &Mesh) -> usize {
+    let mut parent: Vec<usize> = (0..mesh.positions.len()).collect();
+    fn find(p: &mut [usize], mut i: usize) -> usize {
+        while p[i] != i {
+            p[i] = p[p[i]];
+            i = p[i];
+        }
+        i
+    }
+    for t in &mesh.triangles {
+        let a = find(&mut parent, t[0] as usize);
+        for &v in &t[1..] {
+            let b = find(&mut parent, v as usize);
+            parent[b] = a;
+        }
+    }
+    let mut roots: Vec<usize> = mesh
+        .triangles
+        .iter()
+        .map(|t| find(&mut parent, t[0] as usize))
+        .collect();
+    roots.sort_unstable();
+    roots.dedup();
+    roots.len()
+}
