@@ -1,11 +1,16 @@
 //! Benchmark: a 1024x768 preview (default style: marble, three lights, glossy floor,
 //! shadows, 4x MSAA) of a ~500k-triangle mesh, a tube swept along a (2,3) torus knot
-//! standing on the floor, about the size of a motion sculpture (3 m across).
+//! standing on the floor, about the size of a motion sculpture (3 m across); and the issue's
+//! figure: a 1024x768 preview of the full CMU 01_01 sculpture (default sculpt options, about
+//! 470k triangles), when `/usr/share/assimp/models/BVH/01_01.bvh` is installed
+//! (`assimp-testmodels`). The sculpture is made once, outside the timing.
 
 use std::f64::consts::TAU;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use mosculp::mesh::{Mesh, Part, Scene};
+use mosculp::motion::read_bvh;
+use mosculp::sculpt::sculpt;
 use mosculp::render::{render_with, RenderOptions, Renderer, Style, View};
 use nalgebra::{Point3, Vector3};
 
@@ -72,6 +77,24 @@ fn bench(c: &mut Criterion) {
     g.bench_function("preview_1024x768_500k_triangles", |b| {
         b.iter(|| render_with(&scene, &view, &style, &options).expect("render"))
     });
+    let clip = std::path::Path::new("/usr/share/assimp/models/BVH/01_01.bvh");
+    if clip.exists() {
+        let motion = read_bvh(clip).expect("01_01 reads");
+        let sculpture = sculpt(&motion).expect("01_01 sculpts");
+        let triangles: usize = sculpture
+            .scene
+            .parts
+            .iter()
+            .map(|p| p.mesh.triangles.len())
+            .sum();
+        eprintln!("01_01 sculpture: {triangles} triangles");
+        render_with(&sculpture.scene, &view, &style, &options).expect("render");
+        g.bench_function("preview_1024x768_01_01_sculpture", |b| {
+            b.iter(|| render_with(&sculpture.scene, &view, &style, &options).expect("render"))
+        });
+    } else {
+        eprintln!("skipping the 01_01 preview: {} is not installed", clip.display());
+    }
     g.finish();
 }
 

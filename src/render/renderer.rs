@@ -41,6 +41,9 @@ pub struct Renderer {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 enum PipelineKey {
     Shadow,
+    /// Depth only, through the object vertex shader: the pre-pass that lets the opaque
+    /// scene be shaded once per pixel.
+    Depth { target: Target },
     Background { samples: u32 },
     Floor { samples: u32 },
     Object { target: Target, faces: Faces },
@@ -356,6 +359,22 @@ impl Renderer {
                     clamp: 0.0,
                 },
             },
+            PipelineKey::Depth { target } => PipelineSpec {
+                vs: "vs_object",
+                fs: None,
+                buffers: &object_buffers,
+                layout: &self.shadow_layout,
+                samples: match target {
+                    Target::Main { samples } => samples,
+                    Target::Reflection => 1,
+                },
+                format: None,
+                blend: None,
+                cull: None,
+                depth_write: true,
+                compare: wgpu::CompareFunction::Less,
+                bias: wgpu::DepthBiasState::default(),
+            },
             PipelineKey::Background { samples } => PipelineSpec {
                 vs: "vs_background",
                 fs: Some("fs_background"),
@@ -387,8 +406,11 @@ impl Renderer {
                     Target::Main { samples } => (samples, COLOR_FORMAT),
                     Target::Reflection => (1, REFLECTION_FORMAT),
                 };
+                // Opaque: the depth pre-pass has written the nearest depth (the same
+                // invariant vertex shader), so only the visible fragment of each pixel passes
+                // and is shaded.
                 let (blend, cull, write) = match faces {
-                    Faces::Opaque => (None, None, true),
+                    Faces::Opaque => (None, None, false),
                     // Front face is CCW: culling Front keeps CW faces.
                     Faces::TransparentCw => (alpha_blend, Some(wgpu::Face::Front), false),
                     Faces::TransparentCcw => (alpha_blend, Some(wgpu::Face::Back), false),
@@ -403,7 +425,10 @@ impl Renderer {
                     blend,
                     cull,
                     depth_write: write,
-                    compare: wgpu::CompareFunction::Less,
+                    compare: match faces {
+                        Faces::Opaque => wgpu::CompareFunction::LessEqual,
+                        _ => wgpu::CompareFunction::Less,
+                    },
                     bias: wgpu::DepthBiasState::default(),
                 }
             }
@@ -534,6 +559,27 @@ impl Renderer {
                     },
                 ],
             })
+    }
+
+    /// Writes the opaque scene's depth into `depth` (cleared first), for the shading pass that
+    /// follows to shade only the nearest fragment of each pixel.
+    fn depth_prepass(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        depth: &wgpu::TextureView,
+        globals: &wgpu::BindGroup,
+        target: Target,
+        draw_object: &dyn Fn(&mut wgpu::RenderPass<'_>),
+    ) {
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("depth pre-pass"),
+            color_attachments: &[],
+            depth_stencil_attachment: Some(depth_attachment(depth)),
+            ..Default::default()
+        });
+        pass.set_pipeline(&self.pipeline(PipelineKey::Depth { target }));
+        pass.set_bind_group(0, globals, &[]);
+        draw_object(&mut pass);
     }
 
     /// Draws an uploaded scene from a framed camera.
@@ -691,6 +737,15 @@ impl Renderer {
                 .create_view(&Default::default());
             let g0 = self.globals_group(&globals, &refl_pass);
             let g1 = self.textures_group(&shadow_all, &dummy_view);
+            if opaque {
+                self.depth_prepass(
+                    &mut encoder,
+                    &refl_depth,
+                    &g0,
+                    Target::Reflection,
+                    &draw_object,
+                );
+            }
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("reflection"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -702,7 +757,7 @@ impl Renderer {
                         store: wgpu::StoreOp::Store,
                     },
                 })],
-                depth_stencil_attachment: Some(depth_attachment(&refl_depth)),
+                depth_stencil_attachment: Some(depth_attachment_after(&refl_depth, opaque)),
                 ..Default::default()
             });
             pass.set_bind_group(0, &g0, &[]);
@@ -731,6 +786,15 @@ impl Renderer {
                 Some(m) => (m, Some(&resolved_view)),
                 None => (&resolved_view, None),
             };
+            if opaque {
+                self.depth_prepass(
+                    &mut encoder,
+                    &depth_view,
+                    &g0,
+                    Target::Main { samples },
+                    &draw_object,
+                );
+            }
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("main"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -742,7 +806,7 @@ impl Renderer {
                         store: wgpu::StoreOp::Store,
                     },
                 })],
-                depth_stencil_attachment: Some(depth_attachment(&depth_view)),
+                depth_stencil_attachment: Some(depth_attachment_after(&depth_view, opaque)),
                 ..Default::default()
             });
             pass.set_bind_group(0, &g0, &[]);
@@ -843,6 +907,25 @@ fn aspect(options: &RenderOptions) -> f64 {
 
 pub(crate) fn options_aspect(options: &RenderOptions) -> f64 {
     aspect(options)
+}
+
+/// A depth attachment that keeps what a depth pre-pass wrote (`prepassed`) or starts clear.
+fn depth_attachment_after(
+    view: &wgpu::TextureView,
+    prepassed: bool,
+) -> wgpu::RenderPassDepthStencilAttachment<'_> {
+    wgpu::RenderPassDepthStencilAttachment {
+        view,
+        depth_ops: Some(wgpu::Operations {
+            load: if prepassed {
+                wgpu::LoadOp::Load
+            } else {
+                wgpu::LoadOp::Clear(1.0)
+            },
+            store: wgpu::StoreOp::Store,
+        }),
+        stencil_ops: None,
+    }
 }
 
 fn depth_attachment(view: &wgpu::TextureView) -> wgpu::RenderPassDepthStencilAttachment<'_> {

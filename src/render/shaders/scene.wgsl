@@ -258,16 +258,18 @@ fn shadow(i: i32, p: vec3<f32>, n: vec3<f32>) -> f32 {
         return 1.0;
     }
     let depth = min(ndc.z, 0.99999);
-    // 3x3 taps of the hardware's bilinear 2x2 comparison; wider for the area lights.
+    // 2x2 taps of the hardware's bilinear 2x2 comparison (a 4x4 texel footprint for the
+    // point light); wider for the area lights. Four taps, not nine: on a software
+    // rasteriser every tap is paid per pixel, per light.
     let spread = select(1.5 * g.flags.w, 0.003, g.light_u[i].w > 0.5);
     var sum = 0.0;
-    for (var y = -1; y <= 1; y++) {
-        for (var x = -1; x <= 1; x++) {
-            let o = vec2<f32>(f32(x), f32(y)) * spread;
+    for (var y = 0; y < 2; y++) {
+        for (var x = 0; x < 2; x++) {
+            let o = (vec2<f32>(f32(x), f32(y)) * 2.0 - 1.0) * (0.75 * spread);
             sum += textureSampleCompareLevel(shadow_tex, shadow_smp, uv + o, i, depth);
         }
     }
-    let lit = sum / 9.0;
+    let lit = sum / 4.0;
     // See-through surfaces cast lighter shadows.
     return mix(1.0, lit, g.material.z);
 }
@@ -355,7 +357,8 @@ fn view_vector(p: vec3<f32>) -> vec3<f32> {
 // ---------------------------------------------------------------- objects
 
 struct VOut {
-    @builtin(position) clip: vec4<f32>,
+    // Invariant: the depth pre-pass and the shading pass must compute the same depth.
+    @builtin(position) @invariant clip: vec4<f32>,
     @location(0) world: vec3<f32>,
     @location(1) normal: vec3<f32>,
     @location(2) tint: vec4<f32>,
@@ -377,10 +380,10 @@ fn vs_object(
 
 @fragment
 fn fs_object(in: VOut) -> @location(0) vec4<f32> {
+    // No discard here (the floor lies at the scene's lowest point, so nothing is mirrored
+    // from below it): a shader that may discard loses early depth testing on software
+    // rasterisers, and with it the depth pre-pass's saving.
     let reflection = pass_u.eye.w > 0.5;
-    if reflection && in.world.z < g.footprint.w - 1e-4 * g.centre.w {
-        discard;
-    }
     let v = view_vector(in.world);
     var n = normalize(in.normal);
     if dot(n, v) < 0.0 {
