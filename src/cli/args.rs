@@ -8,7 +8,8 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 /// Exit codes, documented in `--help`.
 pub const EXIT_CODES: &str =
     "Exit codes: 0 success; 1 the work failed (bad input file, I/O error, \
-impossible request); 2 bad command line; 3 `check` found the mesh unfit for the printer.";
+impossible request, no graphics adapter for `render`); 2 bad command line; 3 `check` found \
+the mesh unfit for the printer. A preview picture that cannot be made is a warning only.";
 
 /// mosculp: motion capture in, motion sculptures and printable solids out.
 #[derive(Debug, Parser)]
@@ -44,6 +45,211 @@ pub enum Command {
     /// GLB scene; optionally compared with other takes (a trainee against a skilled player).
     #[command(after_help = EXIT_CODES)]
     Volumes(VolumesArgs),
+    /// Render a picture: a scene (GLB), a mesh (STL, 3MF, OBJ) or a motion (BVH, as stick
+    /// figures at keyframes over the floor), offscreen, to PNG (or a turntable of PNGs and
+    /// an animated GIF).
+    ///
+    /// Runs with no GPU and no display through Mesa's software Vulkan driver (lavapipe):
+    /// `apt-get install mesa-vulkan-drivers libegl-mesa0 libgl1-mesa-dri`. With no INPUT,
+    /// renders the bundled default motion.
+    #[command(after_help = EXIT_CODES)]
+    Render(RenderArgs),
+}
+
+/// The preview PNG that `sculpt`, `volumes` and `print` write beside their output.
+#[derive(Debug, Args, Clone)]
+pub struct PreviewArgs {
+    /// Do not write the preview picture (OUTPUT's name with .png) beside the output.
+    #[arg(long)]
+    pub no_preview: bool,
+    /// Size of the preview picture, WIDTHxHEIGHT in pixels.
+    #[arg(long, default_value = "1024x768", value_name = "WxH", value_parser = parse_size)]
+    pub preview_size: (u32, u32),
+}
+
+/// Surface material of a rendering (MoSculp's six).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MaterialArg {
+    /// Dark brown grained leather.
+    Leather,
+    /// White marble with grey veins.
+    Marble,
+    /// Brushed steel.
+    Metal,
+    /// Blue woven tarpaulin.
+    Tarp,
+    /// Glazed 10 cm tiles with grout.
+    Tiles,
+    /// Light wood with growth rings.
+    Wood,
+}
+
+/// Where a rendered surface takes its colour.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ColorSourceArg {
+    /// Vertex colours (time or part) where the mesh has them, else the material's.
+    Auto,
+    /// The material's own colours.
+    Material,
+    /// Vertex colours; parts without them take their part colour.
+    Vertex,
+    /// One colour per part.
+    Part,
+}
+
+/// The floor under a rendering.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FloorArg {
+    /// Glossy: reflects the scene, receives its shadows.
+    Glossy,
+    /// Matte: receives shadows only.
+    Matte,
+    /// No floor.
+    None,
+}
+
+/// What is behind a rendering.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum BackgroundArg {
+    /// A light studio backdrop.
+    Studio,
+    /// Transparent (alpha 0), for compositing.
+    Transparent,
+}
+
+/// Arguments of `mosculp render`.
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    /// The input (a scene, a mesh or a motion) and, for a motion, how to read it.
+    #[command(flatten)]
+    pub input: MotionArgs,
+    /// Surface material.
+    #[arg(long, value_enum, default_value = "marble")]
+    pub material: MaterialArg,
+    /// Where surface colour comes from.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub color: ColorSourceArg,
+    /// Lights that are on: a comma-separated list of left, right, top; or all, none.
+    #[arg(long, default_value = "left,right,top", value_name = "LIGHTS", value_parser = parse_lights)]
+    pub lights: String,
+    /// The floor.
+    #[arg(long, value_enum, default_value = "glossy")]
+    pub floor: FloorArg,
+    /// Turn off the shadows the lights cast.
+    #[arg(long)]
+    pub no_shadows: bool,
+    /// What is behind the scene.
+    #[arg(long, value_enum, default_value = "studio")]
+    pub background: BackgroundArg,
+    /// Where the camera looks from: auto (framed from the scene's longest side), front,
+    /// side, top, three-quarter, or AZIMUTH,ELEVATION in degrees (e.g. 30,20).
+    #[arg(long, default_value = "auto", value_name = "VIEW", value_parser = parse_view)]
+    pub view: String,
+    /// Orthographic (parallel) projection instead of perspective.
+    #[arg(long)]
+    pub ortho: bool,
+    /// Picture size, WIDTHxHEIGHT in pixels.
+    #[arg(long, default_value = "1024x768", value_name = "WxH", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// Opacity of the surfaces, 0 to 1 (below 1 they are see-through).
+    #[arg(long, default_value_t = 1.0, value_name = "A", value_parser = parse_unit_interval)]
+    pub opacity: f32,
+    /// Specular highlights relative to the material's own (0 none, 1 the material's, 2 twice).
+    #[arg(long, default_value_t = 1.0, value_name = "K", value_parser = parse_non_negative)]
+    pub specularity: f32,
+    /// Size of the material's pattern relative to its natural size (tiles 10 cm...).
+    #[arg(long, default_value_t = 1.0, value_name = "K", value_parser = parse_positive)]
+    pub texture_scale: f32,
+    /// Anti-aliasing samples per pixel: 1, 4, or 0 (automatic: 4 on a GPU, 1 on a software
+    /// rasteriser).
+    #[arg(long, default_value = "0", value_name = "N", value_parser = ["0", "1", "4"])]
+    pub samples: String,
+    /// Stick figures drawn for a motion: the body at N evenly spaced frames.
+    #[arg(long, default_value_t = 8, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=1000))]
+    pub figures: u32,
+    /// Render a turntable of N views turning once around the scene: OUTPUT_0000.png...
+    /// and an animated OUTPUT.gif, instead of one picture.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=3600))]
+    pub turntable: Option<u32>,
+    /// Milliseconds per frame of the turntable GIF.
+    #[arg(long, default_value_t = 100, value_name = "MS", value_parser = clap::value_parser!(u32).range(10..=60000))]
+    pub frame_ms: u32,
+    /// Output PNG. Default: the input's name with .png, in the current folder.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// Print a summary as JSON on standard output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Parses `WIDTHxHEIGHT` (e.g. `1024x768`), each 1 to 16384 pixels.
+pub fn parse_size(text: &str) -> Result<(u32, u32), String> {
+    let err = || format!("'{text}' is not a size in pixels; expected WIDTHxHEIGHT, e.g. 1024x768");
+    let (w, h) = text
+        .trim()
+        .split_once(['x', 'X'])
+        .ok_or_else(err)?;
+    let w: u32 = w.trim().parse().map_err(|_| err())?;
+    let h: u32 = h.trim().parse().map_err(|_| err())?;
+    if !(1..=16384).contains(&w) || !(1..=16384).contains(&h) {
+        return Err(format!("{text}: width and height must be 1 to 16384 pixels"));
+    }
+    Ok((w, h))
+}
+
+fn parse_f32(text: &str) -> Result<f32, String> {
+    let v: f32 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{text}' is not a number"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("'{text}' is not a finite number"))
+    }
+}
+
+fn parse_unit_interval(text: &str) -> Result<f32, String> {
+    let v = parse_f32(text)?;
+    if (0.0..=1.0).contains(&v) {
+        Ok(v)
+    } else {
+        Err(format!("{text} is outside 0..1"))
+    }
+}
+
+fn parse_non_negative(text: &str) -> Result<f32, String> {
+    let v = parse_f32(text)?;
+    if v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("{text} is negative"))
+    }
+}
+
+fn parse_positive(text: &str) -> Result<f32, String> {
+    let v = parse_f32(text)?;
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("{text} must be greater than 0"))
+    }
+}
+
+/// Checks a `--view` value (kept as text; the render command parses it again).
+fn parse_view(text: &str) -> Result<String, String> {
+    #[cfg(feature = "render")]
+    text.parse::<crate::render::View>()
+        .map_err(|e| e.to_string())?;
+    Ok(text.to_owned())
+}
+
+/// Checks a `--lights` value (kept as text; the render command parses it again).
+fn parse_lights(text: &str) -> Result<String, String> {
+    #[cfg(feature = "render")]
+    text.parse::<crate::render::Lights>()
+        .map_err(|e| e.to_string())?;
+    Ok(text.to_owned())
 }
 
 /// Arguments of `mosculp volumes`.
@@ -82,6 +288,9 @@ pub struct VolumesArgs {
     /// Output GLB. Default: the first take's name with _volumes.glb.
     #[arg(short, long, value_name = "FILE")]
     pub output: Option<PathBuf>,
+    /// The preview picture beside the output.
+    #[command(flatten)]
+    pub preview: PreviewArgs,
     /// Print the summary (and the comparison report) as JSON.
     #[arg(long)]
     pub json: bool,
@@ -149,6 +358,9 @@ pub struct PrintArgs {
     /// Write STL (no colour) instead of 3MF.
     #[arg(long)]
     pub stl: bool,
+    /// The preview picture beside the output (the prepared solid on the tray).
+    #[command(flatten)]
+    pub preview: PreviewArgs,
     /// Print the report as JSON on standard output.
     #[arg(long)]
     pub json: bool,
@@ -179,7 +391,8 @@ pub struct ProfilesArgs {
 /// Options shared by every command that reads a motion.
 #[derive(Debug, Args, Clone)]
 pub struct MotionArgs {
-    /// BVH file to read (default: the bundled CMU 01_01 jump). `print` also takes a mesh.
+    /// BVH file to read (default: the bundled CMU 01_01 jump). `print` and `render` also
+    /// take a mesh (STL, 3MF, GLB, glTF, OBJ).
     pub motion: Option<PathBuf>,
     /// Length unit of the BVH file: m, cm, mm, in or cmu. Default: detected from the
     /// skeleton's height (the unit that makes it closest to 1.7 m).
@@ -261,6 +474,9 @@ pub struct SculptArgs {
     /// Default: the motion's name with .glb, in the current folder.
     #[arg(short, long, value_name = "FILE")]
     pub output: Option<PathBuf>,
+    /// The preview picture beside the output.
+    #[command(flatten)]
+    pub preview: PreviewArgs,
     /// Print the summary as JSON on standard output.
     #[arg(long)]
     pub json: bool,

@@ -4,8 +4,11 @@
 
 pub mod args;
 mod motion_input;
+mod preview;
 mod print_cmd;
 mod progress;
+#[cfg(feature = "render")]
+mod render_cmd;
 mod sculpt_cmd;
 mod volumes_cmd;
 
@@ -18,6 +21,7 @@ use args::{Cli, Command};
 /// Runs the binary: parses the command line, runs the command, prints errors with their
 /// causes, and returns the documented exit code ([`args::EXIT_CODES`]).
 pub fn main() -> ExitCode {
+    quiet_device_select();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
@@ -49,6 +53,24 @@ fn run(cli: &Cli) -> anyhow::Result<ExitCode> {
         }
         Command::Profiles(args) => print_cmd::run_profiles(args)?,
         Command::Volumes(args) => volumes_cmd::run(args)?,
+        #[cfg(feature = "render")]
+        Command::Render(args) => render_cmd::run(args)?,
+        #[cfg(not(feature = "render"))]
+        Command::Render(_) => anyhow::bail!(
+            "this mosculp was built without rendering (cargo feature `render`); rebuild it \
+             with the default features (`cargo build --release`) to render pictures"
+        ),
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// Mesa's Vulkan device-selection layer probes for a Wayland display and prints an error
+/// where there is none (every headless machine). It only reorders devices, which wgpu does
+/// itself, so the binary turns it off (`NODEVICE_SELECT=1`) unless the user has set it.
+/// Runs first in `main`, before any thread is started.
+fn quiet_device_select() {
+    #[cfg(feature = "render")]
+    if std::env::var_os("NODEVICE_SELECT").is_none() {
+        std::env::set_var("NODEVICE_SELECT", "1");
+    }
 }

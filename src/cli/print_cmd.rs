@@ -19,7 +19,7 @@ use crate::sculpt::sculpt_with;
 /// Extensions read as meshes rather than motions.
 const MESH_EXTENSIONS: [&str; 5] = ["stl", "3mf", "glb", "gltf", "obj"];
 
-fn is_mesh_file(path: &Path) -> bool {
+pub(super) fn is_mesh_file(path: &Path) -> bool {
     path.extension()
         .and_then(|e| e.to_str())
         .is_some_and(|e| MESH_EXTENSIONS.contains(&e.to_ascii_lowercase().as_str()))
@@ -86,6 +86,7 @@ struct PrintSummary<'a> {
     output: PathBuf,
     format: &'static str,
     seconds: f64,
+    preview: Option<PathBuf>,
     report: &'a PrintReport,
 }
 
@@ -142,6 +143,8 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
         };
         write_3mf(mesh, &output, &meta)?;
     }
+    bar.set_message("rendering the preview");
+    let preview = super::preview::write_beside_mm(&output, &inputs, mesh, &args.preview);
     bar.finish_and_clear();
     let seconds = started.elapsed().as_secs_f64();
     if args.json {
@@ -150,6 +153,7 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
             output: output.clone(),
             format: if as_stl { "stl" } else { "3mf" },
             seconds,
+            preview,
             report: &job.report,
         };
         println!("{}", serde_json::to_string_pretty(&summary)?);
@@ -160,6 +164,9 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
             output.display(),
             if as_stl { "STL" } else { "3MF with colour" }
         );
+        if let Some(p) = &preview {
+            println!("preview {}", p.display());
+        }
     }
     if !job.report.passes() {
         eprintln!(

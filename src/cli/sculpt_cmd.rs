@@ -8,6 +8,7 @@ use serde::Serialize;
 
 use super::args::{ColorArg, SculptArgs, SculptureArgs, StyleArg};
 use super::motion_input::{load_motion, motion_stem};
+use super::preview::write_beside;
 use super::progress::spinner;
 use crate::body::BodyOptions;
 use crate::export::{ensure_not_input, write_glb, write_stl, GlbMetadata};
@@ -68,7 +69,10 @@ pub struct SculptSummary {
     pub watertight: bool,
     /// Output file.
     pub output: PathBuf,
-    /// Wall-clock seconds for sculpting and writing.
+    /// The preview picture written beside it (`None` with --no-preview, or when it could not
+    /// be rendered).
+    pub preview: Option<PathBuf>,
+    /// Wall-clock seconds for sculpting and writing (and the preview).
     pub seconds: f64,
 }
 
@@ -90,13 +94,16 @@ pub fn run(args: &SculptArgs) -> Result<()> {
         sculpt_with(&motion, &options).with_context(|| format!("sculpting {}", motion.source))?;
     bar.set_message(format!("writing {}", output.display()));
     write_scene(&sculpture.scene, &motion, format, &output)?;
+    bar.set_message("rendering the preview");
+    let preview = write_beside(&output, &inputs, &sculpture.scene, &args.preview);
     bar.finish_and_clear();
-    let summary = summarise(
+    let mut summary = summarise(
         &motion,
         &sculpture,
         &output,
         started.elapsed().as_secs_f64(),
     );
+    summary.preview = preview;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&summary)?);
     } else {
@@ -184,6 +191,7 @@ fn summarise(motion: &Motion, sculpture: &Sculpture, output: &Path, seconds: f64
             .iter()
             .all(|p| p.mesh.is_watertight() && p.mesh.is_edge_manifold()),
         output: output.to_path_buf(),
+        preview: None,
         seconds,
     }
 }
@@ -208,4 +216,7 @@ fn print_summary(s: &SculptSummary) {
         }
     );
     println!("  wrote:     {} in {:.2} s", s.output.display(), s.seconds);
+    if let Some(p) = &s.preview {
+        println!("  preview:   {}", p.display());
+    }
 }

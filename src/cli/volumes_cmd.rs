@@ -6,6 +6,7 @@ use std::time::Instant;
 use anyhow::{bail, Context, Result};
 
 use super::args::VolumesArgs;
+use super::preview::write_beside;
 use super::progress::spinner;
 use crate::export::{ensure_not_input, write_glb, GlbMetadata};
 use crate::motion::{parse_parts, read_bvh_with, BvhOptions, LengthUnit, Motion};
@@ -114,11 +115,14 @@ pub fn run(args: &VolumesArgs) -> Result<()> {
             ..GlbMetadata::default()
         },
     )?;
+    bar.set_message("rendering the preview");
+    let preview = write_beside(&output, &inputs, &scene, &args.preview);
     bar.finish_and_clear();
     let seconds = started.elapsed().as_secs_f64();
     if args.json {
         let json = serde_json::json!({
             "output": output,
+            "preview": preview,
             "seconds": seconds,
             "summary": volumes.summary(),
             "comparison": comparison.as_ref().map(|c| &c.report),
@@ -153,6 +157,9 @@ pub fn run(args: &VolumesArgs) -> Result<()> {
             println!("{}", c.report);
         }
         println!("wrote {} in {seconds:.2} s", output.display());
+        if let Some(p) = &preview {
+            println!("preview {}", p.display());
+        }
     }
     Ok(())
 }
