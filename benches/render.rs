@@ -10,8 +10,8 @@ use std::f64::consts::TAU;
 use criterion::{criterion_group, criterion_main, Criterion};
 use mosculp::mesh::{Mesh, Part, Scene};
 use mosculp::motion::read_bvh;
-use mosculp::sculpt::sculpt;
 use mosculp::render::{render_with, RenderOptions, Renderer, Style, View};
+use mosculp::sculpt::sculpt;
 use nalgebra::{Point3, Vector3};
 
 fn knot(t: f64) -> Point3<f64> {
@@ -93,7 +93,10 @@ fn bench(c: &mut Criterion) {
             b.iter(|| render_with(&sculpture.scene, &view, &style, &options).expect("render"))
         });
     } else {
-        eprintln!("skipping the 01_01 preview: {} is not installed", clip.display());
+        eprintln!(
+            "skipping the 01_01 preview: {} is not installed",
+            clip.display()
+        );
     }
     g.finish();
 }

@@ -113,7 +113,10 @@ fn render_of_a_motion_draws_stick_figures_at_keyframes() {
         "--json",
     ]));
     assert_eq!(summary["kind"], "motion", "{summary}");
-    assert_eq!(summary["keyframes"], serde_json::json!([0, 60, 120, 179, 239]));
+    assert_eq!(
+        summary["keyframes"],
+        serde_json::json!([0, 60, 120, 179, 239])
+    );
     assert_eq!(summary["parts"], 5, "{summary}");
     let img = png(&dir.join("01_01_jump.png"));
     assert_eq!(img.dimensions(), (256, 192));
@@ -126,8 +129,16 @@ fn render_of_a_motion_draws_stick_figures_at_keyframes() {
 fn a_mesh_and_a_turntable() {
     let dir = TestDir::new();
     // A print of a short span as STL, then that STL rendered as a turntable.
-    dir.run(&["print", "--frames", "0..60", "--stl", "--no-preview", "-o", "p.stl"])
-        .assert_success();
+    dir.run(&[
+        "print",
+        "--frames",
+        "0..60",
+        "--stl",
+        "--no-preview",
+        "-o",
+        "p.stl",
+    ])
+    .assert_success();
     let summary = json(&dir.run(&[
         "render",
         "p.stl",
@@ -262,7 +273,15 @@ fn print_and_volumes_write_previews_beside_their_outputs() {
     assert_eq!(summary["preview"], "p.png", "{summary}");
     let img = png(&dir.join("p.png"));
     assert_eq!(img.dimensions(), (256, 192));
-    let json_run = dir.run(&["print", "--frames", "0..60", "--no-preview", "--json", "-o", "q.3mf"]);
+    let json_run = dir.run(&[
+        "print",
+        "--frames",
+        "0..60",
+        "--no-preview",
+        "--json",
+        "-o",
+        "q.3mf",
+    ]);
     assert_eq!(json(&json_run)["preview"], serde_json::Value::Null);
     assert!(!dir.join("q.png").exists());
 
@@ -281,8 +300,16 @@ fn print_and_volumes_write_previews_beside_their_outputs() {
     run.assert_success();
     assert!(run.stdout.contains("preview v.png"), "{}", run.stdout);
     assert_eq!(png(&dir.join("v.png")).dimensions(), (256, 192));
-    dir.run(&["volumes", bvh, "--takes", "0..180,180..360", "--no-preview", "-o", "w.glb"])
-        .assert_success();
+    dir.run(&[
+        "volumes",
+        bvh,
+        "--takes",
+        "0..180,180..360",
+        "--no-preview",
+        "-o",
+        "w.glb",
+    ])
+    .assert_success();
     assert!(dir.join("w.glb").exists() && !dir.join("w.png").exists());
 }
 
@@ -292,7 +319,15 @@ fn print_and_volumes_write_previews_beside_their_outputs() {
 fn a_failed_preview_is_a_warning_not_a_failure() {
     let dir = TestDir::new();
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_mosculp"))
-        .args(["sculpt", "--frames", "0..60", "--preview-size", "64x48", "-o", "c.glb"])
+        .args([
+            "sculpt",
+            "--frames",
+            "0..60",
+            "--preview-size",
+            "64x48",
+            "-o",
+            "c.glb",
+        ])
         .env("WGPU_BACKEND", "none-such")
         .current_dir(dir.path())
         .output()

@@ -185,14 +185,13 @@ pub struct RenderArgs {
 /// Parses `WIDTHxHEIGHT` (e.g. `1024x768`), each 1 to 16384 pixels.
 pub fn parse_size(text: &str) -> Result<(u32, u32), String> {
     let err = || format!("'{text}' is not a size in pixels; expected WIDTHxHEIGHT, e.g. 1024x768");
-    let (w, h) = text
-        .trim()
-        .split_once(['x', 'X'])
-        .ok_or_else(err)?;
+    let (w, h) = text.trim().split_once(['x', 'X']).ok_or_else(err)?;
     let w: u32 = w.trim().parse().map_err(|_| err())?;
     let h: u32 = h.trim().parse().map_err(|_| err())?;
     if !(1..=16384).contains(&w) || !(1..=16384).contains(&h) {
-        return Err(format!("{text}: width and height must be 1 to 16384 pixels"));
+        return Err(format!(
+            "{text}: width and height must be 1 to 16384 pixels"
+        ));
     }
     Ok((w, h))
 }

@@ -24,7 +24,7 @@ pub fn write_beside(
     if args.no_preview {
         return None;
     }
-    imp::write(output, inputs, scene, args)
+    imp::write(&preview_path(output), output, inputs, scene, args)
 }
 
 /// [`write_beside`] for a print job's solid, in millimetres, shown at its printed size in
@@ -56,20 +56,20 @@ mod imp {
 
     use anyhow::{Context, Result};
 
-    use super::{preview_path, PreviewArgs};
+    use super::PreviewArgs;
     use crate::export::ensure_not_input;
     use crate::mesh::Scene;
     use crate::render::{render_with, write_png, RenderOptions, Style, View};
 
     pub fn write(
+        path: &Path,
         output: &Path,
         inputs: &[&Path],
         scene: &Scene,
         args: &PreviewArgs,
     ) -> Option<PathBuf> {
-        let path = preview_path(output);
-        match try_write(&path, output, inputs, scene, args) {
-            Ok(()) => Some(path),
+        match try_write(path, output, inputs, scene, args) {
+            Ok(()) => Some(path.to_path_buf()),
             Err(e) => {
                 eprintln!("warning: no preview picture: {e:#}");
                 None
@@ -108,7 +108,7 @@ mod imp {
     use crate::mesh::Scene;
 
     /// Built without the `render` feature: no preview, silently.
-    pub fn write(_: &Path, _: &[&Path], _: &Scene, _: &PreviewArgs) -> Option<PathBuf> {
+    pub fn write(_: &Path, _: &Path, _: &[&Path], _: &Scene, _: &PreviewArgs) -> Option<PathBuf> {
         None
     }
 }

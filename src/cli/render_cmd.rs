@@ -133,7 +133,10 @@ fn load(args: &RenderArgs, figures: usize) -> Result<Loaded> {
                 );
             }
             let glb = matches!(
-                path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref(),
+                path.extension()
+                    .and_then(|e| e.to_str())
+                    .map(str::to_ascii_lowercase)
+                    .as_deref(),
                 Some("glb" | "gltf")
             );
             return Ok(Loaded {

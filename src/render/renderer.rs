@@ -43,10 +43,19 @@ enum PipelineKey {
     Shadow,
     /// Depth only, through the object vertex shader: the pre-pass that lets the opaque
     /// scene be shaded once per pixel.
-    Depth { target: Target },
-    Background { samples: u32 },
-    Floor { samples: u32 },
-    Object { target: Target, faces: Faces },
+    Depth {
+        target: Target,
+    },
+    Background {
+        samples: u32,
+    },
+    Floor {
+        samples: u32,
+    },
+    Object {
+        target: Target,
+        faces: Faces,
+    },
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
