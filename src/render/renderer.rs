@@ -40,11 +40,14 @@ pub struct Renderer {
 /// Which pipeline: what it draws, into which target.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 enum PipelineKey {
-    Shadow,
+    Shadow {
+        cull: Cull,
+    },
     /// Depth only, through the object vertex shader: the pre-pass that lets the opaque
     /// scene be shaded once per pixel.
     Depth {
         target: Target,
+        cull: Cull,
     },
     Background {
         samples: u32,
@@ -55,7 +58,33 @@ enum PipelineKey {
     Object {
         target: Target,
         faces: Faces,
+        /// Culling of opaque draws (see-through ones cull by [`Faces`]).
+        cull: Cull,
     },
+}
+
+/// Which faces an opaque draw culls. The closed, outward parts of a scene (listed first in
+/// its index buffer) are drawn with their back faces culled, which cannot change the
+/// picture (the nearest surface of a closed solid always faces the viewer) and halves
+/// the triangles rasterised; open or inconsistently wound parts are drawn two-sided.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum Cull {
+    /// Two-sided.
+    None,
+    /// Cull faces whose screen winding is clockwise (back faces of an unmirrored view).
+    Back,
+    /// Cull counter-clockwise faces (back faces seen in the mirrored reflection pass).
+    Front,
+}
+
+impl Cull {
+    fn face(self) -> Option<wgpu::Face> {
+        match self {
+            Cull::None => None,
+            Cull::Back => Some(wgpu::Face::Back),
+            Cull::Front => Some(wgpu::Face::Front),
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -95,6 +124,8 @@ pub(crate) struct GpuScene {
     vertices: wgpu::Buffer,
     indices: wgpu::Buffer,
     index_count: u32,
+    /// The first `closed_index_count` indices are those of closed, outward parts.
+    closed_index_count: u32,
     /// World positions, for framing.
     pub positions: Vec<Point3<f64>>,
     bounds: SceneBounds,
@@ -108,6 +139,10 @@ struct SceneBounds {
     centre: Point3<f64>,
     radius: f64,
 }
+
+/// Draws the scene's triangles into a pass: `(pass, pipeline for a culling, culling of the
+/// closed parts)`.
+type DrawObject<'a> = dyn Fn(&mut wgpu::RenderPass<'_>, &dyn Fn(Cull) -> PipelineKey, Cull) + 'a;
 
 static SHARED: Mutex<Option<Arc<Renderer>>> = Mutex::new(None);
 
@@ -289,6 +324,7 @@ impl Renderer {
         let SceneBuffers {
             vertices,
             indices,
+            closed_index_count,
             positions,
         } = scene_buffers::build(scene, style.color)?;
         let device = &self.gpu.device;
@@ -313,6 +349,7 @@ impl Renderer {
             vertices: vertices_buf,
             indices: indices_buf,
             index_count: indices.len() as u32,
+            closed_index_count: closed_index_count as u32,
             positions,
             bounds: SceneBounds {
                 lo,
@@ -351,7 +388,7 @@ impl Renderer {
             },
         });
         let spec = match key {
-            PipelineKey::Shadow => PipelineSpec {
+            PipelineKey::Shadow { cull } => PipelineSpec {
                 vs: "vs_shadow",
                 fs: None,
                 buffers: &object_buffers,
@@ -359,7 +396,7 @@ impl Renderer {
                 samples: 1,
                 format: None,
                 blend: None,
-                cull: None,
+                cull: cull.face(),
                 depth_write: true,
                 compare: wgpu::CompareFunction::LessEqual,
                 bias: wgpu::DepthBiasState {
@@ -368,7 +405,7 @@ impl Renderer {
                     clamp: 0.0,
                 },
             },
-            PipelineKey::Depth { target } => PipelineSpec {
+            PipelineKey::Depth { target, cull } => PipelineSpec {
                 vs: "vs_object",
                 fs: None,
                 buffers: &object_buffers,
@@ -379,7 +416,7 @@ impl Renderer {
                 },
                 format: None,
                 blend: None,
-                cull: None,
+                cull: cull.face(),
                 depth_write: true,
                 compare: wgpu::CompareFunction::Less,
                 bias: wgpu::DepthBiasState::default(),
@@ -410,7 +447,11 @@ impl Renderer {
                 compare: wgpu::CompareFunction::LessEqual,
                 bias: wgpu::DepthBiasState::default(),
             },
-            PipelineKey::Object { target, faces } => {
+            PipelineKey::Object {
+                target,
+                faces,
+                cull: opaque_cull,
+            } => {
                 let (samples, format) = match target {
                     Target::Main { samples } => (samples, COLOR_FORMAT),
                     Target::Reflection => (1, REFLECTION_FORMAT),
@@ -419,7 +460,7 @@ impl Renderer {
                 // invariant vertex shader), so only the visible fragment of each pixel passes
                 // and is shaded.
                 let (blend, cull, write) = match faces {
-                    Faces::Opaque => (None, None, false),
+                    Faces::Opaque => (None, opaque_cull.face(), false),
                     // Front face is CCW: culling Front keeps CW faces.
                     Faces::TransparentCw => (alpha_blend, Some(wgpu::Face::Front), false),
                     Faces::TransparentCcw => (alpha_blend, Some(wgpu::Face::Back), false),
@@ -578,7 +619,8 @@ impl Renderer {
         depth: &wgpu::TextureView,
         globals: &wgpu::BindGroup,
         target: Target,
-        draw_object: &dyn Fn(&mut wgpu::RenderPass<'_>),
+        closed_cull: Cull,
+        draw_object: &DrawObject<'_>,
     ) {
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("depth pre-pass"),
@@ -586,9 +628,12 @@ impl Renderer {
             depth_stencil_attachment: Some(depth_attachment(depth)),
             ..Default::default()
         });
-        pass.set_pipeline(&self.pipeline(PipelineKey::Depth { target }));
         pass.set_bind_group(0, globals, &[]);
-        draw_object(&mut pass);
+        draw_object(
+            &mut pass,
+            &|cull| PipelineKey::Depth { target, cull },
+            closed_cull,
+        );
     }
 
     /// Draws an uploaded scene from a framed camera.
@@ -699,16 +744,24 @@ impl Renderer {
             .create_view(&Default::default());
 
         let mut encoder = device.create_command_encoder(&Default::default());
-        let indices = scene.index_count;
-        let draw_object = |pass: &mut wgpu::RenderPass<'_>| {
+        let (closed_n, all_n) = (scene.closed_index_count, scene.index_count);
+        // Draws the scene: the closed parts with `closed_cull`, the rest two-sided, each
+        // with the pipeline `key` gives for its culling.
+        let draw_object = |pass: &mut wgpu::RenderPass<'_>,
+                           key: &dyn Fn(Cull) -> PipelineKey,
+                           closed_cull: Cull| {
             pass.set_vertex_buffer(0, scene.vertices.slice(..));
             pass.set_index_buffer(scene.indices.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..indices, 0, 0..1);
+            for (range, cull) in [(0..closed_n, closed_cull), (closed_n..all_n, Cull::None)] {
+                if !range.is_empty() {
+                    pass.set_pipeline(&self.pipeline(key(cull)));
+                    pass.draw_indexed(range, 0, 0..1);
+                }
+            }
         };
 
         // 1. Shadow maps.
         if shadows {
-            let pipeline = self.pipeline(PipelineKey::Shadow);
             for (i, light) in lights.iter().enumerate() {
                 if light.intensity <= 0.0 {
                     continue;
@@ -726,9 +779,8 @@ impl Renderer {
                     depth_stencil_attachment: Some(depth_attachment(&layer)),
                     ..Default::default()
                 });
-                pass.set_pipeline(&pipeline);
                 pass.set_bind_group(0, &group, &[]);
-                draw_object(&mut pass);
+                draw_object(&mut pass, &|cull| PipelineKey::Shadow { cull }, Cull::Back);
             }
         }
 
@@ -752,6 +804,7 @@ impl Renderer {
                     &refl_depth,
                     &g0,
                     Target::Reflection,
+                    Cull::Front,
                     &draw_object,
                 );
             }
@@ -778,11 +831,19 @@ impl Renderer {
                     Faces::TransparentCcw => Faces::TransparentCw,
                     Faces::Opaque => Faces::Opaque,
                 };
-                pass.set_pipeline(&self.pipeline(PipelineKey::Object {
-                    target: Target::Reflection,
-                    faces,
-                }));
-                draw_object(&mut pass);
+                draw_object(
+                    &mut pass,
+                    &|cull| PipelineKey::Object {
+                        target: Target::Reflection,
+                        faces,
+                        cull: if faces == Faces::Opaque {
+                            cull
+                        } else {
+                            Cull::None
+                        },
+                    },
+                    Cull::Front,
+                );
             }
         }
 
@@ -801,6 +862,7 @@ impl Renderer {
                     &depth_view,
                     &g0,
                     Target::Main { samples },
+                    Cull::Back,
                     &draw_object,
                 );
             }
@@ -824,11 +886,19 @@ impl Renderer {
             // scene, floor (which blends into the backdrop itself), backdrop where nothing
             // else is, and see-through scenes last.
             let object = |pass: &mut wgpu::RenderPass<'_>, faces| {
-                pass.set_pipeline(&self.pipeline(PipelineKey::Object {
-                    target: Target::Main { samples },
-                    faces,
-                }));
-                draw_object(pass);
+                draw_object(
+                    pass,
+                    &|cull| PipelineKey::Object {
+                        target: Target::Main { samples },
+                        faces,
+                        cull: if faces == Faces::Opaque {
+                            cull
+                        } else {
+                            Cull::None
+                        },
+                    },
+                    Cull::Back,
+                );
             };
             if opaque {
                 object(&mut pass, Faces::Opaque);

@@ -15,8 +15,12 @@ pub(crate) const VERTEX_FLOATS: usize = 10;
 pub(crate) struct SceneBuffers {
     /// `VERTEX_FLOATS` floats per vertex.
     pub vertices: Vec<f32>,
-    /// Triangle indices into the flattened vertices.
+    /// Triangle indices into the flattened vertices: first those of the closed parts
+    /// (watertight, consistently wound, enclosing positive volume: their back faces can be
+    /// culled), then the others.
     pub indices: Vec<u32>,
+    /// How many of `indices` (from the start) belong to closed parts.
+    pub closed_index_count: usize,
     /// All positions in world metres (for framing).
     pub positions: Vec<Point3<f64>>,
 }
@@ -39,6 +43,7 @@ pub(crate) fn build(scene: &Scene, color: ColorSource) -> Result<SceneBuffers, R
     }
     let mut vertices = Vec::with_capacity(total_v * VERTEX_FLOATS);
     let mut indices = Vec::with_capacity(total_t * 3);
+    let mut open_indices = Vec::new();
     let mut positions = Vec::with_capacity(total_v);
     for part in &scene.parts {
         let mesh = &part.mesh;
@@ -49,7 +54,7 @@ pub(crate) fn build(scene: &Scene, color: ColorSource) -> Result<SceneBuffers, R
             part: part.name.clone(),
             detail,
         })?;
-        let normals = vertex_normals(mesh);
+        let (normals, closed) = rayon::join(|| vertex_normals(mesh), || is_closed_outward(mesh));
         let base = positions.len() as u32;
         let use_vertex = matches!(color, ColorSource::Auto | ColorSource::Vertex);
         for (i, p) in mesh.positions.iter().enumerate() {
@@ -65,11 +70,19 @@ pub(crate) fn build(scene: &Scene, color: ColorSource) -> Result<SceneBuffers, R
             vertices.extend_from_slice(&tint.map(|c| c.clamp(0.0, 1.0)));
             positions.push(*p);
         }
-        indices.extend(mesh.triangles.iter().flatten().map(|&i| base + i));
+        let to = if closed {
+            &mut indices
+        } else {
+            &mut open_indices
+        };
+        to.extend(mesh.triangles.iter().flatten().map(|&i| base + i));
     }
+    let closed_index_count = indices.len();
+    indices.append(&mut open_indices);
     Ok(SceneBuffers {
         vertices,
         indices,
+        closed_index_count,
         positions,
     })
 }
@@ -99,6 +112,14 @@ fn check(mesh: &Mesh) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// Whether every edge of `mesh` joins two triangles that traverse it in opposite directions
+/// and the mesh encloses a positive volume: a closed solid wound outward, whose back faces
+/// are never the nearest surface.
+fn is_closed_outward(mesh: &Mesh) -> bool {
+    let topology = mesh.topology();
+    topology.is_watertight() && topology.is_consistently_oriented() && mesh.signed_volume() > 0.0
 }
 
 /// Area-weighted vertex normals from [`Mesh::vertex_normals`], with +Z where a vertex touches
@@ -167,6 +188,34 @@ mod tests {
         let b = build(&plain, ColorSource::Vertex).unwrap();
         assert_eq!(b.vertices[6..10], [0.2, 0.4, 0.6, 1.0]);
         assert_eq!(b.indices.len(), 12);
+        assert_eq!(b.closed_index_count, 12);
+    }
+
+    #[test]
+    fn closed_parts_come_first_and_open_or_inside_out_ones_after() {
+        let mut open = tetra();
+        open.triangles.pop();
+        let mut inside_out = tetra();
+        for t in &mut inside_out.triangles {
+            t.swap(1, 2);
+        }
+        let part = |name: &str, mesh| Part {
+            name: name.into(),
+            mesh,
+            color: [1.0; 4],
+        };
+        let s = Scene {
+            parts: vec![
+                part("open", open),
+                part("closed", tetra()),
+                part("inside out", inside_out),
+            ],
+        };
+        let b = build(&s, ColorSource::Auto).unwrap();
+        assert_eq!(b.indices.len(), 9 + 12 + 12);
+        assert_eq!(b.closed_index_count, 12);
+        // The closed tetrahedron's vertices are 4..8 of the flattened list.
+        assert!(b.indices[..12].iter().all(|&i| (4..8).contains(&i)));
     }
 
     #[test]
