@@ -250,6 +250,18 @@ fn sculpt_writes_a_preview_beside_its_output_unless_told_not_to() {
     ]));
     assert_eq!(summary["preview"], "a.png", "{summary}");
     assert_eq!(png(&dir.join("a.png")).dimensions(), (256, 192));
+    #[cfg(unix)]
+    {
+        // An ordinary new file (like the GLB beside it), not a private temporary one.
+        use std::os::unix::fs::PermissionsExt;
+        let mode = |name| {
+            std::fs::metadata(dir.join(name))
+                .unwrap()
+                .permissions()
+                .mode()
+        };
+        assert_eq!(mode("a.png") & 0o777, mode("a.glb") & 0o777);
+    }
 
     let run = dir.run(&["sculpt", "--frames", "0..60", "--no-preview", "-o", "b.stl"]);
     run.assert_success();

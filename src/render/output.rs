@@ -1,7 +1,7 @@
-//! Writing pictures: PNG, numbered PNG sequences and looping animated GIFs, atomically (a
-//! temporary file in the same folder, renamed into place).
+//! Writing pictures: PNG, numbered PNG sequences and looping animated GIFs, atomically
+//! (encoded in memory, then written through [`crate::export::write_atomic`]: a temporary
+//! file in the same folder, renamed into place, with the permissions of an ordinary new file).
 
-use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use image::codecs::gif::{GifEncoder, Repeat};
@@ -9,28 +9,22 @@ use image::codecs::png::PngEncoder;
 use image::{Delay, Frame, ImageEncoder, RgbaImage};
 
 use super::RenderError;
+use crate::export::ExportError;
 
-/// Writes `file` through a temporary sibling, renamed into place once complete.
+/// Encodes with `fill` into memory, then writes `path` atomically.
 fn write_atomic(
     path: &Path,
-    fill: impl FnOnce(&mut BufWriter<&mut std::fs::File>) -> Result<(), RenderError>,
+    fill: impl FnOnce(&mut Vec<u8>) -> Result<(), RenderError>,
 ) -> Result<(), RenderError> {
-    let io = |source| RenderError::Io {
+    let mut bytes = Vec::new();
+    fill(&mut bytes)?;
+    crate::export::write_atomic(path, |w| w.write_all(&bytes)).map_err(|e| RenderError::Io {
         path: path.to_path_buf(),
-        source,
-    };
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let mut tmp = tempfile::NamedTempFile::new_in(dir).map_err(io)?;
-    {
-        let mut w = BufWriter::new(tmp.as_file_mut());
-        fill(&mut w)?;
-        w.flush().map_err(io)?;
-    }
-    tmp.persist(path).map_err(|e| io(e.error))?;
-    Ok(())
+        source: match e {
+            ExportError::Io { source, .. } => source,
+            other => std::io::Error::other(other.to_string()),
+        },
+    })
 }
 
 /// Writes one picture as an 8-bit sRGB RGBA PNG.
