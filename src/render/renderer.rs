@@ -1,5 +1,13 @@
 //! The passes: shadow maps, the mirrored scene for the floor's reflection, then background,
 //! floor and scene into a multisampled sRGB target that is read back as an [`RgbaImage`].
+//!
+//! What keeps a 470k-triangle preview cheap on a software rasteriser (lavapipe), where every
+//! shaded fragment and every rasterised triangle costs CPU time: an opaque scene gets a depth
+//! pre-pass (the same invariant vertex shader, no fragment shader), so the expensive material
+//! and lighting shader runs once per pixel instead of once per layer of a self-overlapping
+//! sculpture (the object shader never discards, which would turn early depth testing off);
+//! closed, outward parts are drawn with their back faces culled in every pass; pipelines are
+//! built once per renderer and kept.
 
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
