@@ -1,5 +1,13 @@
 //! The passes: shadow maps, the mirrored scene for the floor's reflection, then background,
 //! floor and scene into a multisampled sRGB target that is read back as an [`RgbaImage`].
+//!
+//! What keeps a 470k-triangle preview cheap on a software rasteriser (lavapipe), where every
+//! shaded fragment and every rasterised triangle costs CPU time: an opaque scene gets a depth
+//! pre-pass (the same invariant vertex shader, no fragment shader), so the expensive material
+//! and lighting shader runs once per pixel instead of once per layer of a self-overlapping
+//! sculpture (the object shader never discards, which would turn early depth testing off);
+//! closed, outward parts are drawn with their back faces culled in every pass; pipelines are
+//! built once per renderer and kept.
 
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
@@ -40,10 +48,51 @@ pub struct Renderer {
 /// Which pipeline: what it draws, into which target.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 enum PipelineKey {
-    Shadow,
-    Background { samples: u32 },
-    Floor { samples: u32 },
-    Object { target: Target, faces: Faces },
+    Shadow {
+        cull: Cull,
+    },
+    /// Depth only, through the object vertex shader: the pre-pass that lets the opaque
+    /// scene be shaded once per pixel.
+    Depth {
+        target: Target,
+        cull: Cull,
+    },
+    Background {
+        samples: u32,
+    },
+    Floor {
+        samples: u32,
+    },
+    Object {
+        target: Target,
+        faces: Faces,
+        /// Culling of opaque draws (see-through ones cull by [`Faces`]).
+        cull: Cull,
+    },
+}
+
+/// Which faces an opaque draw culls. The closed, outward parts of a scene (listed first in
+/// its index buffer) are drawn with their back faces culled, which cannot change the
+/// picture (the nearest surface of a closed solid always faces the viewer) and halves
+/// the triangles rasterised; open or inconsistently wound parts are drawn two-sided.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum Cull {
+    /// Two-sided.
+    None,
+    /// Cull faces whose screen winding is clockwise (back faces of an unmirrored view).
+    Back,
+    /// Cull counter-clockwise faces (back faces seen in the mirrored reflection pass).
+    Front,
+}
+
+impl Cull {
+    fn face(self) -> Option<wgpu::Face> {
+        match self {
+            Cull::None => None,
+            Cull::Back => Some(wgpu::Face::Back),
+            Cull::Front => Some(wgpu::Face::Front),
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -83,6 +132,8 @@ pub(crate) struct GpuScene {
     vertices: wgpu::Buffer,
     indices: wgpu::Buffer,
     index_count: u32,
+    /// The first `closed_index_count` indices are those of closed, outward parts.
+    closed_index_count: u32,
     /// World positions, for framing.
     pub positions: Vec<Point3<f64>>,
     bounds: SceneBounds,
@@ -96,6 +147,10 @@ struct SceneBounds {
     centre: Point3<f64>,
     radius: f64,
 }
+
+/// Draws the scene's triangles into a pass: `(pass, pipeline for a culling, culling of the
+/// closed parts)`.
+type DrawObject<'a> = dyn Fn(&mut wgpu::RenderPass<'_>, &dyn Fn(Cull) -> PipelineKey, Cull) + 'a;
 
 static SHARED: Mutex<Option<Arc<Renderer>>> = Mutex::new(None);
 
@@ -281,6 +336,7 @@ impl Renderer {
         let SceneBuffers {
             vertices,
             indices,
+            closed_index_count,
             positions,
         } = scene_buffers::build(scene, style.color)?;
         let device = &self.gpu.device;
@@ -305,6 +361,7 @@ impl Renderer {
             vertices: vertices_buf,
             indices: indices_buf,
             index_count: indices.len() as u32,
+            closed_index_count: closed_index_count as u32,
             positions,
             bounds: SceneBounds {
                 lo,
@@ -343,7 +400,7 @@ impl Renderer {
             },
         });
         let spec = match key {
-            PipelineKey::Shadow => PipelineSpec {
+            PipelineKey::Shadow { cull } => PipelineSpec {
                 vs: "vs_shadow",
                 fs: None,
                 buffers: &object_buffers,
@@ -351,7 +408,7 @@ impl Renderer {
                 samples: 1,
                 format: None,
                 blend: None,
-                cull: None,
+                cull: cull.face(),
                 depth_write: true,
                 compare: wgpu::CompareFunction::LessEqual,
                 bias: wgpu::DepthBiasState {
@@ -359,6 +416,22 @@ impl Renderer {
                     slope_scale: 2.0,
                     clamp: 0.0,
                 },
+            },
+            PipelineKey::Depth { target, cull } => PipelineSpec {
+                vs: "vs_object",
+                fs: None,
+                buffers: &object_buffers,
+                layout: &self.shadow_layout,
+                samples: match target {
+                    Target::Main { samples } => samples,
+                    Target::Reflection => 1,
+                },
+                format: None,
+                blend: None,
+                cull: cull.face(),
+                depth_write: true,
+                compare: wgpu::CompareFunction::Less,
+                bias: wgpu::DepthBiasState::default(),
             },
             PipelineKey::Background { samples } => PipelineSpec {
                 vs: "vs_background",
@@ -386,13 +459,20 @@ impl Renderer {
                 compare: wgpu::CompareFunction::LessEqual,
                 bias: wgpu::DepthBiasState::default(),
             },
-            PipelineKey::Object { target, faces } => {
+            PipelineKey::Object {
+                target,
+                faces,
+                cull: opaque_cull,
+            } => {
                 let (samples, format) = match target {
                     Target::Main { samples } => (samples, COLOR_FORMAT),
                     Target::Reflection => (1, REFLECTION_FORMAT),
                 };
+                // Opaque: the depth pre-pass has written the nearest depth (the same
+                // invariant vertex shader), so only the visible fragment of each pixel passes
+                // and is shaded.
                 let (blend, cull, write) = match faces {
-                    Faces::Opaque => (None, None, true),
+                    Faces::Opaque => (None, opaque_cull.face(), false),
                     // Front face is CCW: culling Front keeps CW faces.
                     Faces::TransparentCw => (alpha_blend, Some(wgpu::Face::Front), false),
                     Faces::TransparentCcw => (alpha_blend, Some(wgpu::Face::Back), false),
@@ -407,7 +487,10 @@ impl Renderer {
                     blend,
                     cull,
                     depth_write: write,
-                    compare: wgpu::CompareFunction::Less,
+                    compare: match faces {
+                        Faces::Opaque => wgpu::CompareFunction::LessEqual,
+                        _ => wgpu::CompareFunction::Less,
+                    },
                     bias: wgpu::DepthBiasState::default(),
                 }
             }
@@ -540,6 +623,31 @@ impl Renderer {
             })
     }
 
+    /// Writes the opaque scene's depth into `depth` (cleared first), for the shading pass that
+    /// follows to shade only the nearest fragment of each pixel.
+    fn depth_prepass(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        depth: &wgpu::TextureView,
+        globals: &wgpu::BindGroup,
+        target: Target,
+        closed_cull: Cull,
+        draw_object: &DrawObject<'_>,
+    ) {
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("depth pre-pass"),
+            color_attachments: &[],
+            depth_stencil_attachment: Some(depth_attachment(depth)),
+            ..Default::default()
+        });
+        pass.set_bind_group(0, globals, &[]);
+        draw_object(
+            &mut pass,
+            &|cull| PipelineKey::Depth { target, cull },
+            closed_cull,
+        );
+    }
+
     /// Draws an uploaded scene from a framed camera.
     pub(crate) fn draw(
         &self,
@@ -648,16 +756,24 @@ impl Renderer {
             .create_view(&Default::default());
 
         let mut encoder = device.create_command_encoder(&Default::default());
-        let indices = scene.index_count;
-        let draw_object = |pass: &mut wgpu::RenderPass<'_>| {
+        let (closed_n, all_n) = (scene.closed_index_count, scene.index_count);
+        // Draws the scene: the closed parts with `closed_cull`, the rest two-sided, each
+        // with the pipeline `key` gives for its culling.
+        let draw_object = |pass: &mut wgpu::RenderPass<'_>,
+                           key: &dyn Fn(Cull) -> PipelineKey,
+                           closed_cull: Cull| {
             pass.set_vertex_buffer(0, scene.vertices.slice(..));
             pass.set_index_buffer(scene.indices.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..indices, 0, 0..1);
+            for (range, cull) in [(0..closed_n, closed_cull), (closed_n..all_n, Cull::None)] {
+                if !range.is_empty() {
+                    pass.set_pipeline(&self.pipeline(key(cull)));
+                    pass.draw_indexed(range, 0, 0..1);
+                }
+            }
         };
 
         // 1. Shadow maps.
         if shadows {
-            let pipeline = self.pipeline(PipelineKey::Shadow);
             for (i, light) in lights.iter().enumerate() {
                 if light.intensity <= 0.0 {
                     continue;
@@ -675,9 +791,8 @@ impl Renderer {
                     depth_stencil_attachment: Some(depth_attachment(&layer)),
                     ..Default::default()
                 });
-                pass.set_pipeline(&pipeline);
                 pass.set_bind_group(0, &group, &[]);
-                draw_object(&mut pass);
+                draw_object(&mut pass, &|cull| PipelineKey::Shadow { cull }, Cull::Back);
             }
         }
 
@@ -695,6 +810,16 @@ impl Renderer {
                 .create_view(&Default::default());
             let g0 = self.globals_group(&globals, &refl_pass);
             let g1 = self.textures_group(&shadow_all, &dummy_view);
+            if opaque {
+                self.depth_prepass(
+                    &mut encoder,
+                    &refl_depth,
+                    &g0,
+                    Target::Reflection,
+                    Cull::Front,
+                    &draw_object,
+                );
+            }
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("reflection"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -706,7 +831,7 @@ impl Renderer {
                         store: wgpu::StoreOp::Store,
                     },
                 })],
-                depth_stencil_attachment: Some(depth_attachment(&refl_depth)),
+                depth_stencil_attachment: Some(depth_attachment_after(&refl_depth, opaque)),
                 ..Default::default()
             });
             pass.set_bind_group(0, &g0, &[]);
@@ -718,11 +843,19 @@ impl Renderer {
                     Faces::TransparentCcw => Faces::TransparentCw,
                     Faces::Opaque => Faces::Opaque,
                 };
-                pass.set_pipeline(&self.pipeline(PipelineKey::Object {
-                    target: Target::Reflection,
-                    faces,
-                }));
-                draw_object(&mut pass);
+                draw_object(
+                    &mut pass,
+                    &|cull| PipelineKey::Object {
+                        target: Target::Reflection,
+                        faces,
+                        cull: if faces == Faces::Opaque {
+                            cull
+                        } else {
+                            Cull::None
+                        },
+                    },
+                    Cull::Front,
+                );
             }
         }
 
@@ -735,6 +868,16 @@ impl Renderer {
                 Some(m) => (m, Some(&resolved_view)),
                 None => (&resolved_view, None),
             };
+            if opaque {
+                self.depth_prepass(
+                    &mut encoder,
+                    &depth_view,
+                    &g0,
+                    Target::Main { samples },
+                    Cull::Back,
+                    &draw_object,
+                );
+            }
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("main"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -746,7 +889,7 @@ impl Renderer {
                         store: wgpu::StoreOp::Store,
                     },
                 })],
-                depth_stencil_attachment: Some(depth_attachment(&depth_view)),
+                depth_stencil_attachment: Some(depth_attachment_after(&depth_view, opaque)),
                 ..Default::default()
             });
             pass.set_bind_group(0, &g0, &[]);
@@ -755,11 +898,19 @@ impl Renderer {
             // scene, floor (which blends into the backdrop itself), backdrop where nothing
             // else is, and see-through scenes last.
             let object = |pass: &mut wgpu::RenderPass<'_>, faces| {
-                pass.set_pipeline(&self.pipeline(PipelineKey::Object {
-                    target: Target::Main { samples },
-                    faces,
-                }));
-                draw_object(pass);
+                draw_object(
+                    pass,
+                    &|cull| PipelineKey::Object {
+                        target: Target::Main { samples },
+                        faces,
+                        cull: if faces == Faces::Opaque {
+                            cull
+                        } else {
+                            Cull::None
+                        },
+                    },
+                    Cull::Back,
+                );
             };
             if opaque {
                 object(&mut pass, Faces::Opaque);
@@ -847,6 +998,25 @@ fn aspect(options: &RenderOptions) -> f64 {
 
 pub(crate) fn options_aspect(options: &RenderOptions) -> f64 {
     aspect(options)
+}
+
+/// A depth attachment that keeps what a depth pre-pass wrote (`prepassed`) or starts clear.
+fn depth_attachment_after(
+    view: &wgpu::TextureView,
+    prepassed: bool,
+) -> wgpu::RenderPassDepthStencilAttachment<'_> {
+    wgpu::RenderPassDepthStencilAttachment {
+        view,
+        depth_ops: Some(wgpu::Operations {
+            load: if prepassed {
+                wgpu::LoadOp::Load
+            } else {
+                wgpu::LoadOp::Clear(1.0)
+            },
+            store: wgpu::StoreOp::Store,
+        }),
+        stencil_ops: None,
+    }
 }
 
 fn depth_attachment(view: &wgpu::TextureView) -> wgpu::RenderPassDepthStencilAttachment<'_> {
