@@ -12,9 +12,11 @@ use super::motion_input::{load_motion, motion_stem};
 use super::progress::spinner;
 use super::sculpt_cmd::sculpt_options;
 use crate::export::{ensure_not_input, read_mesh_file, write_3mf, write_stl, ThreeMfMetadata};
-use crate::fab::{check, prepare_with, Base, Orient, PrepareOptions, PrintReport, Profile};
+use crate::fab::{
+    check, min_life_radius, prepare_with, Base, Orient, PrepareOptions, PrintReport, Profile,
+};
 use crate::mesh::{Mesh, Scene};
-use crate::sculpt::sculpt_with;
+use crate::sculpt::{sculpt_with, sculpture_bounds};
 
 /// Extensions read as meshes rather than motions.
 const MESH_EXTENSIONS: [&str; 5] = ["stl", "3mf", "glb", "gltf", "obj"];
@@ -86,6 +88,8 @@ struct PrintSummary<'a> {
     output: PathBuf,
     format: &'static str,
     seconds: f64,
+    /// Wall-clock seconds of the command's steps: read, sculpt, prepare, write.
+    step_seconds: Vec<(&'static str, f64)>,
     report: &'a PrintReport,
 }
 
@@ -113,19 +117,45 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
     ensure_not_input(&output, &inputs)?;
 
     let bar = spinner("reading input", args.json);
+    let mut steps = Vec::new();
+    let mut lap = {
+        let mut last = Instant::now();
+        move |steps: &mut Vec<(&'static str, f64)>, name: &'static str| {
+            steps.push((name, last.elapsed().as_secs_f64()));
+            last = Instant::now();
+        }
+    };
     let (scene, source) = match &args.input.motion {
         Some(path) if is_mesh_file(path) => (read_mesh_file(path)?, path.display().to_string()),
         _ => {
             let motion = load_motion(&args.input)?;
+            lap(&mut steps, "read");
             bar.set_message(format!("sculpting {} frames", motion.frame_count()));
-            let sculpture = sculpt_with(&motion, &sculpt_options(&args.sculpture)?)
+            let mut sculpting = sculpt_options(&args.sculpture)?;
+            // A print is meshed unsmoothed: the field is a true distance field, so its
+            // marching-cubes surface is already accurate to the voxel, while smoothing can
+            // fold the two sides of a narrow gap through each other, which then costs a slow
+            // winding-number repair and leaves slivers to thicken.
+            sculpting.smoothing = 0;
+            // No limb thinner than the printer's wall at the print's scale: prepare then has
+            // (almost) nothing to thicken.
+            let (lo, hi) = sculpture_bounds(&motion, &sculpting)
                 .with_context(|| format!("sculpting {}", motion.source))?;
+            let min_radius = min_life_radius(&(hi - lo), &profile, &options);
+            sculpting.min_radius = Some(sculpting.min_radius.map_or(min_radius, |r| r.max(min_radius)));
+            let sculpture = sculpt_with(&motion, &sculpting)
+                .with_context(|| format!("sculpting {}", motion.source))?;
+            lap(&mut steps, "sculpt");
             (sculpture.scene, motion.source.clone())
         }
     };
+    if steps.is_empty() {
+        lap(&mut steps, "read");
+    }
     bar.set_message(format!("preparing for {}", profile.name));
     let job = prepare_with(&scene, &profile, &options)
         .with_context(|| format!("preparing {source} for {}", profile.name))?;
+    lap(&mut steps, "prepare");
     bar.set_message(format!("writing {}", output.display()));
     let mesh = job.solid_mm.mesh();
     if as_stl {
@@ -142,6 +172,7 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
         };
         write_3mf(mesh, &output, &meta)?;
     }
+    lap(&mut steps, "write");
     bar.finish_and_clear();
     let seconds = started.elapsed().as_secs_f64();
     if args.json {
@@ -150,15 +181,21 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
             output: output.clone(),
             format: if as_stl { "stl" } else { "3mf" },
             seconds,
+            step_seconds: steps,
             report: &job.report,
         };
         println!("{}", serde_json::to_string_pretty(&summary)?);
     } else {
         println!("{}", job.report);
+        let steps: Vec<String> = steps
+            .iter()
+            .map(|(name, s)| format!("{name} {s:.2}"))
+            .collect();
         println!(
-            "wrote {} ({}) in {seconds:.2} s",
+            "wrote {} ({}) in {seconds:.2} s ({})",
             output.display(),
-            if as_stl { "STL" } else { "3MF with colour" }
+            if as_stl { "STL" } else { "3MF with colour" },
+            steps.join(", ")
         );
     }
     if !job.report.passes() {

@@ -71,6 +71,17 @@ pub struct PrintReport {
     pub scale: Option<f64>,
     /// What `prepare` did (repairs, resizing, thickening, struts, base).
     pub notes: Vec<String>,
+    /// Wall-clock time of each step of `prepare`, in order (empty from `check`).
+    pub timings: Vec<StageTime>,
+}
+
+/// How long one step of print preparation took.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StageTime {
+    /// The step (`"import"`, `"union"`, `"walls"`...).
+    pub stage: &'static str,
+    /// Wall-clock seconds.
+    pub seconds: f64,
 }
 
 impl PrintReport {
@@ -232,6 +243,7 @@ pub(crate) fn check_with_wall(mesh: &Mesh, profile: &Profile, wall: WallThicknes
         self_intersections: si,
         scale: None,
         notes: Vec::new(),
+        timings: Vec::new(),
     }
 }
 
@@ -284,6 +296,14 @@ impl fmt::Display for PrintReport {
                 c.unit,
                 c.detail
             )?;
+        }
+        if !self.timings.is_empty() {
+            let steps: Vec<String> = self
+                .timings
+                .iter()
+                .map(|t| format!("{} {:.2}", t.stage, t.seconds))
+                .collect();
+            writeln!(f, "  time (s): {}", steps.join(", "))?;
         }
         if !self.notes.is_empty() {
             writeln!(f, "  notes:")?;

@@ -9,19 +9,23 @@
 //! The pipeline ([`prepare`] / [`prepare_with`]):
 //! 1. every part is imported into the boolean engine (`manifold-rust`); non-manifold or
 //!    self-intersecting parts are rebuilt from their winding numbers, open ones rejected;
-//! 2. the parts are united as a balanced tree, in parallel ([`union_parts`]);
+//! 2. the parts are united as a balanced tree, in parallel ([`union_parts`]), and enclosed
+//!    cavities (inner shells) are filled, so they are neither thin walls nor floating pieces;
 //! 3. oriented ([`Orient`]) and scaled: an explicit `height_mm` or `scale`, or by default a
-//!    longest side of 150 mm reduced to fit the tray;
+//!    longest side of 150 mm reduced to fit the tray ([`min_life_radius`] tells a sculptor
+//!    beforehand how thick to make things for that scale);
 //! 4. walls thinner than the profile's minimum are found by inward ray casts
-//!    ([`measure_wall_thickness`]) and their medial surface is dilated to the minimum;
+//!    ([`measure_wall_thickness`]) and their medial surface is dilated to the minimum, in
+//!    rounds that re-measure only the surface the last round changed;
 //! 5. floating components are joined along a minimum spanning tree of struts, or with posts
 //!    down to a base ([`Base`]);
-//! 6. the solid is placed on the tray (`min z = 0`, centred) and checked ([`check`]).
+//! 6. the solid is placed on the tray (`min z = 0`, centred), tiny boolean triangles are
+//!    collapsed, and it is checked ([`check`]); each step's time goes into the report.
 //!
 //! Files: `profile.rs` (printer profiles), `manifold_io.rs` (engine bridge),
-//! `union_parts.rs`, `orient_place.rs`, `wall_thickness.rs`, `thicken_walls.rs`,
-//! `connect_parts.rs`, `self_intersections.rs`, `check.rs` (report), `prepare.rs`
-//! (pipeline), `error.rs`.
+//! `union_parts.rs`, `orient_place.rs`, `print_scale.rs`, `wall_thickness.rs`,
+//! `thicken_walls.rs`, `connect_parts.rs`, `tiny_triangles.rs`, `self_intersections.rs`,
+//! `check.rs` (report), `prepare.rs` (pipeline), `error.rs`.
 
 mod check;
 mod connect_parts;
@@ -29,18 +33,21 @@ mod error;
 mod manifold_io;
 mod orient_place;
 mod prepare;
+mod print_scale;
 mod profile;
 mod self_intersections;
 #[cfg(test)]
 mod test_shapes;
 mod thicken_walls;
+mod tiny_triangles;
 mod union_parts;
 mod wall_thickness;
 
-pub use check::{check, Check, PrintReport, DEGENERATE_AREA_MM2};
+pub use check::{check, Check, PrintReport, StageTime, DEGENERATE_AREA_MM2};
 pub use error::PrepareError;
 pub use orient_place::Orient;
 pub use prepare::{prepare, prepare_with, Base, PrepareOptions, PrintJob, MM_PER_M};
+pub use print_scale::min_life_radius;
 pub use profile::{ColourCapability, FileFormat, Profile, ProfileError, Technology};
 pub use self_intersections::{self_intersections, SelfIntersections};
 pub use union_parts::union_parts;

@@ -5,13 +5,15 @@
 //! side reduced to fit the tray); thicken walls below the printer's minimum; join floating
 //! components with struts or posts to a base; place on the tray; check.
 
-use super::check::{check_with_wall, PrintReport};
+use super::check::{check_with_wall, PrintReport, StageTime, DEGENERATE_AREA_MM2};
+use super::tiny_triangles::collapse_tiny_triangles;
 use super::connect_parts::{strut, struts, Component};
 use super::manifold_io::{bounds, status_text, to_mesh, transform, with_colour};
-use super::orient_place::{fits, orientation, place, quarter_turn, shrink_to_fit, Orient};
+use super::orient_place::{fits, orientation, place, quarter_turn, Orient};
+use super::print_scale::{room, scale_for};
 use super::thicken_walls::thicken;
-use super::union_parts::{import_part, union_all};
-use super::wall_thickness::{summarise, thickness_map, WallThickness};
+use super::union_parts::{import_part, signed_volume, union_all};
+use super::wall_thickness::{summarise, thickness_map, thickness_map_near, WallThickness};
 use super::{PrepareError, Profile};
 use crate::mesh::{Mesh, Scene, Solid};
 use manifold_rust::linalg::Vec3;
@@ -20,6 +22,7 @@ use manifold_rust::types::Error as EngineError;
 use nalgebra::{Matrix3, Point3, Vector3};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
+use std::time::Instant;
 
 /// Millimetres per metre: scene geometry is in metres, print jobs in millimetres.
 pub const MM_PER_M: f64 = 1000.0;
@@ -61,8 +64,8 @@ pub struct PrepareOptions {
     /// Thin walls are grown to `min_wall_mm * wall_margin` (>= 1), so that they stay above
     /// the minimum after tessellation and printing tolerance. Default 1.1.
     pub wall_margin: f64,
-    /// Thickening rounds at most (each re-measures and dilates what is still thin).
-    /// Default 3.
+    /// Thickening rounds at most (each re-measures the surface its pieces changed and
+    /// dilates what is still thin). Default 5.
     pub max_thicken_rounds: usize,
     /// Join floating components (struts, or posts to a base). Default `true`.
     pub connect_floating: bool,
@@ -80,7 +83,7 @@ impl Default for PrepareOptions {
             base: Base::Auto,
             thicken_walls: true,
             wall_margin: 1.1,
-            max_thicken_rounds: 3,
+            max_thicken_rounds: 5,
             connect_floating: true,
             strut_diameter_mm: None,
         }
@@ -164,8 +167,33 @@ fn check_options(o: &PrepareOptions) -> Result<(), PrepareError> {
     Ok(())
 }
 
+/// Wall-clock time per step, for the report.
+struct Clock {
+    last: Instant,
+    times: Vec<StageTime>,
+}
+
+impl Clock {
+    fn start() -> Clock {
+        Clock {
+            last: Instant::now(),
+            times: Vec::new(),
+        }
+    }
+
+    /// Ends the step `stage` (begun at the previous lap).
+    fn lap(&mut self, stage: &'static str) {
+        let now = Instant::now();
+        self.times.push(StageTime {
+            stage,
+            seconds: (now - self.last).as_secs_f64(),
+        });
+        self.last = now;
+    }
+}
+
 /// The base actually used.
-fn resolve_base(base: Base, profile: &Profile) -> Base {
+pub(crate) fn resolve_base(base: Base, profile: &Profile) -> Base {
     match base {
         Base::Auto if profile.needs_flat_base => Base::Plate,
         Base::Auto => Base::None,
@@ -174,7 +202,7 @@ fn resolve_base(base: Base, profile: &Profile) -> Base {
 }
 
 /// Plate thickness and margin around the footprint, mm.
-fn base_dims(profile: &Profile) -> (f64, f64) {
+pub(crate) fn base_dims(profile: &Profile) -> (f64, f64) {
     (
         (2.0 * profile.min_wall_mm).max(2.0),
         (2.0 * profile.min_wall_mm).max(3.0),
@@ -200,6 +228,7 @@ pub fn prepare_with(
         return Err(PrepareError::EmptyScene);
     }
     let mut notes = Vec::new();
+    let mut clock = Clock::start();
     // 1. Import at life size in mm and unite.
     let imported = scene
         .parts
@@ -211,6 +240,7 @@ pub fn prepare_with(
             notes.push(format!("part `{}`: {r}", part.name));
         }
     }
+    clock.lap("import");
     let life = union_all(imported.into_iter().map(|i| i.solid).collect());
     engine_ok(&life, "union")?;
     // Made solid before anything measures walls or counts pieces (see `fill_cavities`).
@@ -224,6 +254,7 @@ pub fn prepare_with(
     let Some((lo, hi)) = bounds(&life) else {
         return Err(PrepareError::EmptyScene);
     };
+    clock.lap("union");
     // 2. Orient.
     let band = 0.002 * (hi - lo).norm();
     let rot = orientation(&life, options.orient, band).into_inner();
@@ -237,28 +268,18 @@ pub fn prepare_with(
     let (plate_t, plate_margin) = base_dims(profile);
     let target_wall = profile.min_wall_mm * options.wall_margin;
     let tray = profile.tray();
-    let reserve = match base {
-        Base::Plate | Base::Disc => Vector3::new(2.0 * plate_margin, 2.0 * plate_margin, plate_t),
-        _ => Vector3::from_element(target_wall),
-    };
-    let room = (tray - reserve).map(|v| v.max(0.0));
-    let k = if let Some(s) = options.scale {
-        s
-    } else if let Some(h) = options.height_mm {
-        h / life_size.z.max(f64::MIN_POSITIVE)
-    } else {
-        let k = options.longest_side_mm / life_size.max().max(f64::MIN_POSITIVE);
-        let shrink = shrink_to_fit(&(life_size * k), &room);
-        if shrink < 1.0 {
-            notes.push(format!(
-                "reduced from a longest side of {:.1} mm to {:.1} mm to fit the {} tray",
-                options.longest_side_mm,
-                options.longest_side_mm * shrink,
-                profile.name
-            ));
-        }
-        k * shrink
-    };
+    let room = room(profile, options);
+    let scale = scale_for(&(life_size / MM_PER_M), profile, options);
+    if let Some(shrink) = scale.shrunk {
+        notes.push(format!(
+            "reduced from a longest side of {:.1} mm to {:.1} mm to fit the {} tray",
+            options.longest_side_mm,
+            options.longest_side_mm * shrink,
+            profile.name
+        ));
+    }
+    // The solid is at life size in mm already: `k` is print over life size.
+    let k = scale.mm_per_m / MM_PER_M;
     let size = life_size * k;
     let quarter = match fits(&size, &room) {
         Some(q) => q,
@@ -275,16 +296,20 @@ pub fn prepare_with(
     }
     let mut solid = transform(&life, &linear, &Vector3::zeros());
     engine_ok(&solid, "scaling")?;
-    // 4. Thicken thin walls.
+    clock.lap("orient_scale");
+    // 4. Thicken thin walls. Adding material only lengthens the inward rays of the surface
+    // that stays, so after a round only the surface near its pieces is measured again.
     let mut wall_before: Option<WallThickness> = None;
+    // The full measurement of the solid as it is now, while nothing has changed it.
+    let mut measured: Option<(Manifold, WallThickness)> = None;
     if options.thicken_walls {
+        let mut mesh = to_mesh(&solid);
+        let mut map = thickness_map(&mesh);
+        let mut summary = summarise(&map, profile.min_wall_mm);
+        wall_before = Some(summary.clone());
+        measured = Some((solid.clone(), summary.clone()));
+        clock.lap("walls");
         for round in 0..options.max_thicken_rounds {
-            let mesh = to_mesh(&solid);
-            let map = thickness_map(&mesh);
-            let summary = summarise(&map, profile.min_wall_mm);
-            if round == 0 {
-                wall_before = Some(summary.clone());
-            }
             if summary.passes() {
                 break;
             }
@@ -292,15 +317,28 @@ pub fn prepare_with(
                 break;
             };
             engine_ok(&t.solid, "thickening")?;
+            // Pieces that meet around a pocket of air enclose it: made solid before the
+            // walls are measured again or pieces are counted.
+            let (filled, pockets) = fill_cavities(t.solid);
             notes.push(format!(
-                "round {}: thickened {} thin samples (thinnest {:.3} mm) with {} pieces to {:.2} mm",
+                "round {}: thickened {} thin samples (thinnest {:.3} mm) with {} pieces to {:.2} mm{}",
                 round + 1,
                 summary.below,
                 summary.min_mm.unwrap_or(0.0),
                 t.pieces,
-                target_wall
+                target_wall,
+                if pockets > 0 {
+                    format!(", filled {pockets} enclosed pocket{}", plural(pockets))
+                } else {
+                    String::new()
+                }
             ));
-            solid = t.solid;
+            solid = filled;
+            measured = None;
+            mesh = to_mesh(&solid);
+            map = thickness_map_near(&mesh, &t.regions, 2.0 * target_wall);
+            summary = summarise(&map, profile.min_wall_mm);
+            clock.lap("thicken");
         }
     }
     // 5. Join floating components.
@@ -323,6 +361,7 @@ pub fn prepare_with(
                 options.connect_floating,
             );
             solid = with_base;
+            measured = None;
             engine_ok(&solid, "base")?;
             notes.push(format!(
                 "added a {} base {plate_t:.1} mm thick{}",
@@ -342,6 +381,7 @@ pub fn prepare_with(
             let mut all = vec![solid];
             all.extend(bars);
             solid = union_all(all);
+            measured = None;
             engine_ok(&solid, "struts")?;
             notes.push(format!(
                 "joined {} floating component{} with {} strut{} {strut_d:.2} mm thick (longest gap {longest:.1} mm)",
@@ -353,11 +393,25 @@ pub fn prepare_with(
         }
         _ => {}
     }
+    clock.lap("connect");
     // 6. Place on the tray.
     let (placed, _) = place(&solid, &Matrix3::identity(), &tray);
     engine_ok(&placed, "placement")?;
-    let (mesh, cavities, slivers) =
+    let (mut mesh, cavities, slivers) =
         drop_cavities_and_slivers(to_mesh(&placed), profile.min_feature_mm);
+    // Tiny triangles (a few ten-thousandths of a mm across) that the booleans leave where
+    // surfaces cross near a vertex would become zero-area facets in a float STL.
+    let tiny = collapse_tiny_triangles(
+        &mut mesh,
+        DEGENERATE_AREA_MM2,
+        0.1 * profile.layer_min_mm,
+    );
+    if tiny > 0 {
+        notes.push(format!(
+            "collapsed {tiny} tiny triangle{} left by the booleans",
+            plural(tiny)
+        ));
+    }
     if cavities > 0 {
         notes.push(format!(
             "filled {cavities} enclosed cavit{} left by thickening (made solid)",
@@ -370,12 +424,28 @@ pub fn prepare_with(
             plural(slivers)
         ));
     }
-    let wall_after = summarise(&thickness_map(&mesh), profile.min_wall_mm);
+    clock.lap("place");
+    // The walls measured before thickening still hold when nothing has changed since but
+    // the placement (a translation).
+    let reuse = measured.filter(|(m, _)| {
+        cavities + slivers == 0 && m.num_tri() == mesh.triangles.len()
+    });
+    let wall_after = match (reuse, bounds(&solid), bounds(&placed)) {
+        (Some((_, w)), Some((a, _)), Some((b, _))) => shifted(w, &(b - a)),
+        _ => {
+            let w = summarise(&thickness_map(&mesh), profile.min_wall_mm);
+            clock.lap("walls");
+            w
+        }
+    };
     let mut report = check_with_wall(&mesh, profile, wall_after);
+    clock.lap("check");
     report.wall_before = wall_before;
     report.scale = Some(k);
     report.notes.extend(notes);
     let solid_mm = Solid::new(mesh)?;
+    clock.lap("solid");
+    report.timings = clock.times;
     Ok(PrintJob {
         solid_mm,
         report,
@@ -389,11 +459,18 @@ pub fn prepare_with(
 /// cavities were filled.
 fn fill_cavities(solid: Manifold) -> (Manifold, usize) {
     let shells = solid.decompose();
-    let cavities = shells.iter().filter(|s| s.volume() < 0.0).count();
+    // The engine's `volume()` is unsigned; a cavity's shell faces inward.
+    let signed: Vec<f64> = shells.iter().map(signed_volume).collect();
+    let cavities = signed.iter().filter(|&&v| v < 0.0).count();
     if cavities == 0 || cavities == shells.len() {
         return (solid, 0);
     }
-    let kept: Vec<Manifold> = shells.into_iter().filter(|s| s.volume() >= 0.0).collect();
+    let kept: Vec<Manifold> = shells
+        .into_iter()
+        .zip(&signed)
+        .filter(|(_, &v)| v >= 0.0)
+        .map(|(s, _)| s)
+        .collect();
     (Manifold::compose(&kept), cavities)
 }
 
@@ -405,11 +482,22 @@ fn fill_cavities(solid: Manifold) -> (Manifold, usize) {
 /// cavities filled and slivers removed.
 fn drop_cavities_and_slivers(mesh: Mesh, min_feature_mm: f64) -> (Mesh, usize, usize) {
     let min_shell_volume_mm3 = 0.05 * min_feature_mm.powi(3);
-    let shells = mesh.split_components();
+    let shells = mesh.connected_components();
     if shells.len() < 2 {
         return (mesh, 0, 0);
     }
-    let volumes: Vec<f64> = shells.iter().map(Mesh::signed_volume).collect();
+    let p = &mesh.positions;
+    let volumes: Vec<f64> = shells
+        .par_iter()
+        .map(|tris| {
+            tris.iter()
+                .map(|&t| {
+                    let [a, b, c] = mesh.triangles[t].map(|i| p[i as usize].coords);
+                    a.dot(&b.cross(&c)) / 6.0
+                })
+                .sum()
+        })
+        .collect();
     let cavities = volumes
         .iter()
         .filter(|&&v| v <= -min_shell_volume_mm3)
@@ -421,13 +509,33 @@ fn drop_cavities_and_slivers(mesh: Mesh, min_feature_mm: f64) -> (Mesh, usize, u
     if cavities + slivers == 0 || cavities + slivers == shells.len() {
         return (mesh, 0, 0);
     }
-    let mut out = Mesh::default();
-    for (shell, v) in shells.iter().zip(&volumes) {
+    let mut keep = vec![false; mesh.triangles.len()];
+    for (tris, v) in shells.iter().zip(&volumes) {
         if *v >= min_shell_volume_mm3 {
-            out.append(shell);
+            for &t in tris {
+                keep[t] = true;
+            }
         }
     }
+    let mut out = mesh;
+    let mut k = keep.iter();
+    out.triangles.retain(|_| *k.next().unwrap_or(&false));
+    out.remove_unreferenced_vertices();
     (out, cavities, slivers)
+}
+
+/// `w` with its points moved by `by` (mm).
+fn shifted(mut w: WallThickness, by: &Vector3<f64>) -> WallThickness {
+    let mv = |p: &mut [f64; 3]| {
+        for k in 0..3 {
+            p[k] += by[k];
+        }
+    };
+    if let Some(p) = &mut w.min_at_mm {
+        mv(p);
+    }
+    w.thin_at_mm.iter_mut().for_each(mv);
+    w
 }
 
 fn plural(n: usize) -> &'static str {

@@ -11,7 +11,7 @@
 //! one balanced boolean tree, so the wall there becomes at least `target` thick while thick
 //! regions are untouched. Lengths are in the solid's units (mm).
 
-use super::manifold_io::{vec3, with_colour};
+use super::manifold_io::{point, vec3, with_colour};
 use super::union_parts::union_all;
 use super::wall_thickness::{Sample, SampleSite, ThicknessMap};
 use crate::mesh::{Mesh, Rgba};
@@ -211,6 +211,8 @@ pub(crate) struct Thickened {
     pub solid: Manifold,
     /// Dilation pieces united.
     pub pieces: usize,
+    /// The pieces' bounds `(min, max)`: the only places where the surface changed.
+    pub regions: Vec<(Point3<f64>, Point3<f64>)>,
 }
 
 /// Dilates the thin regions of `solid` (given also as `mesh`, with thickness samples `map`):
@@ -242,12 +244,20 @@ pub(crate) fn thicken(
         .filter(|h| !h.is_empty())
         .collect();
     let n = hulls.len();
+    let regions = hulls
+        .iter()
+        .map(|h| {
+            let b = h.bounding_box();
+            (point(b.min), point(b.max))
+        })
+        .collect();
     let mut all = Vec::with_capacity(n + 1);
     all.push(solid.clone());
     all.extend(hulls);
     Some(Thickened {
         solid: union_all(all),
         pieces: n,
+        regions,
     })
 }
 

@@ -130,42 +130,116 @@ pub(crate) fn normals(mesh: &Mesh) -> (Vec<Vector3<f64>>, Vec<Vector3<f64>>) {
     (vn, fnrm)
 }
 
+/// A face whose shortest altitude is under 5% of its longest edge (a needle or
+/// cap, as marching cubes and booleans leave along creases) is not sampled: its normal is
+/// noise. Its corners are sampled.
+const SLIVER_ALTITUDE: f64 = 0.05;
+
+/// Rays restarted past a hit on one of the start vertex's own triangles, at most.
+const MAX_RESTARTS: usize = 4;
+
 /// Casts the inward rays; see the module doc.
+///
+/// A vertex's ray that leaves through one of the vertex's own triangles (possible only within
+/// a hair of the vertex, where its fan folds: the normal there is an average that points out
+/// of one of them) is continued past that triangle, since no wall is that thin there.
 pub(crate) fn thickness_map(mesh: &Mesh) -> ThicknessMap {
+    thickness_map_where(mesh, |_| true)
+}
+
+/// [`thickness_map`] at the samples within `margin` of one of the boxes `regions` (`(min,
+/// max)`) only; the others are left unmeasured (infinitely thick).
+pub(crate) fn thickness_map_near(
+    mesh: &Mesh,
+    regions: &[(Point3<f64>, Point3<f64>)],
+    margin: f64,
+) -> ThicknessMap {
+    // Cells of a hash grid that the grown boxes touch.
+    let cell = regions
+        .iter()
+        .map(|(lo, hi)| (hi - lo).max())
+        .fold(0.0, f64::max)
+        .max(margin)
+        .max(f64::MIN_POSITIVE);
+    let key = |p: &Point3<f64>| [p.x, p.y, p.z].map(|c| (c / cell).floor() as i64);
+    let mut cells = std::collections::HashSet::new();
+    for (lo, hi) in regions {
+        let (a, b) = (key(&(lo - Vector3::repeat(margin))), key(&(hi + Vector3::repeat(margin))));
+        for i in a[0]..=b[0] {
+            for j in a[1]..=b[1] {
+                for k in a[2]..=b[2] {
+                    cells.insert([i, j, k]);
+                }
+            }
+        }
+    }
+    let near = |p: &Point3<f64>| {
+        cells.contains(&key(p))
+            && regions.iter().any(|(lo, hi)| {
+                (0..3).all(|k| p[k] >= lo[k] - margin && p[k] <= hi[k] + margin)
+            })
+    };
+    thickness_map_where(mesh, near)
+}
+
+/// [`thickness_map`] at the samples whose surface point passes `wanted`.
+fn thickness_map_where(mesh: &Mesh, wanted: impl Fn(&Point3<f64>) -> bool + Sync) -> ThicknessMap {
     if mesh.triangles.is_empty() || mesh.positions.is_empty() {
         return ThicknessMap::default();
     }
     let Ok(tri) = TriMesh::new(mesh.positions.clone(), mesh.triangles.clone()) else {
         return ThicknessMap::default();
     };
+    let n_tris = mesh.triangles.len() as u32;
     let aabb = tri.local_aabb();
     let diag = (aabb.maxs - aabb.mins).norm();
     let eps = 1e-7 * diag.max(1e-12);
     let (vn, fnrm) = normals(mesh);
+    let fan = |v: u32, t: u32| mesh.triangles[t as usize].contains(&v);
     let cast = |site: SampleSite, surface: Point3<f64>, n: Vector3<f64>| {
-        if n == Vector3::zeros() {
-            return Sample {
-                site,
-                surface,
-                thickness: f64::INFINITY,
-                medial: surface,
-            };
-        }
-        let ray = Ray::new(surface - n * eps, -n);
-        let t = tri
-            .cast_local_ray_with_culling(&ray, 2.0 * diag, RayCullingMode::IgnoreFrontfaces)
-            .map(|hit| hit.time_of_impact + eps)
-            .unwrap_or(f64::INFINITY);
-        let medial = if t.is_finite() {
-            surface - n * (0.5 * t)
-        } else {
-            surface
+        let none = Sample {
+            site,
+            surface,
+            thickness: f64::INFINITY,
+            medial: surface,
         };
+        if n == Vector3::zeros() || !wanted(&surface) {
+            return none;
+        }
+        let mut from = surface - n * eps;
+        let mut travelled = 0.0;
+        let mut t = f64::INFINITY;
+        for _ in 0..=MAX_RESTARTS {
+            let ray = Ray::new(from, -n);
+            let Some(hit) =
+                tri.cast_local_ray_with_culling(&ray, 2.0 * diag, RayCullingMode::IgnoreFrontfaces)
+            else {
+                break;
+            };
+            let face = match hit.feature {
+                parry3d_f64::shape::FeatureId::Face(f) => f % n_tris,
+                _ => u32::MAX,
+            };
+            travelled += hit.time_of_impact;
+            match site {
+                SampleSite::Vertex(v) if face != u32::MAX && fan(v, face) => {
+                    travelled += eps;
+                    from = ray.point_at(hit.time_of_impact + eps);
+                }
+                _ => {
+                    t = travelled + eps;
+                    break;
+                }
+            }
+        }
+        if !t.is_finite() {
+            return none;
+        }
         Sample {
             site,
             surface,
             thickness: t,
-            medial,
+            medial: surface - n * (0.5 * t),
         }
     };
     let vertices = (0..mesh.positions.len())
@@ -176,11 +250,15 @@ pub(crate) fn thickness_map(mesh: &Mesh) -> ThicknessMap {
         .into_par_iter()
         .map(|i| {
             let [a, b, c] = mesh.triangles[i].map(|v| mesh.positions[v as usize].coords);
-            cast(
-                SampleSite::Face(i as u32),
-                Point3::from((a + b + c) / 3.0),
-                fnrm[i],
-            )
+            let longest = (b - a).norm().max((c - b).norm()).max((a - c).norm());
+            let twice_area = (b - a).cross(&(c - a)).norm();
+            // Shortest altitude = twice the area over the longest edge.
+            let n = if twice_area < SLIVER_ALTITUDE * longest * longest {
+                Vector3::zeros()
+            } else {
+                fnrm[i]
+            };
+            cast(SampleSite::Face(i as u32), Point3::from((a + b + c) / 3.0), n)
         })
         .collect();
     ThicknessMap { vertices, faces }
@@ -241,3 +319,4 @@ mod tests {
         }
     }
 }
+

@@ -101,13 +101,9 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
     if motion.frame_count() == 0 {
         return Err(SculptError::EmptyMotion(motion.source.clone()));
     }
-    let body = BodyModel::with(motion, &options.parts, &options.body)?;
+    let body = body_model(motion, options)?;
     let frames = motion.all_joint_positions();
-    let used_joints: Vec<usize> = body
-        .limbs
-        .iter()
-        .flat_map(|l| [l.bone.start, l.bone.end])
-        .collect();
+    let used_joints = used_joints(&body);
     let margin = body.max_radius() * options.figure_scale.max(1.0);
     let (lo, hi) = joint_bounds(&frames, &used_joints, margin);
     let voxel = options
@@ -198,6 +194,47 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
     })
 }
 
+/// The box (metres, `(min, max)`) that [`sculpt_with`] samples for `motion` and `options`:
+/// the range of the used joints over all frames grown by the largest limb radius. The
+/// sculpture lies inside it (so its size is at most this box's); cheap next to sculpting,
+/// for choosing options that depend on the final size (a print's scale).
+///
+/// # Errors
+/// As [`sculpt_with`] for an empty motion, a part the skeleton lacks, or a bad option.
+pub fn sculpture_bounds(
+    motion: &Motion,
+    options: &SculptOptions,
+) -> Result<(Point3<f64>, Point3<f64>), SculptError> {
+    validate(options)?;
+    if motion.frame_count() == 0 {
+        return Err(SculptError::EmptyMotion(motion.source.clone()));
+    }
+    let body = body_model(motion, options)?;
+    let frames = motion.all_joint_positions();
+    let margin = body.max_radius() * options.figure_scale.max(1.0);
+    Ok(joint_bounds(&frames, &used_joints(&body), margin))
+}
+
+/// The limb model of `options`, with radii raised to `options.min_radius`.
+fn body_model(motion: &Motion, options: &SculptOptions) -> Result<BodyModel, SculptError> {
+    let mut body = BodyModel::with(motion, &options.parts, &options.body)?;
+    if let Some(min) = options.min_radius {
+        for limb in &mut body.limbs {
+            limb.radius_start = limb.radius_start.max(min);
+            limb.radius_end = limb.radius_end.max(min);
+        }
+    }
+    Ok(body)
+}
+
+/// The joints at the ends of the model's bones.
+fn used_joints(body: &BodyModel) -> Vec<usize> {
+    body.limbs
+        .iter()
+        .flat_map(|l| [l.bone.start, l.bone.end])
+        .collect()
+}
+
 fn validate(options: &SculptOptions) -> Result<(), SculptError> {
     if options.parts.is_empty() {
         return Err(SculptError::NoParts);
@@ -213,6 +250,7 @@ fn validate(options: &SculptOptions) -> Result<(), SculptError> {
     positive("--thickness", options.ribbon_thickness)?;
     positive("figure scale", Some(options.figure_scale))?;
     positive("radius scale", Some(options.body.radius_scale))?;
+    positive("minimum radius", options.min_radius)?;
     Ok(())
 }
 

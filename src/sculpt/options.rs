@@ -49,6 +49,11 @@ pub struct SculptOptions {
     /// Taubin smoothing passes on the meshed surface (removes voxel facets, keeps volume).
     /// Default 6.
     pub smoothing: usize,
+    /// Smallest limb radius, metres: limbs thinner than this (hands and feet, tapered ends)
+    /// are widened to it, so that the sculpture has no part thinner than twice it. A print
+    /// sets it from the printer's minimum wall at the print's scale. Default `None`: radii
+    /// as the body model gives them.
+    pub min_radius: Option<f64>,
 }
 
 impl Default for SculptOptions {
@@ -63,6 +68,7 @@ impl Default for SculptOptions {
             body: BodyOptions::default(),
             ribbon_thickness: None,
             smoothing: 6,
+            min_radius: None,
         }
     }
 }
