@@ -127,7 +127,9 @@ fn median_of(runs: usize, mut f: impl FnMut()) -> Duration {
 fn reference_python() -> Option<PathBuf> {
     let p = std::env::var_os("MOSCULP_REFERENCE_PYTHON")
         .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("reference/.venv/bin/python"));
+        .unwrap_or_else(|| {
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("reference/.venv/bin/python")
+        });
     p.exists().then_some(p)
 }
 
@@ -153,7 +155,10 @@ fn compare_with_manifold3d(scene: &Scene) {
     let text = match out {
         Ok(o) if o.status.success() => String::from_utf8_lossy(&o.stdout).into_owned(),
         Ok(o) => {
-            eprintln!("compare_union.py failed: {}", String::from_utf8_lossy(&o.stderr));
+            eprintln!(
+                "compare_union.py failed: {}",
+                String::from_utf8_lossy(&o.stderr)
+            );
             return;
         }
         Err(e) => {

@@ -142,7 +142,11 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
             let (lo, hi) = sculpture_bounds(&motion, &sculpting)
                 .with_context(|| format!("sculpting {}", motion.source))?;
             let min_radius = min_life_radius(&(hi - lo), &profile, &options);
-            sculpting.min_radius = Some(sculpting.min_radius.map_or(min_radius, |r| r.max(min_radius)));
+            sculpting.min_radius = Some(
+                sculpting
+                    .min_radius
+                    .map_or(min_radius, |r| r.max(min_radius)),
+            );
             let sculpture = sculpt_with(&motion, &sculpting)
                 .with_context(|| format!("sculpting {}", motion.source))?;
             lap(&mut steps, "sculpt");

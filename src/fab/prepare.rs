@@ -6,12 +6,12 @@
 //! components with struts or posts to a base; place on the tray; check.
 
 use super::check::{check_with_wall, PrintReport, StageTime, DEGENERATE_AREA_MM2};
-use super::tiny_triangles::collapse_tiny_triangles;
 use super::connect_parts::{strut, struts, Component};
 use super::manifold_io::{bounds, status_text, to_mesh, transform, with_colour};
 use super::orient_place::{fits, orientation, place, quarter_turn, Orient};
 use super::print_scale::{room, scale_for};
 use super::thicken_walls::thicken;
+use super::tiny_triangles::collapse_tiny_triangles;
 use super::union_parts::{import_part, signed_volume, union_all};
 use super::wall_thickness::{summarise, thickness_map, thickness_map_near, WallThickness};
 use super::{PrepareError, Profile};
@@ -313,7 +313,10 @@ pub fn prepare_with(
             if summary.passes() {
                 break;
             }
-            let Some(t) = thicken(&solid, &mesh, &map, profile.min_wall_mm, target_wall) else {
+            // What is still thin after a round is mostly where its pieces only just met the
+            // surface; later rounds grow by more, so that they swallow those spots.
+            let grown = target_wall * (1.0 + 0.5 * round as f64);
+            let Some(t) = thicken(&solid, &mesh, &map, profile.min_wall_mm, grown) else {
                 break;
             };
             engine_ok(&t.solid, "thickening")?;
@@ -326,7 +329,7 @@ pub fn prepare_with(
                 summary.below,
                 summary.min_mm.unwrap_or(0.0),
                 t.pieces,
-                target_wall,
+                grown,
                 if pockets > 0 {
                     format!(", filled {pockets} enclosed pocket{}", plural(pockets))
                 } else {
@@ -336,7 +339,7 @@ pub fn prepare_with(
             solid = filled;
             measured = None;
             mesh = to_mesh(&solid);
-            map = thickness_map_near(&mesh, &t.regions, 2.0 * target_wall);
+            map = thickness_map_near(&mesh, &t.regions, 2.0 * grown);
             summary = summarise(&map, profile.min_wall_mm);
             clock.lap("thicken");
         }
@@ -401,11 +404,7 @@ pub fn prepare_with(
         drop_cavities_and_slivers(to_mesh(&placed), profile.min_feature_mm);
     // Tiny triangles (a few ten-thousandths of a mm across) that the booleans leave where
     // surfaces cross near a vertex would become zero-area facets in a float STL.
-    let tiny = collapse_tiny_triangles(
-        &mut mesh,
-        DEGENERATE_AREA_MM2,
-        0.1 * profile.layer_min_mm,
-    );
+    let tiny = collapse_tiny_triangles(&mut mesh, DEGENERATE_AREA_MM2, 0.1 * profile.layer_min_mm);
     if tiny > 0 {
         notes.push(format!(
             "collapsed {tiny} tiny triangle{} left by the booleans",
@@ -427,9 +426,8 @@ pub fn prepare_with(
     clock.lap("place");
     // The walls measured before thickening still hold when nothing has changed since but
     // the placement (a translation).
-    let reuse = measured.filter(|(m, _)| {
-        cavities + slivers == 0 && m.num_tri() == mesh.triangles.len()
-    });
+    let reuse =
+        measured.filter(|(m, _)| cavities + slivers == 0 && m.num_tri() == mesh.triangles.len());
     let wall_after = match (reuse, bounds(&solid), bounds(&placed)) {
         (Some((_, w)), Some((a, _)), Some((b, _))) => shifted(w, &(b - a)),
         _ => {

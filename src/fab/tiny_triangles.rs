@@ -35,14 +35,11 @@ pub(crate) fn collapse_tiny_triangles(mesh: &mut Mesh, min_area: f64, max_edge: 
             continue;
         }
         let tri = mesh.triangles[t];
-        let Some((u, v)) = (0..3)
-            .map(|k| (tri[k], tri[(k + 1) % 3]))
-            .min_by(|a, b| {
-                let la = (mesh.positions[a.0 as usize] - mesh.positions[a.1 as usize]).norm();
-                let lb = (mesh.positions[b.0 as usize] - mesh.positions[b.1 as usize]).norm();
-                la.total_cmp(&lb)
-            })
-        else {
+        let Some((u, v)) = (0..3).map(|k| (tri[k], tri[(k + 1) % 3])).min_by(|a, b| {
+            let la = (mesh.positions[a.0 as usize] - mesh.positions[a.1 as usize]).norm();
+            let lb = (mesh.positions[b.0 as usize] - mesh.positions[b.1 as usize]).norm();
+            la.total_cmp(&lb)
+        }) else {
             continue;
         };
         if (mesh.positions[u as usize] - mesh.positions[v as usize]).norm() >= max_edge {
@@ -119,7 +116,9 @@ mod tests {
         let [a, b, c] = m.triangles[0];
         let pa = m.positions[a as usize];
         let p = Point3::from(
-            pa.coords + (m.positions[b as usize] - pa) * 1e-9 + (m.positions[c as usize] - pa) * 1e-9,
+            pa.coords
+                + (m.positions[b as usize] - pa) * 1e-9
+                + (m.positions[c as usize] - pa) * 1e-9,
         );
         m.positions.push(p);
         let n = m.positions.len() as u32 - 1;

@@ -130,11 +130,6 @@ pub(crate) fn normals(mesh: &Mesh) -> (Vec<Vector3<f64>>, Vec<Vector3<f64>>) {
     (vn, fnrm)
 }
 
-/// A face whose shortest altitude is under 5% of its longest edge (a needle or
-/// cap, as marching cubes and booleans leave along creases) is not sampled: its normal is
-/// noise. Its corners are sampled.
-const SLIVER_ALTITUDE: f64 = 0.05;
-
 /// Rays restarted past a hit on one of the start vertex's own triangles, at most.
 const MAX_RESTARTS: usize = 4;
 
@@ -164,7 +159,10 @@ pub(crate) fn thickness_map_near(
     let key = |p: &Point3<f64>| [p.x, p.y, p.z].map(|c| (c / cell).floor() as i64);
     let mut cells = std::collections::HashSet::new();
     for (lo, hi) in regions {
-        let (a, b) = (key(&(lo - Vector3::repeat(margin))), key(&(hi + Vector3::repeat(margin))));
+        let (a, b) = (
+            key(&(lo - Vector3::repeat(margin))),
+            key(&(hi + Vector3::repeat(margin))),
+        );
         for i in a[0]..=b[0] {
             for j in a[1]..=b[1] {
                 for k in a[2]..=b[2] {
@@ -175,9 +173,9 @@ pub(crate) fn thickness_map_near(
     }
     let near = |p: &Point3<f64>| {
         cells.contains(&key(p))
-            && regions.iter().any(|(lo, hi)| {
-                (0..3).all(|k| p[k] >= lo[k] - margin && p[k] <= hi[k] + margin)
-            })
+            && regions
+                .iter()
+                .any(|(lo, hi)| (0..3).all(|k| p[k] >= lo[k] - margin && p[k] <= hi[k] + margin))
     };
     thickness_map_where(mesh, near)
 }
@@ -250,15 +248,11 @@ fn thickness_map_where(mesh: &Mesh, wanted: impl Fn(&Point3<f64>) -> bool + Sync
         .into_par_iter()
         .map(|i| {
             let [a, b, c] = mesh.triangles[i].map(|v| mesh.positions[v as usize].coords);
-            let longest = (b - a).norm().max((c - b).norm()).max((a - c).norm());
-            let twice_area = (b - a).cross(&(c - a)).norm();
-            // Shortest altitude = twice the area over the longest edge.
-            let n = if twice_area < SLIVER_ALTITUDE * longest * longest {
-                Vector3::zeros()
-            } else {
-                fnrm[i]
-            };
-            cast(SampleSite::Face(i as u32), Point3::from((a + b + c) / 3.0), n)
+            cast(
+                SampleSite::Face(i as u32),
+                Point3::from((a + b + c) / 3.0),
+                fnrm[i],
+            )
         })
         .collect();
     ThicknessMap { vertices, faces }
@@ -319,4 +313,3 @@ mod tests {
         }
     }
 }
-
