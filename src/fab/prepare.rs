@@ -12,7 +12,7 @@ use super::orient_place::{fits, orientation, place, quarter_turn, Orient};
 use super::print_scale::{room, scale_for};
 use super::thicken_walls::thicken;
 use super::tiny_triangles::collapse_tiny_triangles;
-use super::union_parts::{import_part, signed_volume, union_all};
+use super::union_parts::{import_part, signed_volume, union_all, union_into};
 use super::wall_thickness::{summarise, thickness_map, thickness_map_near, WallThickness};
 use super::{PrepareError, Profile};
 use crate::mesh::{Mesh, Scene, Solid};
@@ -381,9 +381,7 @@ pub fn prepare_with(
             let comps: Vec<Component> = parts.into_iter().map(Component::new).collect();
             let (bars, links) = struts(&comps, strut_d);
             let longest = links.iter().map(|l| l.gap).fold(0.0, f64::max);
-            let mut all = vec![solid];
-            all.extend(bars);
-            solid = union_all(all);
+            solid = union_into(&solid, bars);
             measured = None;
             engine_ok(&solid, "struts")?;
             notes.push(format!(
@@ -610,7 +608,7 @@ fn add_base(
         )
         .translate(Vec3::new(lo.x - margin, lo.y - margin, bottom)),
     };
-    let mut all = vec![solid.clone(), with_colour(&plate, colour)];
+    let mut all = vec![with_colour(&plate, colour)];
     let mut count = 0;
     if posts && comps.len() > 1 {
         for c in comps {
@@ -622,5 +620,5 @@ fn add_base(
             }
         }
     }
-    (union_all(all), count)
+    (union_into(solid, all), count)
 }

@@ -7,12 +7,12 @@
 //! balls around its medial points (a rounded slab piece; for a rod, whose medial points fall
 //! on the axis, a capsule piece). Hulls of neighbouring patches overlap where the patches
 //! share triangles' vertices, so the dilation has no gaps; a hull may overfill a curved
-//! patch by its sagitta, `(2 target)^2 / (8 R)` for medial curvature radius `R`. The pieces are united with the solid in
-//! one balanced boolean tree, so the wall there becomes at least `target` thick while thick
+//! patch by its sagitta, `(2 target)^2 / (8 R)` for medial curvature radius `R`. The pieces are united as a balanced tree,
+//! then with the solid in one boolean, so the wall there becomes at least `target` thick while thick
 //! regions are untouched. Lengths are in the solid's units (mm).
 
 use super::manifold_io::{point, vec3, with_colour};
-use super::union_parts::union_all;
+use super::union_parts::union_into;
 use super::wall_thickness::{Sample, SampleSite, ThicknessMap};
 use crate::mesh::{Mesh, Rgba};
 use manifold_rust::linalg::Vec3;
@@ -251,11 +251,8 @@ pub(crate) fn thicken(
             (point(b.min), point(b.max))
         })
         .collect();
-    let mut all = Vec::with_capacity(n + 1);
-    all.push(solid.clone());
-    all.extend(hulls);
     Some(Thickened {
-        solid: union_all(all),
+        solid: union_into(solid, hulls),
         pieces: n,
         regions,
     })

@@ -173,6 +173,17 @@ pub(crate) fn union_all(mut solids: Vec<Manifold>) -> Manifold {
     reduce(&solids)
 }
 
+/// The union of one large solid with many small ones (thickening pieces, struts, a base):
+/// the small ones are united first, as a balanced tree, then with the large one in a single
+/// boolean. In one tree the large solid would go through a boolean at every level, each
+/// costing time in proportion to its triangles.
+pub(crate) fn union_into(large: &Manifold, small: Vec<Manifold>) -> Manifold {
+    if small.is_empty() {
+        return large.clone();
+    }
+    large.union(&union_all(small))
+}
+
 fn reduce(solids: &[Manifold]) -> Manifold {
     match solids.len() {
         0 => Manifold::empty(),
