@@ -7,12 +7,12 @@
 //! balls around its medial points (a rounded slab piece; for a rod, whose medial points fall
 //! on the axis, a capsule piece). Hulls of neighbouring patches overlap where the patches
 //! share triangles' vertices, so the dilation has no gaps; a hull may overfill a curved
-//! patch by its sagitta, `(2 target)^2 / (8 R)` for medial curvature radius `R`. The pieces are united with the solid in
-//! one balanced boolean tree, so the wall there becomes at least `target` thick while thick
+//! patch by its sagitta, `(2 target)^2 / (8 R)` for medial curvature radius `R`. The pieces are united as a balanced tree,
+//! then with the solid in one boolean, so the wall there becomes at least `target` thick while thick
 //! regions are untouched. Lengths are in the solid's units (mm).
 
-use super::manifold_io::{vec3, with_colour};
-use super::union_parts::union_all;
+use super::manifold_io::{point, vec3, with_colour};
+use super::union_parts::union_into;
 use super::wall_thickness::{Sample, SampleSite, ThicknessMap};
 use crate::mesh::{Mesh, Rgba};
 use manifold_rust::linalg::Vec3;
@@ -211,6 +211,8 @@ pub(crate) struct Thickened {
     pub solid: Manifold,
     /// Dilation pieces united.
     pub pieces: usize,
+    /// The pieces' bounds `(min, max)`: the only places where the surface changed.
+    pub regions: Vec<(Point3<f64>, Point3<f64>)>,
 }
 
 /// Dilates the thin regions of `solid` (given also as `mesh`, with thickness samples `map`):
@@ -242,12 +244,17 @@ pub(crate) fn thicken(
         .filter(|h| !h.is_empty())
         .collect();
     let n = hulls.len();
-    let mut all = Vec::with_capacity(n + 1);
-    all.push(solid.clone());
-    all.extend(hulls);
+    let regions = hulls
+        .iter()
+        .map(|h| {
+            let b = h.bounding_box();
+            (point(b.min), point(b.max))
+        })
+        .collect();
     Some(Thickened {
-        solid: union_all(all),
+        solid: union_into(solid, hulls),
         pieces: n,
+        regions,
     })
 }
 
