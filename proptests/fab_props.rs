@@ -3,7 +3,7 @@
 //! standing on it, whose walls are at least the profile's minimum, measured here by
 //! brute-force ray casts of the tests' own (not `fab`'s ray casts).
 
-use mosculp::fab::{prepare_with, PrepareError, PrepareOptions, Profile};
+use mosculp::fab::{prepare_with, PrepareOptions, Profile};
 use mosculp::mesh::{Mesh, Scene};
 use nalgebra::{Point3, Vector3};
 use parry3d_f64::query::{Ray, RayCast};
@@ -79,7 +79,8 @@ fn options(s: &PrintScene) -> PrepareOptions {
     }
 }
 
-/// `MOSCULP_FAB_STRICT=1` turns the two known `fab` bugs below into failures.
+/// `MOSCULP_FAB_STRICT=1` turns the known `fab` bug below (thin walls left after
+/// thickening, reported) into a failure.
 fn strict() -> bool {
     std::env::var("MOSCULP_FAB_STRICT").as_deref() == Ok("1")
 }
@@ -89,9 +90,7 @@ fn strict() -> bool {
 enum Outcome {
     /// Every invariant holds.
     Good,
-    /// Known bug 1: refused at the default size.
-    RefusedAtDefaultSize,
-    /// Known bug 2: a wall under the minimum, and the report says so.
+    /// Known bug: a wall under the minimum, and the report says so.
     ThinAndReported,
 }
 
@@ -100,13 +99,6 @@ fn check_print(s: &PrintScene, scene: &Scene, profile: &Profile) -> Result<Outco
     let name = &profile.name;
     let job = match prepare_with(scene, profile, &options(s)) {
         Ok(job) => job,
-        // Known bug 1 (src/fab/prepare.rs, step 3): at the default size, the factor that
-        // shrinks the print to the tray is multiplied into the scale, and the size it gives
-        // can round one ulp past the room, which `fits` then refuses.
-        Err(PrepareError::DoesNotFit(msg)) if s.scale.is_none() && !strict() => {
-            prop_assert!(msg.contains(" 0.0 mm too"), "{}: {}", name, msg);
-            return Ok(Outcome::RefusedAtDefaultSize);
-        }
         Err(e) => return Err(TestCaseError::fail(format!("{name}: prepare failed: {e}"))),
     };
     let m = job.solid_mm.mesh();
@@ -177,7 +169,7 @@ const KNOWN_BUG_SHARE: f64 = 0.28;
 
 #[test]
 fn prepared_print_is_one_solid_in_the_tray_with_the_minimum_wall() {
-    let counts = std::sync::Mutex::new([0usize; 3]);
+    let counts = std::sync::Mutex::new([0usize; 2]);
     let mut runner = proptest::test_runner::TestRunner::new(crate::config());
     let result = runner.run(&random_print_scene(), |s| {
         let scene = s.scene();
@@ -190,27 +182,22 @@ fn prepared_print_is_one_solid_in_the_tray_with_the_minimum_wall() {
     if let Err(e) = result {
         panic!("{e}");
     }
-    let [good, refused, thin] = *counts.lock().unwrap();
-    let runs = good + refused + thin;
-    eprintln!(
-        "fab_props: {runs} runs: {good} good, {thin} thin walls reported (known bug 2), \
-         {refused} refused at the default size (known bug 1)"
-    );
+    let [good, thin] = *counts.lock().unwrap();
+    let runs = good + thin;
+    eprintln!("fab_props: {runs} runs: {good} good, {thin} thin walls reported (known bug)");
     assert!(
-        (refused + thin) as f64 <= KNOWN_BUG_SHARE * runs as f64,
-        "the known fab bugs showed in {} of {runs} runs, more than {KNOWN_BUG_SHARE}",
-        refused + thin
+        thin as f64 <= KNOWN_BUG_SHARE * runs as f64,
+        "the known fab bug showed in {thin} of {runs} runs, more than {KNOWN_BUG_SHARE}"
     );
 }
 
-/// The smallest inputs proptest found for the two known bugs (run with `--ignored`; they
-/// pass once `fab` is fixed, and then the tolerance above can go).
-mod known_fab_bugs {
+/// The smallest inputs proptest found for two `fab` bugs, now fixed: a size scaled to fill
+/// the tray refused for one ulp, and a coarse sheet left thin at its rim.
+mod fab_regressions {
     use super::*;
     use crate::generators::Prim;
 
     #[test]
-    #[ignore = "fab bug: default size rounds one ulp past the form3 tray (DoesNotFit)"]
     fn default_size_of_a_turned_sheet_fits_the_form3_tray() {
         let s = PrintScene {
             prims: vec![Prim::Box(
@@ -225,7 +212,6 @@ mod known_fab_bugs {
     }
 
     #[test]
-    #[ignore = "fab bug: a coarse 0.39 mm sheet keeps its rim thin after three rounds"]
     fn a_coarse_thin_sheet_is_thickened_to_the_form3_minimum() {
         let s = PrintScene {
             prims: vec![Prim::Box(

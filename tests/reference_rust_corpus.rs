@@ -296,8 +296,9 @@ fn lib3mf_reads_the_rust_print_as_written() {
     assert!(!c.expected["colour_groups"].as_object().unwrap().is_empty());
 }
 
-/// Known fab bugs the corpus print shows (run with `--ignored`; they pass once fixed).
-mod known_fab_bugs {
+/// Two `fab` bugs the corpus print showed, now fixed: translucent colours (the engine's
+/// property count misread) and a print that differed from run to run (parallel booleans).
+mod fab_regressions {
     use super::*;
     use mosculp::sculpt::{sculpt_with, SculptOptions};
 
@@ -307,7 +308,6 @@ mod known_fab_bugs {
     /// `thicken_walls: false`), thickening pieces most (8,884 of 13,288): the pieces' colours,
     /// or their interpolation in the booleans, lose the alpha.
     #[test]
-    #[ignore = "fab bug: translucent white vertex colours in a thickened print"]
     fn print_colours_are_opaque() {
         let job = corpus_meshes()
             .into_iter()
@@ -353,7 +353,6 @@ mod known_fab_bugs {
     /// `prepare_with` is deterministic for a given input (ARCHITECTURE.md); with thickening
     /// it numbers vertices and triangles differently from run to run.
     #[test]
-    #[ignore = "fab bug: prepare_with output order differs from run to run"]
     fn the_print_is_the_same_twice() {
         let a = corpus_meshes().pop().expect("the print").mesh;
         let b = corpus_meshes().pop().expect("the print").mesh;

@@ -455,9 +455,11 @@ pub struct SculptureArgs {
     /// Ribbon thickness in millimetres of the real motion. Default: three voxels.
     #[arg(long, value_name = "MM")]
     pub thickness: Option<f64>,
-    /// Taubin smoothing passes on the surface (0 keeps the raw voxel surface).
-    #[arg(long, default_value_t = 6, value_name = "N")]
-    pub smooth: usize,
+    /// Taubin smoothing passes on the surface (0 keeps the raw voxel surface). Default: 6
+    /// for `sculpt` and `volumes`; 0 for `print`, whose unsmoothed surface is already
+    /// accurate to the voxel and cannot fold the two sides of a narrow gap into each other.
+    #[arg(long, value_name = "N")]
+    pub smooth: Option<usize>,
 }
 
 /// Arguments of `mosculp sculpt`.

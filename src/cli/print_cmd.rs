@@ -133,11 +133,11 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
             lap(&mut steps, "read");
             bar.set_message(format!("sculpting {} frames", motion.frame_count()));
             let mut sculpting = sculpt_options(&args.sculpture)?;
-            // A print is meshed unsmoothed: the field is a true distance field, so its
-            // marching-cubes surface is already accurate to the voxel, while smoothing can
-            // fold the two sides of a narrow gap through each other, which then costs a slow
-            // winding-number repair and leaves slivers to thicken.
-            sculpting.smoothing = 0;
+            // A print is meshed unsmoothed unless asked: the field is a true distance field,
+            // so its marching-cubes surface is already accurate to the voxel, while smoothing
+            // can fold the two sides of a narrow gap through each other, which then costs a
+            // slow winding-number repair and leaves slivers to thicken.
+            sculpting.smoothing = args.sculpture.smooth.unwrap_or(0);
             // No limb thinner than the printer's wall at the print's scale: prepare then has
             // (almost) nothing to thicken.
             let (lo, hi) = sculpture_bounds(&motion, &sculpting)

@@ -20,6 +20,7 @@ use crate::sculpt::{sculpt_with, ColorMode, SculptOptions, Sculpture, Style};
 pub fn sculpt_options(args: &SculptureArgs) -> Result<SculptOptions> {
     let parts = parse_parts(&args.parts).with_context(|| format!("--parts {}", args.parts))?;
     let mm = |v: Option<f64>| v.map(|mm| mm / 1000.0);
+    let defaults = SculptOptions::default();
     Ok(SculptOptions {
         parts,
         style: match args.style {
@@ -37,8 +38,8 @@ pub fn sculpt_options(args: &SculptureArgs) -> Result<SculptOptions> {
             ..BodyOptions::default()
         },
         ribbon_thickness: mm(args.thickness),
-        smoothing: args.smooth,
-        ..SculptOptions::default()
+        smoothing: args.smooth.unwrap_or(defaults.smoothing),
+        ..defaults
     })
 }
 

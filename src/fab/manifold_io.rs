@@ -113,14 +113,15 @@ pub(crate) fn to_mesh(m: &Manifold) -> Mesh {
     }
 }
 
-/// `m` with every vertex coloured `colour` (seven properties).
+/// `m` with every vertex coloured `colour`. The engine's `set_properties` counts the
+/// properties after the position (unlike its mesh format's `num_prop`, which counts the
+/// position too), so this sets the four colour channels only: the result exports as
+/// [`NUM_PROP`] properties, like an imported coloured mesh, and unions with one keep their
+/// channels aligned.
 pub(crate) fn with_colour(m: &Manifold, colour: Rgba) -> Manifold {
-    m.set_properties(NUM_PROP, |out, pos, _| {
-        out[0] = pos.x;
-        out[1] = pos.y;
-        out[2] = pos.z;
-        for k in 0..4 {
-            out[3 + k] = f64::from(colour[k]);
+    m.set_properties(NUM_PROP - 3, |out, _, _| {
+        for (o, c) in out.iter_mut().zip(colour) {
+            *o = f64::from(c);
         }
     })
 }
@@ -144,4 +145,33 @@ pub(crate) fn bounds(m: &Manifold) -> Option<(Point3<f64>, Point3<f64>)> {
     }
     let b = m.bounding_box();
     Some((point(b.min), point(b.max)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fab::test_shapes::box_mesh;
+
+    /// A coloured primitive united with an imported coloured mesh keeps both colours, opaque
+    /// (the engine's property count once read as xyz + xyzrgba gave alphas of 0.01).
+    #[test]
+    fn a_coloured_primitive_unites_with_an_imported_mesh_in_its_colours() {
+        let red = [1.0, 0.0, 0.0, 1.0];
+        let blue = [0.0, 0.0, 1.0, 1.0];
+        let imported = import_strict(&box_mesh([0.0; 3], [1.0; 3]), red);
+        let cube =
+            Manifold::cube(Vec3::new(1.0, 1.0, 1.0), false).translate(Vec3::new(0.5, 0.0, 0.0));
+        let union = crate::fab::union_parts::union_all(vec![imported, with_colour(&cube, blue)]);
+        let mesh = to_mesh(&union);
+        let colours = mesh.colors.expect("colours kept");
+        assert!(colours.iter().all(|c| c[3] == 1.0), "alpha lost");
+        for (p, c) in mesh.positions.iter().zip(&colours) {
+            if p.x < 0.25 {
+                assert_eq!(*c, red, "at {p}");
+            }
+            if p.x > 1.25 {
+                assert_eq!(*c, blue, "at {p}");
+            }
+        }
+    }
 }

@@ -133,19 +133,25 @@ pub(crate) fn place(
 }
 
 /// Whether a box of `size` fits in `tray`, possibly turned a quarter about z; returns the
-/// quarter turn needed (`false`: as is) or `None`.
+/// quarter turn needed (`false`: as is) or `None`. A side may exceed the tray by
+/// [`FIT_TOLERANCE`] of it: a size scaled to fill the tray exactly lands a rounding step
+/// either side of it.
 pub(crate) fn fits(size: &Vector3<f64>, tray: &Vector3<f64>) -> Option<bool> {
-    if size.z > tray.z {
+    let within = |s: f64, t: f64| s <= t * (1.0 + FIT_TOLERANCE);
+    if !within(size.z, tray.z) {
         return None;
     }
-    if size.x <= tray.x && size.y <= tray.y {
+    if within(size.x, tray.x) && within(size.y, tray.y) {
         Some(false)
-    } else if size.y <= tray.x && size.x <= tray.y {
+    } else if within(size.y, tray.x) && within(size.x, tray.y) {
         Some(true)
     } else {
         None
     }
 }
+
+/// Relative slack of [`fits`] (1e-9: a nanometre on a metre-wide tray, far below any layer).
+pub(crate) const FIT_TOLERANCE: f64 = 1e-9;
 
 /// The largest factor (<= 1) by which `size` must shrink to fit `tray`, allowing a quarter
 /// turn about z.

@@ -403,6 +403,9 @@ pub fn prepare_with(
     // Tiny triangles (a few ten-thousandths of a mm across) that the booleans leave where
     // surfaces cross near a vertex would become zero-area facets in a float STL.
     let tiny = collapse_tiny_triangles(&mut mesh, DEGENERATE_AREA_MM2, 0.1 * profile.layer_min_mm);
+    // The engine's parallel booleans emit vertices and triangles in an order that varies
+    // from run to run; the same print must be the same file.
+    mesh.sort_canonically();
     if tiny > 0 {
         notes.push(format!(
             "collapsed {tiny} tiny triangle{} left by the booleans",

@@ -25,6 +25,7 @@ mod normals;
 use nalgebra::Point3;
 
 mod aabb;
+mod canonical_order;
 mod error;
 mod grid;
 mod marching_cubes;
