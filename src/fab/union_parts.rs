@@ -241,7 +241,10 @@ pub fn union_parts(parts: &[Part]) -> Result<Mesh, PrepareError> {
             status: status_text(u.status()).to_string(),
         });
     }
-    Ok(to_mesh(&u))
+    // The same parts must give the same mesh, whatever order the parallel booleans chose.
+    let mut mesh = to_mesh(&u);
+    mesh.sort_canonically();
+    Ok(mesh)
 }
 
 #[cfg(test)]
