@@ -8,7 +8,7 @@
 mod common;
 
 use common::cli::TestDir;
-use common::facts::{edge_census, parry_trimesh, signed_volume};
+use common::facts::{components, edge_census, parry_trimesh, signed_volume};
 use mosculp::export::read_3mf;
 use mosculp::mesh::Mesh;
 use nalgebra::{Point3, Vector3};
@@ -32,33 +32,6 @@ fn clip() -> Option<&'static Path> {
         );
         None
     }
-}
-
-/// Components through shared vertex indices.
-fn components(m: &Mesh) -> usize {
-    let mut parent: Vec<usize> = (0..m.positions.len()).collect();
-    fn find(p: &mut [usize], mut i: usize) -> usize {
-        while p[i] != i {
-            p[i] = p[p[i]];
-            i = p[i];
-        }
-        i
-    }
-    for t in &m.triangles {
-        let a = find(&mut parent, t[0] as usize);
-        for &v in &t[1..] {
-            let b = find(&mut parent, v as usize);
-            parent[b] = a;
-        }
-    }
-    let mut roots: Vec<usize> = m
-        .triangles
-        .iter()
-        .map(|t| find(&mut parent, t[0] as usize))
-        .collect();
-    roots.sort_unstable();
-    roots.dedup();
-    roots.len()
 }
 
 /// The thinnest wall, mm: from every triangle's centroid along its inward normal, the

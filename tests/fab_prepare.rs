@@ -5,76 +5,16 @@
 //! The helpers here measure meshes without the crate's own mesh metrics, so that a bug there
 //! cannot hide one here.
 
+mod common;
+
+use common::facts::{components, signed_volume, winding_number};
+use common::shapes::{box_mesh, uv_sphere};
 use mosculp::fab::{prepare_with, union_parts, Base, PrepareError, PrepareOptions, Profile};
 use mosculp::mesh::{Mesh, Part, Scene};
 use nalgebra::{Point3, Vector3};
 use std::f64::consts::PI;
 
 // ---------- shapes (metres unless said) ----------
-
-fn box_mesh(lo: [f64; 3], hi: [f64; 3]) -> Mesh {
-    let p = |i: usize| {
-        Point3::new(
-            if i & 1 == 0 { lo[0] } else { hi[0] },
-            if i & 2 == 0 { lo[1] } else { hi[1] },
-            if i & 4 == 0 { lo[2] } else { hi[2] },
-        )
-    };
-    let quads = [
-        [0, 2, 3, 1],
-        [4, 5, 7, 6],
-        [0, 1, 5, 4],
-        [2, 6, 7, 3],
-        [0, 4, 6, 2],
-        [1, 3, 7, 5],
-    ];
-    Mesh {
-        positions: (0..8).map(p).collect(),
-        triangles: quads
-            .iter()
-            .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
-            .collect(),
-        colors: None,
-    }
-}
-
-fn sphere(c: [f64; 3], r: f64, rings: usize, segments: usize) -> Mesh {
-    let c = Point3::from(c);
-    let mut positions = vec![c + Vector3::z() * r];
-    for i in 1..rings {
-        let th = PI * i as f64 / rings as f64;
-        for j in 0..segments {
-            let ph = 2.0 * PI * j as f64 / segments as f64;
-            positions
-                .push(c + Vector3::new(th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()) * r);
-        }
-    }
-    positions.push(c - Vector3::z() * r);
-    let s = positions.len() as u32 - 1;
-    let ring = |i: usize, j: usize| (1 + (i - 1) * segments + j % segments) as u32;
-    let mut triangles = Vec::new();
-    for j in 0..segments {
-        triangles.push([0, ring(1, j), ring(1, j + 1)]);
-        triangles.push([s, ring(rings - 1, j + 1), ring(rings - 1, j)]);
-    }
-    for i in 1..rings - 1 {
-        for j in 0..segments {
-            let (a, b, c2, d) = (
-                ring(i, j),
-                ring(i, j + 1),
-                ring(i + 1, j),
-                ring(i + 1, j + 1),
-            );
-            triangles.push([a, c2, d]);
-            triangles.push([a, d, b]);
-        }
-    }
-    Mesh {
-        positions,
-        triangles,
-        colors: None,
-    }
-}
 
 fn cylinder(r: f64, z0: f64, z1: f64, n: usize) -> Mesh {
     let mut positions = vec![Point3::new(0.0, 0.0, z0), Point3::new(0.0, 0.0, z1)];
@@ -125,43 +65,6 @@ fn life_size() -> PrepareOptions {
 }
 
 // ---------- independent measures ----------
-
-fn volume(m: &Mesh) -> f64 {
-    m.triangles
-        .iter()
-        .map(|t| {
-            let [a, b, c] = t.map(|i| m.positions[i as usize].coords);
-            a.dot(&b.cross(&c)) / 6.0
-        })
-        .sum()
-}
-
-/// Components through shared vertex indices (union-find).
-fn components(m: &Mesh) -> usize {
-    let mut parent: Vec<usize> = (0..m.positions.len()).collect();
-    fn find(p: &mut [usize], mut i: usize) -> usize {
-        while p[i] != i {
-            p[i] = p[p[i]];
-            i = p[i];
-        }
-        i
-    }
-    for t in &m.triangles {
-        let a = find(&mut parent, t[0] as usize);
-        for &v in &t[1..] {
-            let b = find(&mut parent, v as usize);
-            parent[b] = a;
-        }
-    }
-    let mut roots: Vec<usize> = m
-        .triangles
-        .iter()
-        .map(|t| find(&mut parent, t[0] as usize))
-        .collect();
-    roots.sort_unstable();
-    roots.dedup();
-    roots.len()
-}
 
 /// Every undirected edge used exactly twice, once each way.
 fn closed_and_consistent(m: &Mesh) -> bool {
@@ -214,19 +117,6 @@ fn distance_to_surface(m: &Mesh, p: &Point3<f64>) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// Generalised winding number (solid angles, Van Oosterom-Strackee).
-fn winding(m: &Mesh, p: &Point3<f64>) -> f64 {
-    let mut total = 0.0;
-    for t in &m.triangles {
-        let [a, b, c] = t.map(|i| m.positions[i as usize] - p);
-        let (la, lb, lc) = (a.norm(), b.norm(), c.norm());
-        let num = a.dot(&b.cross(&c));
-        let den = la * lb * lc + a.dot(&b) * lc + b.dot(&c) * la + c.dot(&a) * lb;
-        total += 2.0 * num.atan2(den);
-    }
-    total / (4.0 * PI)
-}
-
 fn bounds(m: &Mesh) -> (Point3<f64>, Point3<f64>) {
     let mut lo = Point3::from([f64::INFINITY; 3]);
     let mut hi = Point3::from([f64::NEG_INFINITY; 3]);
@@ -249,7 +139,11 @@ fn union_of_overlapping_boxes_has_the_closed_form_volume() {
         box_mesh([-1.0, 0.0, 0.0], [0.5, 2.0, 1.0]),
     ]);
     let u = union_parts(&parts.parts).unwrap();
-    assert!((volume(&u) - 11.0).abs() < 1e-9, "{}", volume(&u));
+    assert!(
+        (signed_volume(&u) - 11.0).abs() < 1e-9,
+        "{}",
+        signed_volume(&u)
+    );
     assert!(closed_and_consistent(&u));
     assert_eq!(components(&u), 1);
 }
@@ -260,17 +154,17 @@ fn union_of_overlapping_spheres_matches_the_lens_formula() {
     // pi (4 r + d)(2 r - d)^2 / 12. The tessellated spheres are smaller than the true ones;
     // the lens is scaled by the same ratio.
     let (r, d) = (1.0, 1.0);
-    let a = sphere([0.0; 3], r, 48, 96);
-    let b = sphere([d, 0.0, 0.0], r, 48, 96);
-    let poly = volume(&a);
+    let a = uv_sphere([0.0; 3], r, 48, 96);
+    let b = uv_sphere([d, 0.0, 0.0], r, 48, 96);
+    let poly = signed_volume(&a);
     let ratio = poly / (4.0 / 3.0 * PI * r * r * r);
     let lens = PI * (4.0 * r + d) * (2.0 * r - d).powi(2) / 12.0 * ratio;
     let u = union_parts(&scene(vec![a, b]).parts).unwrap();
     let expected = 2.0 * poly - lens;
     assert!(
-        (volume(&u) - expected).abs() / expected < 2e-3,
+        (signed_volume(&u) - expected).abs() / expected < 2e-3,
         "{} vs {expected}",
-        volume(&u)
+        signed_volume(&u)
     );
     assert!(closed_and_consistent(&u));
 }
@@ -307,7 +201,7 @@ fn disjoint_parts_union_to_separate_components_with_summed_volume() {
         .parts,
     )
     .unwrap();
-    assert!((volume(&u) - 3.0).abs() < 1e-12);
+    assert!((signed_volume(&u) - 3.0).abs() < 1e-12);
     assert_eq!(components(&u), 2);
 }
 
@@ -335,14 +229,14 @@ fn twenty_disjoint_spheres_come_out_as_one_component() {
             centres.push(c);
         }
     }
-    let sc = scene(centres.iter().map(|c| sphere(*c, r, 12, 24)).collect());
+    let sc = scene(centres.iter().map(|c| uv_sphere(*c, r, 12, 24)).collect());
     let j750 = Profile::load("j750").unwrap();
     let job = prepare_with(&sc, &j750, &PrepareOptions::default()).unwrap();
     let m = job.solid_mm.mesh();
     assert_eq!(components(m), 1, "{}", job.report);
     assert_eq!(job.report.components, 1);
     assert!(closed_and_consistent(m));
-    assert!(volume(m) > 0.0);
+    assert!(signed_volume(m) > 0.0);
     // Default size: longest side 150 mm.
     let (lo, hi) = bounds(m);
     let longest = (hi - lo).max();
@@ -407,7 +301,7 @@ fn a_thin_sheet_is_thickened_to_the_minimum_wall() {
     for i in 0..=10 {
         for j in 0..=10 {
             let p = centre + Vector3::new(-9.5 + 1.9 * i as f64, -9.5 + 1.9 * j as f64, 0.0);
-            assert!(winding(m, &p) > 0.5, "{p} is outside");
+            assert!(winding_number(m, &p) > 0.5, "{p} is outside");
             worst = worst.min(distance_to_surface(m, &p));
         }
     }
@@ -432,7 +326,7 @@ fn a_thin_rod_is_thickened_to_the_minimum_wall() {
     let mut worst = f64::INFINITY;
     for k in 0..=20 {
         let p = centre + Vector3::new(0.0, 0.0, -9.5 + 0.95 * k as f64);
-        assert!(winding(m, &p) > 0.5, "{p} is outside");
+        assert!(winding_number(m, &p) > 0.5, "{p} is outside");
         worst = worst.min(distance_to_surface(m, &p));
     }
     assert!(worst >= 0.5 - 1e-9, "radius {worst} mm");
@@ -444,7 +338,7 @@ fn a_thin_rod_is_thickened_to_the_minimum_wall() {
 #[test]
 fn placed_on_the_tray_centred_and_inside() {
     let sc = scene(vec![
-        sphere([0.3, -0.2, 1.0], 0.2, 16, 32),
+        uv_sphere([0.3, -0.2, 1.0], 0.2, 16, 32),
         box_mesh([0.1, -0.3, 0.6], [0.5, -0.1, 1.1]),
     ]);
     for name in Profile::builtin_names() {
@@ -468,7 +362,7 @@ fn placed_on_the_tray_centred_and_inside() {
             "{name}"
         );
         assert!(closed_and_consistent(m), "{name}");
-        assert!(volume(m) > 0.0, "{name}: outward");
+        assert!(signed_volume(m) > 0.0, "{name}: outward");
         assert!(job.report.check("fits_tray").unwrap().pass, "{name}");
     }
 }
@@ -534,7 +428,11 @@ fn a_self_intersecting_part_is_repaired() {
     let job = prepare_with(&scene(vec![m]), &j750, &life_size()).unwrap();
     let out = job.solid_mm.mesh();
     // 20^3 + 20*10*10 - 10*10*10 mm^3.
-    assert!((volume(out) - 9000.0).abs() < 1e-6, "{}", volume(out));
+    assert!(
+        (signed_volume(out) - 9000.0).abs() < 1e-6,
+        "{}",
+        signed_volume(out)
+    );
     assert_eq!(job.report.self_intersections.pairs, 0);
     assert!(
         job.report.notes.iter().any(|n| n.contains("part 0")),
@@ -598,7 +496,7 @@ fn the_two_hands_of_the_bundled_jump_come_out_as_one_component() {
             let (a, b) = (pose[bone.start], pose[bone.end]);
             for k in 0..3 {
                 let c = a + (b - a) * (k as f64 / 2.0);
-                meshes.push(sphere([c.x, c.y, c.z], 0.03, 8, 16));
+                meshes.push(uv_sphere([c.x, c.y, c.z], 0.03, 8, 16));
             }
         }
     }
@@ -627,7 +525,11 @@ fn a_triangle_soup_part_is_welded() {
     let j750 = Profile::load("j750").unwrap();
     let job = prepare_with(&scene(vec![soup]), &j750, &life_size()).unwrap();
     let m = job.solid_mm.mesh();
-    assert!((volume(m) - 2000.0).abs() < 1e-6, "{}", volume(m));
+    assert!(
+        (signed_volume(m) - 2000.0).abs() < 1e-6,
+        "{}",
+        signed_volume(m)
+    );
     assert!(closed_and_consistent(m));
     assert!(
         job.report.notes.iter().any(|n| n.contains("merged")),
@@ -660,6 +562,10 @@ fn a_part_with_an_edge_of_four_triangles_comes_out_as_one_printable_piece() {
     let out = job.solid_mm.mesh();
     assert!(closed_and_consistent(out));
     assert_eq!(components(out), 1, "{}", job.report);
-    assert!(volume(out) >= 2000.0 - 1e-6, "{}", volume(out));
+    assert!(
+        signed_volume(out) >= 2000.0 - 1e-6,
+        "{}",
+        signed_volume(out)
+    );
     assert!(job.report.passes(), "{}", job.report);
 }
