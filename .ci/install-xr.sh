@@ -4,18 +4,5 @@
 # layer (XR_APILAYER_LUNARG_core_validation, manifest in
 # /usr/share/openxr/1/api_layers/explicit.d) that the tests run with. Idempotent.
 set -euo pipefail
-pkgs=(libopenxr-loader1 openxr-layer-corevalidation)
-missing=()
-for p in "${pkgs[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ "${#missing[@]}" -gt 0 ]; then
-    if [ "$(id -u)" -eq 0 ]; then
-        apt-get update -qq
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
-    else
-        sudo apt-get update -qq
-        sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
-    fi
-fi
+bash "$(dirname "${BASH_SOURCE[0]}")/apt-install.sh" libopenxr-loader1 openxr-layer-corevalidation
 ls /usr/share/openxr/1/api_layers/explicit.d/XrApiLayer_core_validation*.json >/dev/null
