@@ -4,6 +4,8 @@
 //!
 //! The test scene is made here: a sphere resting on the floor and an upright torus beside it.
 
+mod common;
+
 use std::f64::consts::{PI, TAU};
 
 use mosculp::mesh::{Mesh, Part, Scene};
@@ -157,6 +159,9 @@ fn save(img: &RgbaImage, name: &str) {
 
 #[test]
 fn object_covers_a_plausible_share_of_the_frame() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let s = scene();
     for view in [
         "auto",
@@ -202,6 +207,9 @@ fn below_band(m: &[bool]) -> impl Fn(u32, u32) -> bool + '_ {
 
 #[test]
 fn glossy_floor_reflects_the_scene() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let s = scene();
     let v = View::default();
     let m = mask(&s, &v);
@@ -231,6 +239,9 @@ fn glossy_floor_reflects_the_scene() {
 
 #[test]
 fn shadow_darkens_the_floor_under_the_scene() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let s = scene();
     let v = View::from_angles(0.3, 0.9);
     let m = mask(&s, &v);
@@ -298,6 +309,9 @@ fn stats(img: &RgbaImage, m: &[bool]) -> Stats {
 
 #[test]
 fn materials_differ_clearly() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let s = scene();
     let v = View::from_direction(mosculp::render::ViewDirection::ThreeQuarter);
     let m = mask(&s, &v);
@@ -344,6 +358,9 @@ fn materials_differ_clearly() {
 
 #[test]
 fn turning_lights_off_darkens_the_picture() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let s = scene();
     let v = View::default();
     let m = mask(&s, &v);
@@ -385,6 +402,9 @@ fn turning_lights_off_darkens_the_picture() {
 
 #[test]
 fn same_input_gives_the_same_picture() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let s = scene();
     let v = View::default();
     let style = Style::default();
@@ -406,6 +426,9 @@ fn same_input_gives_the_same_picture() {
 
 #[test]
 fn see_through_and_specularity_change_the_picture() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let s = scene();
     let v = View::default();
     let m = mask(&s, &v);
@@ -441,6 +464,9 @@ fn see_through_and_specularity_change_the_picture() {
 
 #[test]
 fn vertex_colours_show_time() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let mut s = scene();
     for part in &mut s.parts {
         let zs: Vec<f64> = part.mesh.positions.iter().map(|p| p.x).collect();
@@ -467,6 +493,9 @@ fn vertex_colours_show_time() {
 
 #[test]
 fn turntable_turns_and_writes_a_gif() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let s = scene();
     let frames = turntable_with(
         &s,
@@ -498,6 +527,9 @@ fn turntable_turns_and_writes_a_gif() {
 
 #[test]
 fn stick_figures_render_over_the_floor() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let pose = |dx: f64| -> Vec<Segment> {
         let p = |x: f64, z: f64| Point3::new(x + dx, 0.0, z);
         vec![
@@ -523,6 +555,9 @@ fn stick_figures_render_over_the_floor() {
 
 #[test]
 fn bad_input_is_a_clear_error() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let e = "velvet".parse::<Material>().unwrap_err();
     assert!(e.to_string().contains("marble"));
     let e = "diagonal".parse::<View>().unwrap_err();

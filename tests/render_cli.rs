@@ -50,6 +50,9 @@ fn assert_no_panic(run: &Run) {
 
 #[test]
 fn render_of_a_sculpted_glb_has_the_size_asked_and_a_plausible_object() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let dir = TestDir::new();
     sculpt_glb(&dir, "s.glb");
     let summary = json(&dir.run(&[
@@ -95,6 +98,9 @@ fn render_of_a_sculpted_glb_has_the_size_asked_and_a_plausible_object() {
 
 #[test]
 fn render_of_a_motion_draws_stick_figures_at_keyframes() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let dir = TestDir::new();
     let bvh = bundled_bvh();
     let summary = json(&dir.run(&[
@@ -127,6 +133,9 @@ fn render_of_a_motion_draws_stick_figures_at_keyframes() {
 
 #[test]
 fn a_mesh_and_a_turntable() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let dir = TestDir::new();
     // A print of a short span as STL, then that STL rendered as a turntable.
     dir.run(&[
@@ -169,6 +178,9 @@ fn a_mesh_and_a_turntable() {
 
 #[test]
 fn unknown_material_view_or_lights_is_a_usage_error_naming_the_valid_values() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let dir = TestDir::new();
     let run = dir.run(&["render", "x.glb", "--material", "plasticine"]);
     assert_eq!(run.code, Some(2), "{}", run.stderr);
@@ -196,6 +208,9 @@ fn unknown_material_view_or_lights_is_a_usage_error_naming_the_valid_values() {
 
 #[test]
 fn truncated_or_empty_glb_fails_naming_the_file() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let dir = TestDir::new();
     let glb = sculpt_glb(&dir, "s.glb");
     let bytes = std::fs::read(&glb).unwrap();
@@ -237,6 +252,9 @@ fn truncated_or_empty_glb_fails_naming_the_file() {
 
 #[test]
 fn sculpt_writes_a_preview_beside_its_output_unless_told_not_to() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let dir = TestDir::new();
     let summary = json(&dir.run(&[
         "sculpt",
@@ -271,6 +289,9 @@ fn sculpt_writes_a_preview_beside_its_output_unless_told_not_to() {
 
 #[test]
 fn print_and_volumes_write_previews_beside_their_outputs() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let dir = TestDir::new();
     let summary = json(&dir.run(&[
         "print",
@@ -329,6 +350,9 @@ fn print_and_volumes_write_previews_beside_their_outputs() {
 /// done, with a warning.
 #[test]
 fn a_failed_preview_is_a_warning_not_a_failure() {
+    if !common::clients::renderer_available() {
+        return;
+    }
     let dir = TestDir::new();
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_mosculp"))
         .args([

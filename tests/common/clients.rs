@@ -177,3 +177,28 @@ pub fn prusa_slicer_slices(stl: &Path) -> Option<(bool, String)> {
         log,
     ))
 }
+
+/// Whether the offscreen renderer finds a GPU or Mesa's software driver; otherwise skips
+/// with the renderer's own message (which names the packages), or panics when clients are
+/// required. Opened once per test binary.
+#[cfg(feature = "render")]
+pub fn renderer_available() -> bool {
+    static OPENED: std::sync::OnceLock<Result<(), String>> = std::sync::OnceLock::new();
+    match OPENED.get_or_init(|| {
+        mosculp::render::Renderer::new()
+            .map(drop)
+            .map_err(|e| e.to_string())
+    }) {
+        Ok(()) => true,
+        Err(e) => {
+            if clients_required() {
+                panic!("{e} and MOSCULP_REQUIRE_CLIENTS=1");
+            }
+            let _ = writeln!(
+                std::io::stderr(),
+                "SKIPPED: {e} (set MOSCULP_REQUIRE_CLIENTS=1 to fail instead)"
+            );
+            false
+        }
+    }
+}

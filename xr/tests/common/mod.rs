@@ -52,10 +52,15 @@ pub fn loader_present() -> bool {
     }
 }
 
-/// The harness, or `None` (after a notice) when the loader or the layer is missing.
+/// The harness, or `None` (after a notice) when the loader, a renderer or the layer is
+/// missing.
 pub fn harness() -> Option<Harness> {
     if !loader_present() {
         return None;
+    }
+    // The viewer draws every eye through the offscreen renderer (a GPU or Mesa's lavapipe).
+    if let Err(e) = mosculp::render::Renderer::new() {
+        return skip(&e.to_string());
     }
     let layer_dir = std::env::var_os("MOSCULP_XR_LAYER_PATH")
         .map(PathBuf::from)
