@@ -136,10 +136,9 @@ fn check_print(s: &PrintScene, scene: &Scene, profile: &Profile) -> Result<Outco
         .map_or(0.0, |[a, b, c]| (b - a).cross(&(c - a)).norm() / 2.0);
     let thin = wall < WALL_SLACK * profile.min_wall_mm;
     let fab_says = job.report.check("min_wall").expect("a min_wall check");
-    // Known bug 2 (src/fab/thicken_walls.rs): a thin sheet of few, large triangles is
-    // dilated only around the medial points of its samples (vertices and centroids), so
-    // its rim keeps the original thickness; three rounds creep outwards but do not reach
-    // it. The report then says so (min_wall fails), which is required here.
+    // Known bug (rare since issue 3): a wall left a little under the minimum, seen where a
+    // plate base, added after thickening, meets a thickened sheet at a shallow angle. The
+    // report then says so (min_wall fails), which is required here.
     let reported = !fab_says.pass && fab_says.measured < profile.min_wall_mm;
     prop_assert!(
         !thin || (reported && !strict()),
@@ -161,11 +160,13 @@ fn check_print(s: &PrintScene, scene: &Scene, profile: &Profile) -> Result<Outco
     })
 }
 
-/// The share of (scene, profile) runs in which a known bug may show. Measured on 259 scenes
-/// x 3 profiles: 16% thin-and-reported, 1% refused; with thickening off altogether, 40% are
-/// thin. The bound sits between (about 4 standard deviations of the scene sample from
-/// each), so a `fab` that stops thickening fails here although its report would be honest.
-const KNOWN_BUG_SHARE: f64 = 0.28;
+/// The share of (scene, profile) runs in which the known bug (thin walls left after
+/// thickening, reported) may show. Issue 3 (coplanar pieces, coarse triangles sampled at
+/// vertices and centroids only) brought it from 16% (259 scenes x 3 profiles) to 0.26% (2 of
+/// 780 runs; the one shrunk was a plate base meeting a thickened sheet at a shallow angle,
+/// 2% under the minimum). The bound, 2%, is about 8 standard deviations above that, and far
+/// under the 40% thin runs with thickening off, so a `fab` that stops thickening fails here.
+const KNOWN_BUG_SHARE: f64 = 0.02;
 
 #[test]
 fn prepared_print_is_one_solid_in_the_tray_with_the_minimum_wall() {
@@ -191,8 +192,9 @@ fn prepared_print_is_one_solid_in_the_tray_with_the_minimum_wall() {
     );
 }
 
-/// The smallest inputs proptest found for two `fab` bugs, now fixed: a size scaled to fill
-/// the tray refused for one ulp, and a coarse sheet left thin at its rim.
+/// The smallest inputs proptest found for `fab` bugs, now fixed: a size scaled to fill the
+/// tray refused for one ulp, a coarse sheet left thin at its rim, and (issue 3) coarse sheets
+/// whose coplanar thickening pieces left crossing slivers and micrometre walls where they met.
 mod fab_regressions {
     use super::*;
     use crate::generators::Prim;
@@ -229,5 +231,43 @@ mod fab_regressions {
             "thinnest wall {wall} mm\n{}",
             job.report
         );
+    }
+
+    /// Issue 3: the 12 slab pieces of an axis-aligned sheet of 12 triangles had faces in one
+    /// plane; their union left crossing triangles and a 0.001 mm wall (0.378 mm measured
+    /// here) on the J750.
+    #[test]
+    fn a_coarse_sheet_is_thickened_for_the_j750_without_slivers() {
+        let s = PrintScene {
+            prims: vec![Prim::Box(
+                [0.0; 3],
+                [13.676633750857887, 7.166324281377552, 0.42669961604550344],
+                [0.0; 3],
+            )],
+            scale: Some(1.1174879936473436),
+        };
+        let j750 = Profile::builtin("j750").unwrap();
+        assert_eq!(check_print(&s, &s.scene(), &j750).unwrap(), Outcome::Good);
+    }
+
+    /// Issue 3: a turned sheet 0.15 mm thick, scaled down, on every profile.
+    #[test]
+    fn a_turned_very_thin_sheet_is_thickened_on_every_profile() {
+        let s = PrintScene {
+            prims: vec![Prim::Box(
+                [3.0848273968879814, -11.762902015824361, -2.616659731564042],
+                [4.0, 13.652689619308935, 0.15],
+                [2.7985415627924186, 2.7593347068655913, 4.0444231983494525],
+            )],
+            scale: Some(0.7706917305054123),
+        };
+        for name in Profile::builtin_names() {
+            let profile = Profile::builtin(name).unwrap();
+            assert_eq!(
+                check_print(&s, &s.scene(), &profile).unwrap(),
+                Outcome::Good,
+                "{name}"
+            );
+        }
     }
 }

@@ -104,7 +104,8 @@ impl PrintReport {
 /// Checks `mesh_mm` (millimetres, in the tray frame) against `profile`.
 ///
 /// This measures; it changes nothing. Wall thickness is measured by inward ray casts at
-/// every vertex and triangle ([`super::measure_wall_thickness`]). Topology is read from the
+/// every vertex and triangle, and inside triangles longer than the minimum wall
+/// ([`super::measure_wall_thickness`]). Topology is read from the
 /// indices, so a triangle soup (STL as read) should be welded first
 /// ([`Mesh::weld_vertices`]).
 pub fn check(mesh_mm: &Mesh, profile: &Profile) -> PrintReport {

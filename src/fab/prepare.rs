@@ -304,7 +304,7 @@ pub fn prepare_with(
     let mut measured: Option<(Manifold, WallThickness)> = None;
     if options.thicken_walls {
         let mut mesh = to_mesh(&solid);
-        let mut map = thickness_map(&mesh);
+        let mut map = thickness_map(&mesh, profile.min_wall_mm);
         let mut summary = summarise(&map, profile.min_wall_mm);
         wall_before = Some(summary.clone());
         measured = Some((solid.clone(), summary.clone()));
@@ -339,7 +339,7 @@ pub fn prepare_with(
             solid = filled;
             measured = None;
             mesh = to_mesh(&solid);
-            map = thickness_map_near(&mesh, &t.regions, 2.0 * grown);
+            map = thickness_map_near(&mesh, &t.regions, 2.0 * grown, profile.min_wall_mm);
             summary = summarise(&map, profile.min_wall_mm);
             clock.lap("thicken");
         }
@@ -432,7 +432,10 @@ pub fn prepare_with(
     let wall_after = match (reuse, bounds(&solid), bounds(&placed)) {
         (Some((_, w)), Some((a, _)), Some((b, _))) => shifted(w, &(b - a)),
         _ => {
-            let w = summarise(&thickness_map(&mesh), profile.min_wall_mm);
+            let w = summarise(
+                &thickness_map(&mesh, profile.min_wall_mm),
+                profile.min_wall_mm,
+            );
             clock.lap("walls");
             w
         }

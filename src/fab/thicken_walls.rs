@@ -1,7 +1,9 @@
 //! Thickening walls that are thinner than the printer's minimum.
 //!
 //! Thin regions are found by [`super::wall_thickness`]'s inward rays; each thin sample gives a
-//! point of the medial surface (half way through the wall). The medial surface of the thin
+//! point of the medial surface (half way through the wall), and the thin part of the surface
+//! around the sample, moved half way through the wall, is one too ([`patch_points`]), so that
+//! coarse triangles are covered up to their edges. The medial surface of the thin
 //! regions is dilated by a ball of radius `target / 2`: thin triangles are gathered in
 //! connected patches of about `2 * target` across, and each patch gives the convex hull of
 //! balls around its medial points (a rounded slab piece; for a rod, whose medial points fall
@@ -92,7 +94,7 @@ fn ball_directions() -> (Vec<Vector3<f64>>, f64) {
     (v, inradius)
 }
 
-/// One dilation piece: hull of balls around up to four medial points, with a colour.
+/// One dilation piece: hull of balls around medial points, with a colour.
 struct Piece {
     medial: Vec<Point3<f64>>,
     colour: Rgba,
@@ -102,8 +104,8 @@ struct Piece {
 /// `map`): the thin triangles are binned by where their medial points fall, in cubic cells
 /// of side `cell`; within a cell, triangles connected through shared vertices or shared
 /// medial points form one piece (so two sheets that pass through one cell stay apart, while
-/// the two faces of one sheet go together), whose medial points are the thin samples of its
-/// triangles. Piece count thus follows the thin area, not the tessellation.
+/// the two faces of one sheet go together), whose points are its triangles'
+/// [`patch_points`]. Piece count thus follows the thin area, not the tessellation.
 /// Pieces take the colour of their first triangle's first vertex.
 fn pieces(mesh: &Mesh, map: &ThicknessMap, threshold: f64, cell: f64) -> Vec<Piece> {
     let thin = |s: &Sample| s.thickness < threshold && s.thickness.is_finite();
@@ -122,6 +124,7 @@ fn pieces(mesh: &Mesh, map: &ThicknessMap, threshold: f64, cell: f64) -> Vec<Pie
             .iter()
             .map(|&v| &map.vertices[v as usize])
             .chain(std::iter::once(face))
+            .chain(map.interior_of(t).iter().map(|i| &i.sample))
             .filter(|s| thin(s))
             .map(|s| s.medial)
             .collect();
@@ -183,15 +186,10 @@ fn pieces(mesh: &Mesh, map: &ThicknessMap, threshold: f64, cell: f64) -> Vec<Pie
             let mut seen = HashSet::new();
             let mut medial = Vec::new();
             for &t in group {
-                let samples = mesh.triangles[t]
-                    .iter()
-                    .map(|&v| &map.vertices[v as usize])
-                    .chain(std::iter::once(&map.faces[t]));
-                for s in samples.filter(|s| thin(s)) {
-                    let snapped = [s.medial.x, s.medial.y, s.medial.z]
-                        .map(|c| (c / (0.02 * cell)).round() as i64);
+                for q in patch_points(mesh, map, t, &thin) {
+                    let snapped = [q.x, q.y, q.z].map(|c| (c / (0.02 * cell)).round() as i64);
                     if seen.insert(snapped) {
-                        medial.push(s.medial);
+                        medial.push(q);
                     }
                 }
             }
@@ -200,6 +198,143 @@ fn pieces(mesh: &Mesh, map: &ThicknessMap, threshold: f64, cell: f64) -> Vec<Pie
                 colour: colour_of(mesh.triangles[group[0]][0]),
             });
         }
+    }
+    out
+}
+
+/// The points whose balls must be in the piece of thin triangle `t`: the medial points of its
+/// thin samples (a vertex's is its corner moved half way along its own ray), and, on a
+/// triangle longer than the sampling spacing, the sub-triangle around each thin interior
+/// sample moved half the sample's thickness inward along the face normal (a triangle no
+/// longer than the spacing is within it of its samples' medial points already). The
+/// triangle itself is then within
+/// `thickness / 2 < target / 2` of the piece's core everywhere it is thin, so the dilation
+/// swallows it up to its edges (medial points alone leave the rims of coarse triangles, far
+/// from every sample, at their old thickness), and the wall behind it, `thickness` deep, too.
+fn patch_points(
+    mesh: &Mesh,
+    map: &ThicknessMap,
+    t: usize,
+    thin: &impl Fn(&Sample) -> bool,
+) -> Vec<Point3<f64>> {
+    let tri = mesh.triangles[t];
+    let p = tri.map(|v| mesh.positions[v as usize]);
+    let n = (p[1] - p[0])
+        .cross(&(p[2] - p[0]))
+        .try_normalize(0.0)
+        .unwrap_or_else(Vector3::zeros);
+    let inward = |q: &Point3<f64>, s: &Sample| q - n * (0.5 * s.thickness);
+    let mut out = Vec::new();
+    // A vertex's ray runs along its own normal: its medial point is its part moved inward.
+    for &v in &tri {
+        let s = &map.vertices[v as usize];
+        if thin(s) {
+            out.push(s.medial);
+        }
+    }
+    let interior = map.interior_of(t);
+    let face = &map.faces[t];
+    if thin(face) {
+        out.push(face.medial);
+    }
+    for i in interior.iter().filter(|i| thin(&i.sample)) {
+        out.push(i.sample.medial);
+        out.extend(i.corners.iter().map(|q| inward(q, &i.sample)));
+    }
+    out
+}
+
+/// The plane `(unit normal, offset)` that `pts` lie within `tol` of, when they span one (at
+/// least three points, not all within `tol` of a line); the normal's largest component is
+/// positive, so that one plane has one description.
+fn flat_plane(pts: &[Point3<f64>], tol: f64) -> Option<(Vector3<f64>, f64)> {
+    if pts.len() < 3 {
+        return None;
+    }
+    let c = pts.iter().fold(Vector3::zeros(), |a, p| a + p.coords) / pts.len() as f64;
+    let cov = pts.iter().fold(nalgebra::Matrix3::zeros(), |a, p| {
+        let d = p.coords - c;
+        a + d * d.transpose()
+    }) / pts.len() as f64;
+    let eig = nalgebra::SymmetricEigen::new(cov);
+    let mut order = [0usize, 1, 2];
+    order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
+    // Spread along the middle axis: a line of points has no plane.
+    let spread = eig.eigenvalues[order[1]].max(0.0).sqrt();
+    if spread.is_nan() || spread <= tol {
+        return None;
+    }
+    let mut n: Vector3<f64> = eig.eigenvectors.column(order[0]).into_owned();
+    n = n.try_normalize(0.0)?;
+    if n[n.iamax()] < 0.0 {
+        n = -n;
+    }
+    let flat = pts.iter().all(|p| (p.coords - c).dot(&n).abs() <= tol);
+    flat.then(|| (n, n.dot(&c)))
+}
+
+/// Merges pieces that lie flat in one plane (within `tol`) and overlap (their points'
+/// bounds, grown by `reach`, meet) into one piece. Their hulls would otherwise have faces in
+/// one plane, and a boolean of coincident faces leaves slivers, crossing triangles and
+/// walls a micrometre thin where the pieces meet; their union's hull is the same slab.
+fn merge_coplanar(pieces: Vec<Piece>, tol: f64, reach: f64) -> Vec<Piece> {
+    let mut out = Vec::new();
+    let mut by_plane: BTreeMap<[i64; 4], Vec<Piece>> = BTreeMap::new();
+    for p in pieces {
+        match flat_plane(&p.medial, tol) {
+            Some((n, d)) => {
+                let key = [
+                    (n.x * 256.0).round() as i64,
+                    (n.y * 256.0).round() as i64,
+                    (n.z * 256.0).round() as i64,
+                    (d / (4.0 * tol)).round() as i64,
+                ];
+                by_plane.entry(key).or_default().push(p);
+            }
+            None => out.push(p),
+        }
+    }
+    let bounds = |p: &Piece| {
+        p.medial.iter().fold(
+            (
+                Vector3::repeat(f64::INFINITY),
+                Vector3::repeat(f64::NEG_INFINITY),
+            ),
+            |(lo, hi), q| (lo.inf(&q.coords), hi.sup(&q.coords)),
+        )
+    };
+    for group in by_plane.into_values() {
+        let boxes: Vec<_> = group.iter().map(bounds).collect();
+        let mut parent: Vec<usize> = (0..group.len()).collect();
+        fn find(p: &mut [usize], mut i: usize) -> usize {
+            while p[i] != i {
+                p[i] = p[p[i]];
+                i = p[i];
+            }
+            i
+        }
+        for a in 0..group.len() {
+            for b in a + 1..group.len() {
+                let meet = (0..3).all(|k| {
+                    boxes[a].0[k] - reach <= boxes[b].1[k] && boxes[b].0[k] - reach <= boxes[a].1[k]
+                });
+                if meet {
+                    let (x, y) = (find(&mut parent, a), find(&mut parent, b));
+                    parent[x.max(y)] = x.min(y);
+                }
+            }
+        }
+        let mut merged: BTreeMap<usize, Piece> = BTreeMap::new();
+        for (i, p) in group.into_iter().enumerate() {
+            let root = find(&mut parent, i);
+            match merged.get_mut(&root) {
+                Some(m) => m.medial.extend(p.medial),
+                None => {
+                    merged.insert(root, p);
+                }
+            }
+        }
+        out.extend(merged.into_values());
     }
     out
 }
@@ -227,7 +362,11 @@ pub(crate) fn thicken(
 ) -> Option<Thickened> {
     let (dirs, inradius) = ball_directions();
     let radius = 0.5 * target / inradius;
-    let pieces = pieces(mesh, map, threshold, 2.0 * target);
+    let pieces = merge_coplanar(
+        pieces(mesh, map, threshold, 2.0 * target),
+        1e-3 * target,
+        2.0 * radius,
+    );
     if pieces.is_empty() {
         return None;
     }
@@ -293,17 +432,17 @@ mod sheet_tests {
     fn a_thin_sheet_is_grown_to_the_target_and_thick_parts_are_kept() {
         let sheet = box_mesh([0.0, 0.0, 0.0], [20.0, 20.0, 0.3]);
         let solid = import_strict(&sheet, [1.0; 4]);
-        let map = thickness_map(&sheet);
+        let map = thickness_map(&sheet, 1.0);
         let t = thicken(&solid, &sheet, &map, 1.0, 1.1).expect("the sheet is thin");
         let out = to_mesh(&t.solid);
-        let after = summarise(&thickness_map(&out), 1.0);
+        let after = summarise(&thickness_map(&out, 1.0), 1.0);
         assert!(after.passes(), "{after:?}");
         // The slab is about 1.1 thick over 20 x 20 (plus rounded rims).
         let v = t.solid.volume();
         assert!(v > 20.0 * 20.0 * 1.1 && v < 22.0 * 22.0 * 1.2, "{v}");
         // A thick cube is left alone.
         let cube = box_mesh([0.0; 3], [5.0; 3]);
-        let map = thickness_map(&cube);
+        let map = thickness_map(&cube, 1.0);
         assert!(thicken(&import_strict(&cube, [1.0; 4]), &cube, &map, 1.0, 1.1).is_none());
     }
 }

@@ -9,18 +9,93 @@
 
 use crate::mesh::Mesh;
 
+/// Twice the vector area of triangle `t` of `m`.
+fn normal(m: &Mesh, t: &[u32; 3]) -> nalgebra::Vector3<f64> {
+    let [a, b, c] = t.map(|i| m.positions[i as usize]);
+    (b - a).cross(&(c - a))
+}
+
+/// Flips away caps: triangles of less area than `min_area` whose edges are all at least
+/// `max_edge` long (a corner lies almost on the opposite, longest edge, so no short edge can
+/// be collapsed). The longest edge is flipped when the new edge is not in the mesh yet and
+/// both new triangles have at least `min_area` and face the way the neighbour did; the
+/// surface moves by the cap's height only. Returns the caps flipped away.
+fn flip_caps(mesh: &mut Mesh, min_area: f64, max_edge: f64) -> usize {
+    let area = |m: &Mesh, t: &[u32; 3]| 0.5 * normal(m, t).norm();
+    let len = |m: &Mesh, a: u32, b: u32| (m.positions[a as usize] - m.positions[b as usize]).norm();
+    let mut edges: std::collections::HashMap<(u32, u32), usize> =
+        std::collections::HashMap::with_capacity(3 * mesh.triangles.len());
+    for (t, tri) in mesh.triangles.iter().enumerate() {
+        for k in 0..3 {
+            edges.insert((tri[k], tri[(k + 1) % 3]), t);
+        }
+    }
+    let caps: Vec<usize> = (0..mesh.triangles.len())
+        .filter(|&t| area(mesh, &mesh.triangles[t]) < min_area)
+        .collect();
+    let mut flipped = 0;
+    for t in caps {
+        let tri = mesh.triangles[t];
+        if area(mesh, &tri) >= min_area {
+            continue;
+        }
+        // The longest edge a -> b, opposite c.
+        let Some(k) = (0..3).max_by(|&i, &j| {
+            len(mesh, tri[i], tri[(i + 1) % 3]).total_cmp(&len(mesh, tri[j], tri[(j + 1) % 3]))
+        }) else {
+            continue;
+        };
+        let (a, b, c) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
+        if len(mesh, b, c) < max_edge || len(mesh, c, a) < max_edge {
+            continue;
+        }
+        let Some(&s) = edges.get(&(b, a)) else {
+            continue;
+        };
+        let other = mesh.triangles[s];
+        let Some(&d) = other.iter().find(|&&w| w != a && w != b) else {
+            continue;
+        };
+        if d == c || edges.contains_key(&(c, d)) || edges.contains_key(&(d, c)) {
+            continue;
+        }
+        let (n1, n2) = ([c, a, d], [d, b, c]);
+        let facing = normal(mesh, &other);
+        if area(mesh, &n1) < min_area
+            || area(mesh, &n2) < min_area
+            || normal(mesh, &n1).dot(&facing) <= 0.0
+            || normal(mesh, &n2).dot(&facing) <= 0.0
+        {
+            continue;
+        }
+        for tri in [tri, other] {
+            for k in 0..3 {
+                edges.remove(&(tri[k], tri[(k + 1) % 3]));
+            }
+        }
+        mesh.triangles[t] = n1;
+        mesh.triangles[s] = n2;
+        for (i, tri) in [(t, n1), (s, n2)] {
+            for k in 0..3 {
+                edges.insert((tri[k], tri[(k + 1) % 3]), i);
+            }
+        }
+        flipped += 1;
+    }
+    flipped
+}
+
 /// Collapses triangles of `mesh` with less area than `min_area` whose shortest edge is under
-/// `max_edge`; returns how many triangles were removed. Vertices left unused are dropped.
+/// `max_edge`, and flips away those whose edges are all longer (caps, see [`flip_caps`]);
+/// returns how many triangles were removed or flipped away. Vertices left unused are dropped.
 pub(crate) fn collapse_tiny_triangles(mesh: &mut Mesh, min_area: f64, max_edge: f64) -> usize {
-    let area = |m: &Mesh, t: &[u32; 3]| {
-        let [a, b, c] = t.map(|i| m.positions[i as usize]);
-        0.5 * (b - a).cross(&(c - a)).norm()
-    };
+    let flipped = flip_caps(mesh, min_area, max_edge);
+    let area = |m: &Mesh, t: &[u32; 3]| 0.5 * normal(m, t).norm();
     let tiny: Vec<usize> = (0..mesh.triangles.len())
         .filter(|&t| area(mesh, &mesh.triangles[t]) < min_area)
         .collect();
     if tiny.is_empty() {
-        return 0;
+        return flipped;
     }
     let mut fans: Vec<Vec<u32>> = vec![Vec::new(); mesh.positions.len()];
     for (t, tri) in mesh.triangles.iter().enumerate() {
@@ -99,7 +174,7 @@ pub(crate) fn collapse_tiny_triangles(mesh: &mut Mesh, min_area: f64, max_edge: 
         mesh.triangles.retain(|_| !*k.next().unwrap_or(&true));
         mesh.remove_unreferenced_vertices();
     }
-    count
+    count + flipped
 }
 
 #[cfg(test)]
@@ -131,6 +206,54 @@ mod tests {
         assert_eq!(removed, 2, "{:?}", m.triangles);
         assert!(m.is_watertight() && m.is_edge_manifold());
         assert_eq!(m.triangles.len(), 12);
+        assert!((m.signed_volume() - before).abs() < 1e-9);
+        assert!(m.degenerate_triangles(1e-8).is_empty());
+    }
+
+    #[test]
+    fn a_cap_in_a_closed_box_is_flipped_away_and_the_box_stays_closed() {
+        // A vertex a hair off the middle of the top face's diagonal, inside one of its
+        // triangles, which is split into a fan of three: one is a cap with long edges only.
+        let mut m = box_mesh([0.0; 3], [1.0; 3]);
+        let top: Vec<usize> = (0..m.triangles.len())
+            .filter(|&t| {
+                m.triangles[t]
+                    .iter()
+                    .all(|&v| m.positions[v as usize].z == 1.0)
+            })
+            .collect();
+        assert_eq!(top.len(), 2);
+        let [a, b, c] = m.triangles[top[0]];
+        // The diagonal is the edge that the other top triangle shares reversed.
+        let k = (0..3)
+            .find(|&k| {
+                let (u, v) = ([a, b, c][k], [a, b, c][(k + 1) % 3]);
+                m.triangles[top[1]].contains(&u) && m.triangles[top[1]].contains(&v)
+            })
+            .unwrap();
+        let (u, v, w) = ([a, b, c][k], [a, b, c][(k + 1) % 3], [a, b, c][(k + 2) % 3]);
+        let x = *m.triangles[top[1]]
+            .iter()
+            .find(|&&q| q != u && q != v)
+            .unwrap();
+        let (pu, pv, pw) = (
+            m.positions[u as usize],
+            m.positions[v as usize],
+            m.positions[w as usize],
+        );
+        let _ = x;
+        let mid = Point3::from((pu.coords + pv.coords) / 2.0 + (pw - pu).normalize() * 1e-10);
+        m.positions.push(mid);
+        let n = m.positions.len() as u32 - 1;
+        // A fan from the new vertex: u v n is the cap (area ~1e-10, edges ~0.7).
+        m.triangles[top[0]] = [u, v, n];
+        m.triangles.push([v, w, n]);
+        m.triangles.push([w, u, n]);
+        assert!(m.is_watertight(), "{:?}", m.triangles);
+        let before = m.signed_volume();
+        assert_eq!(m.degenerate_triangles(1e-8).len(), 1);
+        assert_eq!(collapse_tiny_triangles(&mut m, 1e-8, 1e-3), 1);
+        assert!(m.is_watertight() && m.is_edge_manifold());
         assert!((m.signed_volume() - before).abs() < 1e-9);
         assert!(m.degenerate_triangles(1e-8).is_empty());
     }

@@ -5,6 +5,12 @@
 //! leaves through is the local thickness there, and the point half way is a sample of the
 //! medial surface, which [`super::thicken_walls`] dilates. Units are those of the mesh
 //! (millimetres for a print job).
+//!
+//! Triangles longer than the sampling spacing (the wall threshold) are also sampled inside:
+//! they are cut into `k x k` similar sub-triangles (`k` from the longest edge over the
+//! spacing, at most [`MAX_SUBDIVISION`]) and a ray is cast along the face normal from each
+//! sub-triangle's centroid, so that a thin spot between a coarse triangle's vertices and
+//! centroid is seen too.
 
 use crate::mesh::Mesh;
 use nalgebra::{Point3, Vector3};
@@ -18,8 +24,22 @@ use serde::Serialize;
 pub enum SampleSite {
     /// At a vertex, along its normal.
     Vertex(u32),
-    /// At a triangle's centroid, along its normal.
+    /// At a point of a triangle (its centroid, or a sub-triangle's centroid of a large
+    /// triangle), along its normal.
     Face(u32),
+}
+
+/// Largest number of cuts of a triangle's edges for its interior samples (so at most
+/// `MAX_SUBDIVISION^2` interior samples per triangle).
+pub(crate) const MAX_SUBDIVISION: usize = 8;
+
+/// One interior sample of a large triangle: the ray from a sub-triangle's centroid.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Interior {
+    /// The sample (its site is the triangle's).
+    pub sample: Sample,
+    /// The sub-triangle's corners, on the surface.
+    pub corners: [Point3<f64>; 3],
 }
 
 /// One inward ray cast.
@@ -43,19 +63,30 @@ pub(crate) struct ThicknessMap {
     pub vertices: Vec<Sample>,
     /// One per triangle.
     pub faces: Vec<Sample>,
+    /// Interior samples per triangle (empty for triangles no longer than the spacing, or
+    /// altogether when nothing was measured).
+    pub interior: Vec<Vec<Interior>>,
 }
 
 impl ThicknessMap {
-    /// Every sample, vertices first.
+    /// Every sample, vertices first, then centroids, then interior samples.
     pub fn samples(&self) -> impl Iterator<Item = &Sample> {
-        self.vertices.iter().chain(&self.faces)
+        self.vertices
+            .iter()
+            .chain(&self.faces)
+            .chain(self.interior.iter().flatten().map(|i| &i.sample))
+    }
+
+    /// The interior samples of triangle `t` (none if it has none).
+    pub fn interior_of(&self, t: usize) -> &[Interior] {
+        self.interior.get(t).map_or(&[], Vec::as_slice)
     }
 }
 
 /// The minimum-wall measurement of a mesh, for the print report (lengths in mm).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct WallThickness {
-    /// Rays cast (vertices plus triangles).
+    /// Rays cast (vertices, triangles, and interior points of large triangles).
     pub samples: usize,
     /// The smallest thickness measured, mm (`None` for an empty mesh).
     pub min_mm: Option<f64>,
@@ -77,9 +108,10 @@ impl WallThickness {
 }
 
 /// Measures the local wall thickness of a closed, outward mesh by inward ray casts (see the
-/// module doc) and compares it with `threshold_mm`.
+/// module doc; triangles longer than `threshold_mm` are sampled inside too) and compares it
+/// with `threshold_mm`.
 pub fn measure_wall_thickness(mesh: &Mesh, threshold_mm: f64) -> WallThickness {
-    summarise(&thickness_map(mesh), threshold_mm)
+    summarise(&thickness_map(mesh, threshold_mm), threshold_mm)
 }
 
 /// Summarises a map against a threshold.
@@ -91,7 +123,7 @@ pub(crate) fn summarise(map: &ThicknessMap, threshold: f64) -> WallThickness {
         .filter(|s| s.thickness.is_finite())
         .min_by(|a, b| a.thickness.total_cmp(&b.thickness));
     WallThickness {
-        samples: map.vertices.len() + map.faces.len(),
+        samples: map.samples().count(),
         min_mm: min.map(|s| s.thickness),
         min_at_mm: min.map(|s| s.surface.coords.into()),
         threshold_mm: threshold,
@@ -138,8 +170,10 @@ const MAX_RESTARTS: usize = 4;
 /// A vertex's ray that leaves through one of the vertex's own triangles (possible only within
 /// a hair of the vertex, where its fan folds: the normal there is an average that points out
 /// of one of them) is continued past that triangle, since no wall is that thin there.
-pub(crate) fn thickness_map(mesh: &Mesh) -> ThicknessMap {
-    thickness_map_where(mesh, |_| true)
+/// Triangles longer than `spacing` get interior samples (none when `spacing` is not positive
+/// and finite).
+pub(crate) fn thickness_map(mesh: &Mesh, spacing: f64) -> ThicknessMap {
+    thickness_map_where(mesh, spacing, |_| true)
 }
 
 /// [`thickness_map`] at the samples within `margin` of one of the boxes `regions` (`(min,
@@ -148,6 +182,7 @@ pub(crate) fn thickness_map_near(
     mesh: &Mesh,
     regions: &[(Point3<f64>, Point3<f64>)],
     margin: f64,
+    spacing: f64,
 ) -> ThicknessMap {
     // Cells of a hash grid that the grown boxes touch.
     let cell = regions
@@ -177,11 +212,45 @@ pub(crate) fn thickness_map_near(
                 .iter()
                 .any(|(lo, hi)| (0..3).all(|k| p[k] >= lo[k] - margin && p[k] <= hi[k] + margin))
     };
-    thickness_map_where(mesh, near)
+    thickness_map_where(mesh, spacing, near)
+}
+
+/// Cuts per edge of a triangle with corners `p` for interior samples at `spacing` (1: none).
+fn subdivision(p: &[Point3<f64>; 3], spacing: f64) -> usize {
+    let longest = (p[1] - p[0])
+        .norm()
+        .max((p[2] - p[1]).norm())
+        .max((p[0] - p[2]).norm());
+    if !(spacing.is_finite() && spacing > 0.0 && longest.is_finite()) {
+        return 1;
+    }
+    ((longest / spacing).ceil() as usize).clamp(1, MAX_SUBDIVISION)
+}
+
+/// The `k * k` similar sub-triangles of a triangle with corners `p` (barycentric grid).
+fn sub_triangles(p: &[Point3<f64>; 3], k: usize) -> Vec<[Point3<f64>; 3]> {
+    let at = |i: usize, j: usize| {
+        let (u, v) = (i as f64 / k as f64, j as f64 / k as f64);
+        Point3::from(p[0].coords * (1.0 - u - v) + p[1].coords * u + p[2].coords * v)
+    };
+    let mut out = Vec::with_capacity(k * k);
+    for i in 0..k {
+        for j in 0..k - i {
+            out.push([at(i, j), at(i + 1, j), at(i, j + 1)]);
+            if i + j + 1 < k {
+                out.push([at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)]);
+            }
+        }
+    }
+    out
 }
 
 /// [`thickness_map`] at the samples whose surface point passes `wanted`.
-fn thickness_map_where(mesh: &Mesh, wanted: impl Fn(&Point3<f64>) -> bool + Sync) -> ThicknessMap {
+fn thickness_map_where(
+    mesh: &Mesh,
+    spacing: f64,
+    wanted: impl Fn(&Point3<f64>) -> bool + Sync,
+) -> ThicknessMap {
     if mesh.triangles.is_empty() || mesh.positions.is_empty() {
         return ThicknessMap::default();
     }
@@ -255,7 +324,33 @@ fn thickness_map_where(mesh: &Mesh, wanted: impl Fn(&Point3<f64>) -> bool + Sync
             )
         })
         .collect();
-    ThicknessMap { vertices, faces }
+    let interior = (0..mesh.triangles.len())
+        .into_par_iter()
+        .map(|i| {
+            let p = mesh.triangles[i].map(|v| mesh.positions[v as usize]);
+            let k = subdivision(&p, spacing);
+            if k < 2 {
+                return Vec::new();
+            }
+            sub_triangles(&p, k)
+                .into_iter()
+                .map(|corners| {
+                    let c = Point3::from(
+                        (corners[0].coords + corners[1].coords + corners[2].coords) / 3.0,
+                    );
+                    Interior {
+                        sample: cast(SampleSite::Face(i as u32), c, fnrm[i]),
+                        corners,
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    ThicknessMap {
+        vertices,
+        faces,
+        interior,
+    }
 }
 
 #[cfg(test)]
@@ -266,7 +361,7 @@ mod tests {
     #[test]
     fn a_slab_measures_its_thickness_at_every_face() {
         let m = box_mesh([0.0, 0.0, 0.0], [20.0, 10.0, 0.3]);
-        let map = thickness_map(&m);
+        let map = thickness_map(&m, f64::INFINITY);
         for s in &map.faces {
             // Faces on the big sides see 0.3; on the rims they see the width or length.
             assert!(s.thickness.is_finite());
@@ -297,13 +392,16 @@ mod tests {
         let w = measure_wall_thickness(&m, 1.0);
         assert!((w.min_mm.unwrap() - 2.0).abs() < 1e-6, "{w:?}");
         assert!(w.passes());
+        // Edges of 2 and 2.83 are cut in 3 at a spacing of 1: 9 interior samples each.
+        assert_eq!(w.samples, 8 + 12 + 12 * 9);
+        let w = summarise(&thickness_map(&m, f64::INFINITY), 1.0);
         assert_eq!(w.samples, 8 + 12);
     }
 
     #[test]
     fn a_rod_measures_twice_its_apothem_with_medial_points_on_the_axis() {
         let m = cylinder(0.2, 0.0, 20.0, 16);
-        let map = thickness_map(&m);
+        let map = thickness_map(&m, f64::INFINITY);
         let apothem = 0.2 * (std::f64::consts::PI / 16.0).cos();
         let w = summarise(&map, 1.0);
         assert!((w.min_mm.unwrap() - 2.0 * apothem).abs() < 1e-6, "{w:?}");
