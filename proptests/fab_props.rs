@@ -161,12 +161,13 @@ fn check_print(s: &PrintScene, scene: &Scene, profile: &Profile) -> Result<Outco
 }
 
 /// The share of (scene, profile) runs in which the known bug (thin walls left after
-/// thickening, reported) may show. Issue 3 (coplanar pieces, coarse triangles sampled at
-/// vertices and centroids only) brought it from 16% (259 scenes x 3 profiles) to 0.26% (2 of
-/// 780 runs; the one shrunk was a plate base meeting a thickened sheet at a shallow angle,
-/// 2% under the minimum). The bound, 2%, is about 8 standard deviations above that, and far
-/// under the 40% thin runs with thickening off, so a `fab` that stops thickening fails here.
-const KNOWN_BUG_SHARE: f64 = 0.02;
+/// thickening, reported) may show. Measured on 260 scenes x 3 profiles (780 runs): 15 thin
+/// before issue 3's fix (coplanar pieces, coarse triangles sampled at vertices and centroids
+/// only), 2 after (0.26%; the one shrunk was a plate base meeting a thickened sheet at a
+/// shallow angle, 2% under the minimum); with thickening off, 40% are thin. The bound, 1%
+/// (8 runs of 780), is 4 standard deviations above the measured share, and the unfixed
+/// thickening (15 runs) or none at all fails it.
+const KNOWN_BUG_SHARE: f64 = 0.01;
 
 #[test]
 fn prepared_print_is_one_solid_in_the_tray_with_the_minimum_wall() {
