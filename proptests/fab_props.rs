@@ -271,4 +271,29 @@ mod fab_regressions {
             );
         }
     }
+
+    /// The smallest run still thin after issue 3 (the known bug above): thickening leaves the
+    /// sheet above the minimum, then the MK4's plate base, added after, meets it at a shallow
+    /// angle and leaves 0.880 mm of a 0.9 mm minimum (reported: min_wall 0.890 mm).
+    #[test]
+    #[ignore = "known bug: a plate base added after thickening can leave a wall 2% under the minimum"]
+    fn a_sheet_over_a_plate_base_keeps_the_mk4_minimum() {
+        let s = PrintScene {
+            prims: vec![
+                Prim::Capsule(
+                    [0.0, 0.0, 3.803721300744839],
+                    [-6.031748857029443, 0.0, 3.803721300744839],
+                    0.44309859204453245,
+                ),
+                Prim::Box(
+                    [0.0, 0.0, 5.51712614808957],
+                    [13.676633750857887, 7.166324281377552, 0.42669961604550344],
+                    [3.535463567531548, 0.10743906485160738, 0.0],
+                ),
+            ],
+            scale: Some(1.1174879936473436),
+        };
+        let mk4 = Profile::builtin("prusa_mk4").unwrap();
+        assert_eq!(check_print(&s, &s.scene(), &mk4).unwrap(), Outcome::Good);
+    }
 }
