@@ -10,55 +10,20 @@
 //! Debian's `assimp-testmodels` (`/usr/share/assimp/models/BVH/01_01.bvh`); without it that
 //! bench is skipped with a notice.
 
+#[path = "../tests/common/shapes.rs"]
+#[allow(dead_code)]
+mod shapes;
+
 use criterion::{criterion_group, criterion_main, Criterion};
 use mosculp::export::{write_3mf, ThreeMfMetadata};
 use mosculp::fab::{min_life_radius, prepare, prepare_with, union_parts, PrepareOptions, Profile};
-use mosculp::mesh::{Mesh, Part, Scene};
+use mosculp::mesh::{Part, Scene};
 use mosculp::sculpt::{sculpt_with, sculpture_bounds, SculptOptions};
 use nalgebra::{Point3, Vector3};
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
-
-fn sphere(c: Point3<f64>, r: f64, rings: usize, segments: usize) -> Mesh {
-    let mut positions = vec![c + Vector3::z() * r];
-    for i in 1..rings {
-        let th = PI * i as f64 / rings as f64;
-        for j in 0..segments {
-            let ph = 2.0 * PI * j as f64 / segments as f64;
-            positions
-                .push(c + Vector3::new(th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()) * r);
-        }
-    }
-    positions.push(c - Vector3::z() * r);
-    let s = positions.len() as u32 - 1;
-    let ring = |i: usize, j: usize| (1 + (i - 1) * segments + j % segments) as u32;
-    let mut triangles = Vec::new();
-    for j in 0..segments {
-        triangles.push([0, ring(1, j), ring(1, j + 1)]);
-    }
-    for i in 1..rings - 1 {
-        for j in 0..segments {
-            let (a, b, c2, d) = (
-                ring(i, j),
-                ring(i, j + 1),
-                ring(i + 1, j),
-                ring(i + 1, j + 1),
-            );
-            triangles.push([a, c2, d]);
-            triangles.push([a, d, b]);
-        }
-    }
-    for j in 0..segments {
-        triangles.push([s, ring(rings - 1, j + 1), ring(rings - 1, j)]);
-    }
-    Mesh {
-        positions,
-        triangles,
-        colors: None,
-    }
-}
 
 /// 200 unit spheres (960 triangles each) along a random walk of 0.8 steps: each overlaps
 /// its neighbours, and the walk crosses itself.
@@ -75,7 +40,7 @@ fn spheres200() -> Scene {
     for i in 0..200 {
         parts.push(Part {
             name: format!("sphere {i}"),
-            mesh: sphere(c, 1.0, 16, 32),
+            mesh: shapes::uv_sphere(c.into(), 1.0, 16, 32),
             color: [i as f32 / 200.0, 0.5, 0.5, 1.0],
         });
         let z: f64 = 2.0 * rnd() - 1.0;

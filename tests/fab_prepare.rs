@@ -8,36 +8,13 @@
 mod common;
 
 use common::facts::{components, signed_volume, winding_number};
-use common::shapes::{box_mesh, uv_sphere};
+use common::shapes::{box_mesh, cylinder, uv_sphere};
 use mosculp::fab::{prepare_with, union_parts, Base, PrepareError, PrepareOptions, Profile};
 use mosculp::mesh::{Mesh, Part, Scene};
 use nalgebra::{Point3, Vector3};
 use std::f64::consts::PI;
 
 // ---------- shapes (metres unless said) ----------
-
-fn cylinder(r: f64, z0: f64, z1: f64, n: usize) -> Mesh {
-    let mut positions = vec![Point3::new(0.0, 0.0, z0), Point3::new(0.0, 0.0, z1)];
-    for j in 0..n {
-        let ph = 2.0 * PI * j as f64 / n as f64;
-        positions.push(Point3::new(r * ph.cos(), r * ph.sin(), z0));
-        positions.push(Point3::new(r * ph.cos(), r * ph.sin(), z1));
-    }
-    let lo = |j: usize| (2 + 2 * (j % n)) as u32;
-    let hi = |j: usize| (3 + 2 * (j % n)) as u32;
-    let mut triangles = Vec::new();
-    for j in 0..n {
-        triangles.push([0, lo(j + 1), lo(j)]);
-        triangles.push([1, hi(j), hi(j + 1)]);
-        triangles.push([lo(j), lo(j + 1), hi(j + 1)]);
-        triangles.push([lo(j), hi(j + 1), hi(j)]);
-    }
-    Mesh {
-        positions,
-        triangles,
-        colors: None,
-    }
-}
 
 fn part(name: &str, mesh: Mesh) -> Part {
     Part {

@@ -411,8 +411,8 @@ impl Welder {
 
 #[cfg(test)]
 mod tests {
-    use super::super::validate::tests::tetra;
     use super::*;
+    use crate::mesh::test_shapes::tetra;
 
     fn p() -> &'static Path {
         Path::new("m.stl")

@@ -138,24 +138,9 @@ pub(crate) fn check_closed_manifold(mesh: &Mesh, path: &Path) -> Result<(), Expo
 }
 
 #[cfg(test)]
-pub(crate) mod tests {
-    use nalgebra::Point3;
-
+mod tests {
     use super::*;
-
-    /// The unit corner tetrahedron, outward (the export modules' test fixture).
-    pub(crate) fn tetra() -> Mesh {
-        Mesh {
-            positions: vec![
-                Point3::new(0.0, 0.0, 0.0),
-                Point3::new(1.0, 0.0, 0.0),
-                Point3::new(0.0, 1.0, 0.0),
-                Point3::new(0.0, 0.0, 1.0),
-            ],
-            triangles: vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]],
-            colors: None,
-        }
-    }
+    use crate::mesh::test_shapes::tetra;
 
     #[test]
     fn tetrahedron_passes_and_its_defects_fail() {

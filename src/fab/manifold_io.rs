@@ -150,7 +150,7 @@ pub(crate) fn bounds(m: &Manifold) -> Option<(Point3<f64>, Point3<f64>)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fab::test_shapes::box_mesh;
+    use crate::mesh::test_shapes::box_mesh;
 
     /// A coloured primitive united with an imported coloured mesh keeps both colours, opaque
     /// (the engine's property count once read as xyz + xyzrgba gave alphas of 0.01).

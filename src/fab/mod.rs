@@ -36,8 +36,6 @@ mod prepare;
 mod print_scale;
 mod profile;
 mod self_intersections;
-#[cfg(test)]
-mod test_shapes;
 mod thicken_walls;
 mod tiny_triangles;
 mod union_parts;

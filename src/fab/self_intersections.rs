@@ -143,7 +143,7 @@ mod tests {
 
     #[test]
     fn two_overlapping_boxes_cross_where_their_faces_meet() {
-        use crate::fab::test_shapes::box_mesh;
+        use crate::mesh::test_shapes::box_mesh;
         let a = box_mesh([0.0; 3], [2.0; 3]);
         let b = box_mesh([1.0, 0.5, 0.5], [3.0, 1.5, 1.5]);
         let mut m = a.clone();

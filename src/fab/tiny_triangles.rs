@@ -180,7 +180,7 @@ pub(crate) fn collapse_tiny_triangles(mesh: &mut Mesh, min_area: f64, max_edge: 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fab::test_shapes::box_mesh;
+    use crate::mesh::test_shapes::box_mesh;
     use nalgebra::Point3;
 
     #[test]

@@ -250,7 +250,7 @@ pub fn union_parts(parts: &[Part]) -> Result<Mesh, PrepareError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fab::test_shapes::{box_mesh, uv_sphere};
+    use crate::mesh::test_shapes::{box_mesh, uv_sphere};
 
     fn part(mesh: Mesh) -> Part {
         Part {

@@ -33,6 +33,8 @@ mod marching_cubes_table;
 mod metrics;
 mod smooth;
 mod solid;
+#[cfg(test)]
+pub(crate) mod test_shapes;
 mod topology;
 mod transform;
 mod weld;

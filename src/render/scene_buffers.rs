@@ -134,20 +134,8 @@ fn vertex_normals(mesh: &Mesh) -> Vec<Vector3<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::mesh::test_shapes::tetra;
     use crate::mesh::Part;
-
-    fn tetra() -> Mesh {
-        Mesh {
-            positions: vec![
-                Point3::new(0.0, 0.0, 0.0),
-                Point3::new(1.0, 0.0, 0.0),
-                Point3::new(0.0, 1.0, 0.0),
-                Point3::new(0.0, 0.0, 1.0),
-            ],
-            triangles: vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
-            colors: None,
-        }
-    }
 
     fn scene(mesh: Mesh) -> Scene {
         Scene {

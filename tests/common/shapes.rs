@@ -8,6 +8,9 @@
 //! - [`tetra`]: the unit corner tetrahedron (volume 1/6).
 //! - [`uv_sphere`] and [`capsule`]: latitude-longitude tessellations (poles as single
 //!   vertices), low-poly enough for property tests.
+//! - [`cylinder`]: a closed cylinder along z (a rod).
+//!
+//! Self-contained (no other `common` module), so benches include it too.
 
 use std::f64::consts::PI;
 
@@ -154,6 +157,31 @@ fn capsule_between(a: Point3<f64>, b: Point3<f64>, r: f64, rings: usize, segment
             triangles.push([up[j], down[j], down[k]]);
             triangles.push([up[j], down[k], up[k]]);
         }
+    }
+    Mesh {
+        positions,
+        triangles,
+        colors: None,
+    }
+}
+
+/// A closed cylinder of `radius` along z from `z0` to `z1` with `segments` sides, outward:
+/// `2 + 2 * segments` vertices, `4 * segments` triangles.
+pub fn cylinder(radius: f64, z0: f64, z1: f64, segments: usize) -> Mesh {
+    let mut positions = vec![Point3::new(0.0, 0.0, z0), Point3::new(0.0, 0.0, z1)];
+    for j in 0..segments {
+        let ph = 2.0 * PI * j as f64 / segments as f64;
+        positions.push(Point3::new(radius * ph.cos(), radius * ph.sin(), z0));
+        positions.push(Point3::new(radius * ph.cos(), radius * ph.sin(), z1));
+    }
+    let lo = |j: usize| (2 + 2 * (j % segments)) as u32;
+    let hi = |j: usize| (3 + 2 * (j % segments)) as u32;
+    let mut triangles = Vec::new();
+    for j in 0..segments {
+        triangles.push([0, lo(j + 1), lo(j)]);
+        triangles.push([1, hi(j), hi(j + 1)]);
+        triangles.push([lo(j), lo(j + 1), hi(j + 1)]);
+        triangles.push([lo(j), hi(j + 1), hi(j)]);
     }
     Mesh {
         positions,

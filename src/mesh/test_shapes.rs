@@ -1,4 +1,5 @@
-//! Closed, outward test meshes with known measures (tests only).
+//! Closed, outward test meshes with known measures, shared by the unit tests of every stage
+//! (tests only).
 
 use crate::mesh::Mesh;
 use nalgebra::Point3;
@@ -95,6 +96,20 @@ pub(crate) fn cylinder(radius: f64, z0: f64, z1: f64, segments: usize) -> Mesh {
     Mesh {
         positions,
         triangles,
+        colors: None,
+    }
+}
+
+/// The unit corner tetrahedron (volume 1/6), outward.
+pub(crate) fn tetra() -> Mesh {
+    Mesh {
+        positions: vec![
+            Point3::new(0.0, 0.0, 0.0),
+            Point3::new(1.0, 0.0, 0.0),
+            Point3::new(0.0, 1.0, 0.0),
+            Point3::new(0.0, 0.0, 1.0),
+        ],
+        triangles: vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]],
         colors: None,
     }
 }
