@@ -24,7 +24,8 @@
 //!
 //! Files: `profile.rs` (printer profiles), `manifold_io.rs` (engine bridge),
 //! `union_parts.rs`, `orient_place.rs`, `print_scale.rs`, `wall_thickness.rs`,
-//! `thicken_walls.rs`, `connect_parts.rs`, `tiny_triangles.rs`, `self_intersections.rs`,
+//! `thicken_walls.rs`, `walls_after_change.rs`, `connect_parts.rs`, `tiny_triangles.rs`,
+//! `self_intersections.rs`,
 //! `check.rs` (report), `prepare.rs` (pipeline), `error.rs`.
 
 mod check;
@@ -40,6 +41,7 @@ mod thicken_walls;
 mod tiny_triangles;
 mod union_parts;
 mod wall_thickness;
+mod walls_after_change;
 
 pub use check::{check, Check, PrintReport, StageTime, DEGENERATE_AREA_MM2};
 pub use error::PrepareError;

@@ -13,7 +13,10 @@ use super::print_scale::{room, scale_for};
 use super::thicken_walls::thicken;
 use super::tiny_triangles::collapse_tiny_triangles;
 use super::union_parts::{import_part, signed_volume, union_all, union_into};
-use super::wall_thickness::{summarise, thickness_map, thickness_map_near, WallThickness};
+use super::wall_thickness::{
+    summarise, summarise_samples, thickness_map, thickness_map_near, ThicknessMap, WallThickness,
+};
+use super::walls_after_change::{changed_triangles, Walls};
 use super::{PrepareError, Profile};
 use crate::mesh::{Mesh, Scene, Solid};
 use manifold_rust::linalg::Vec3;
@@ -300,15 +303,23 @@ pub fn prepare_with(
     // 4. Thicken thin walls. Adding material only lengthens the inward rays of the surface
     // that stays, so after a round only the surface near its pieces is measured again.
     let mut wall_before: Option<WallThickness> = None;
-    // The full measurement of the solid as it is now, while nothing has changed it.
-    let mut measured: Option<(Manifold, WallThickness)> = None;
+    // The wall samples of the solid as it is now, while they are still valid for it.
+    let mut measured: Option<Walls> = None;
     if options.thicken_walls {
         let mut mesh = to_mesh(&solid);
-        let mut map = thickness_map(&mesh, profile.min_wall_mm);
-        let mut summary = summarise(&map, profile.min_wall_mm);
+        let first_map = thickness_map(&mesh, profile.min_wall_mm);
+        // The map of the last round, near its pieces.
+        let mut latest: Option<ThicknessMap> = None;
+        let mut summary = summarise(&first_map, profile.min_wall_mm);
         wall_before = Some(summary.clone());
-        measured = Some((solid.clone(), summary.clone()));
+        measured = Some(Walls {
+            samples: first_map.samples().copied().collect(),
+        });
         clock.lap("walls");
+        // Every region any round changed, and the widest margin a round measured around its
+        // regions again.
+        let mut changed = Vec::new();
+        let mut changed_margin = 0.0;
         for round in 0..options.max_thicken_rounds {
             if summary.passes() {
                 break;
@@ -316,7 +327,8 @@ pub fn prepare_with(
             // What is still thin after a round is mostly where its pieces only just met the
             // surface; later rounds grow by more, so that they swallow those spots.
             let grown = target_wall * (1.0 + 0.5 * round as f64);
-            let Some(t) = thicken(&solid, &mesh, &map, profile.min_wall_mm, grown) else {
+            let map = latest.as_ref().unwrap_or(&first_map);
+            let Some(t) = thicken(&solid, &mesh, map, profile.min_wall_mm, grown) else {
                 break;
             };
             engine_ok(&t.solid, "thickening")?;
@@ -337,11 +349,18 @@ pub fn prepare_with(
                 }
             ));
             solid = filled;
-            measured = None;
             mesh = to_mesh(&solid);
-            map = thickness_map_near(&mesh, &t.regions, 2.0 * grown, profile.min_wall_mm);
+            let map = thickness_map_near(&mesh, &t.regions, 2.0 * grown, profile.min_wall_mm);
             summary = summarise(&map, profile.min_wall_mm);
+            latest = Some(map);
+            changed.extend(t.regions);
+            changed_margin = 2.0 * grown;
             clock.lap("thicken");
+        }
+        if !changed.is_empty() {
+            measured = measured
+                .map(|w| w.after_change(&mesh, &changed, changed_margin, profile.min_wall_mm));
+            clock.lap("walls");
         }
     }
     // 5. Join floating components.
@@ -398,8 +417,9 @@ pub fn prepare_with(
     // 6. Place on the tray.
     let (placed, _) = place(&solid, &Matrix3::identity(), &tray);
     engine_ok(&placed, "placement")?;
+    let placed_mesh = to_mesh(&placed);
     let (mut mesh, cavities, slivers) =
-        drop_cavities_and_slivers(to_mesh(&placed), profile.min_feature_mm);
+        drop_cavities_and_slivers(placed_mesh.clone(), profile.min_feature_mm);
     // Tiny triangles (a few ten-thousandths of a mm across) that the booleans leave where
     // surfaces cross near a vertex would become zero-area facets in a float STL.
     let tiny = collapse_tiny_triangles(&mut mesh, DEGENERATE_AREA_MM2, 0.1 * profile.layer_min_mm);
@@ -425,21 +445,27 @@ pub fn prepare_with(
         ));
     }
     clock.lap("place");
-    // The walls measured before thickening still hold when nothing has changed since but
-    // the placement (a translation).
-    let reuse =
-        measured.filter(|(m, _)| cavities + slivers == 0 && m.num_tri() == mesh.triangles.len());
-    let wall_after = match (reuse, bounds(&solid), bounds(&placed)) {
-        (Some((_, w)), Some((a, _)), Some((b, _))) => shifted(w, &(b - a)),
-        _ => {
-            let w = summarise(
-                &thickness_map(&mesh, profile.min_wall_mm),
+    // The walls measured before (or after thickening) still hold, moved with the solid,
+    // except near what the clean-up changed; after a base or struts they are measured anew.
+    let walls_after = match (measured, bounds(&solid), bounds(&placed)) {
+        (Some(w), Some((a, _)), Some((b, _))) => {
+            let changed = changed_triangles(&placed_mesh, &mesh);
+            w.shifted(&(b - a)).after_change(
+                &mesh,
+                &changed,
                 profile.min_wall_mm,
-            );
-            clock.lap("walls");
-            w
+                profile.min_wall_mm,
+            )
         }
+        _ => Walls {
+            samples: thickness_map(&mesh, profile.min_wall_mm)
+                .samples()
+                .copied()
+                .collect(),
+        },
     };
+    let wall_after = summarise_samples(walls_after.samples.iter(), profile.min_wall_mm);
+    clock.lap("walls");
     let mut report = check_with_wall(&mesh, profile, wall_after);
     clock.lap("check");
     report.wall_before = wall_before;
@@ -524,20 +550,6 @@ fn drop_cavities_and_slivers(mesh: Mesh, min_feature_mm: f64) -> (Mesh, usize, u
     out.triangles.retain(|_| *k.next().unwrap_or(&false));
     out.remove_unreferenced_vertices();
     (out, cavities, slivers)
-}
-
-/// `w` with its points moved by `by` (mm).
-fn shifted(mut w: WallThickness, by: &Vector3<f64>) -> WallThickness {
-    let mv = |p: &mut [f64; 3]| {
-        for k in 0..3 {
-            p[k] += by[k];
-        }
-    };
-    if let Some(p) = &mut w.min_at_mm {
-        mv(p);
-    }
-    w.thin_at_mm.iter_mut().for_each(mv);
-    w
 }
 
 fn plural(n: usize) -> &'static str {

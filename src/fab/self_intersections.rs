@@ -29,19 +29,18 @@ pub(crate) fn triangles_cross(a: &[Point3<f64>; 3], b: &[Point3<f64>; 3], tol: f
     let eb = [b[1] - b[0], b[2] - b[1], b[0] - b[2]];
     let na = ea[0].cross(&ea[1]);
     let nb = eb[0].cross(&eb[1]);
-    let mut axes: Vec<Vector3<f64>> = Vec::with_capacity(17);
-    axes.push(na);
-    axes.push(nb);
-    for u in &ea {
-        for v in &eb {
-            axes.push(u.cross(v));
+    // The 17 candidate separating axes, on the stack (this runs for millions of pairs).
+    let mut axes = [Vector3::zeros(); 17];
+    axes[0] = na;
+    axes[1] = nb;
+    for (k, u) in ea.iter().enumerate() {
+        for (l, v) in eb.iter().enumerate() {
+            axes[2 + 3 * k + l] = u.cross(v);
         }
     }
-    for u in &ea {
-        axes.push(na.cross(u));
-    }
-    for v in &eb {
-        axes.push(nb.cross(v));
+    for k in 0..3 {
+        axes[11 + k] = na.cross(&ea[k]);
+        axes[14 + k] = nb.cross(&eb[k]);
     }
     for axis in axes {
         let Some(axis) = axis.try_normalize(1e-300) else {

@@ -12,12 +12,13 @@
 //! sub-triangle's centroid, so that a thin spot between a coarse triangle's vertices and
 //! centroid is seen too.
 
-use crate::mesh::Mesh;
+use crate::mesh::{Aabb, Mesh};
 use nalgebra::{Point3, Vector3};
 use parry3d_f64::query::{Ray, RayCullingMode};
 use parry3d_f64::shape::TriMesh;
 use rayon::prelude::*;
 use serde::Serialize;
+use std::collections::HashMap;
 
 /// Where one thickness sample was taken.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -70,7 +71,7 @@ pub(crate) struct ThicknessMap {
 
 impl ThicknessMap {
     /// Every sample, vertices first, then centroids, then interior samples.
-    pub fn samples(&self) -> impl Iterator<Item = &Sample> {
+    pub fn samples(&self) -> impl Iterator<Item = &Sample> + Clone {
         self.vertices
             .iter()
             .chain(&self.faces)
@@ -116,14 +117,25 @@ pub fn measure_wall_thickness(mesh: &Mesh, threshold_mm: f64) -> WallThickness {
 
 /// Summarises a map against a threshold.
 pub(crate) fn summarise(map: &ThicknessMap, threshold: f64) -> WallThickness {
-    let mut thin: Vec<&Sample> = map.samples().filter(|s| s.thickness < threshold).collect();
+    summarise_samples(map.samples(), threshold)
+}
+
+/// Summarises samples (of one surface, from one map or several) against a threshold.
+pub(crate) fn summarise_samples<'a>(
+    samples: impl Iterator<Item = &'a Sample> + Clone,
+    threshold: f64,
+) -> WallThickness {
+    let mut thin: Vec<&Sample> = samples
+        .clone()
+        .filter(|s| s.thickness < threshold)
+        .collect();
     thin.sort_by(|a, b| a.thickness.total_cmp(&b.thickness));
-    let min = map
-        .samples()
+    let min = samples
+        .clone()
         .filter(|s| s.thickness.is_finite())
         .min_by(|a, b| a.thickness.total_cmp(&b.thickness));
     WallThickness {
-        samples: map.samples().count(),
+        samples: samples.count(),
         min_mm: min.map(|s| s.thickness),
         min_at_mm: min.map(|s| s.surface.coords.into()),
         threshold_mm: threshold,
@@ -173,46 +185,131 @@ const MAX_RESTARTS: usize = 4;
 /// Triangles longer than `spacing` get interior samples (none when `spacing` is not positive
 /// and finite).
 pub(crate) fn thickness_map(mesh: &Mesh, spacing: f64) -> ThicknessMap {
-    thickness_map_where(mesh, spacing, |_| true)
+    thickness_map_where(mesh, spacing, None, |_| true)
+}
+
+/// How far (in walls of the threshold) the rays of [`thickness_map_near`] look: a wall at
+/// least this thick counts as thick (its thickness is not needed), so only the triangles
+/// within this reach of the regions take part.
+pub(crate) const NEAR_REACH_WALLS: f64 = 4.0;
+
+/// Axis-aligned boxes `(min, max)` grown by a margin, binned in a hash grid so that a point
+/// or a box is tested against the few boxes of its cells only.
+pub(crate) struct Regions<'a> {
+    boxes: &'a [(Point3<f64>, Point3<f64>)],
+    margin: f64,
+    cell: f64,
+    /// The boxes (indices) whose grown extent touches each cell.
+    cells: HashMap<[i64; 3], Vec<u32>>,
+}
+
+impl<'a> Regions<'a> {
+    /// The `boxes` grown by `margin` (mesh units).
+    pub fn new(boxes: &'a [(Point3<f64>, Point3<f64>)], margin: f64) -> Self {
+        let cell = boxes
+            .iter()
+            .map(|(lo, hi)| (hi - lo).max())
+            .fold(0.0, f64::max)
+            .max(margin)
+            .max(f64::MIN_POSITIVE);
+        let mut regions = Regions {
+            boxes,
+            margin,
+            cell,
+            cells: HashMap::new(),
+        };
+        let mut cells: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
+        for (i, (lo, hi)) in boxes.iter().enumerate() {
+            regions.any_cell(lo, hi, margin, |c| {
+                cells.entry(c).or_default().push(i as u32);
+                false
+            });
+        }
+        regions.cells = cells;
+        regions
+    }
+
+    /// Calls `f` on the cells that the box `[lo, hi]` grown by `grow` touches, until it
+    /// returns `true`; returns whether it did.
+    fn any_cell(
+        &self,
+        lo: &Point3<f64>,
+        hi: &Point3<f64>,
+        grow: f64,
+        mut f: impl FnMut([i64; 3]) -> bool,
+    ) -> bool {
+        let g = Vector3::repeat(grow);
+        let (a, b) = (self.key(&(lo - g)), self.key(&(hi + g)));
+        for i in a[0]..=b[0] {
+            for j in a[1]..=b[1] {
+                for k in a[2]..=b[2] {
+                    if f([i, j, k]) {
+                        return true;
+                    }
+                }
+            }
+        }
+        false
+    }
+
+    fn key(&self, p: &Point3<f64>) -> [i64; 3] {
+        [p.x, p.y, p.z].map(|c| (c / self.cell).floor() as i64)
+    }
+
+    /// The boxes binned in `cell`.
+    fn in_cell(&self, cell: [i64; 3]) -> impl Iterator<Item = &(Point3<f64>, Point3<f64>)> {
+        self.cells
+            .get(&cell)
+            .into_iter()
+            .flatten()
+            .map(|&i| &self.boxes[i as usize])
+    }
+
+    /// Whether `p` lies in one of the grown boxes.
+    pub fn contains(&self, p: &Point3<f64>) -> bool {
+        let m = self.margin;
+        self.in_cell(self.key(p))
+            .any(|(lo, hi)| (0..3).all(|k| p[k] >= lo[k] - m && p[k] <= hi[k] + m))
+    }
+
+    /// Whether the box `[lo, hi]` overlaps one of the grown boxes.
+    pub fn overlaps(&self, lo: &Point3<f64>, hi: &Point3<f64>) -> bool {
+        let m = self.margin;
+        // The cells hold the grown boxes: the query box's own cells are enough.
+        self.any_cell(lo, hi, 0.0, |c| {
+            self.in_cell(c)
+                .any(|(a, b)| (0..3).all(|k| lo[k] <= b[k] + m && hi[k] >= a[k] - m))
+        })
+    }
 }
 
 /// [`thickness_map`] at the samples within `margin` of one of the boxes `regions` (`(min,
-/// max)`) only; the others are left unmeasured (infinitely thick).
+/// max)`) only; the others are left unmeasured (infinitely thick). Rays look
+/// [`NEAR_REACH_WALLS`] times `spacing` far: a wall thicker than that is reported as
+/// infinitely thick, and only the triangles within that reach are cast against, so the cost
+/// follows the regions, not the mesh.
 pub(crate) fn thickness_map_near(
     mesh: &Mesh,
     regions: &[(Point3<f64>, Point3<f64>)],
     margin: f64,
     spacing: f64,
 ) -> ThicknessMap {
-    // Cells of a hash grid that the grown boxes touch.
-    let cell = regions
-        .iter()
-        .map(|(lo, hi)| (hi - lo).max())
-        .fold(0.0, f64::max)
-        .max(margin)
-        .max(f64::MIN_POSITIVE);
-    let key = |p: &Point3<f64>| [p.x, p.y, p.z].map(|c| (c / cell).floor() as i64);
-    let mut cells = std::collections::HashSet::new();
-    for (lo, hi) in regions {
-        let (a, b) = (
-            key(&(lo - Vector3::repeat(margin))),
-            key(&(hi + Vector3::repeat(margin))),
-        );
-        for i in a[0]..=b[0] {
-            for j in a[1]..=b[1] {
-                for k in a[2]..=b[2] {
-                    cells.insert([i, j, k]);
-                }
-            }
-        }
+    let reach = NEAR_REACH_WALLS * spacing;
+    if !(reach.is_finite() && reach > 0.0) {
+        let at = Regions::new(regions, margin);
+        return thickness_map_where(mesh, spacing, None, |p| at.contains(p));
     }
-    let near = |p: &Point3<f64>| {
-        cells.contains(&key(p))
-            && regions
-                .iter()
-                .any(|(lo, hi)| (0..3).all(|k| p[k] >= lo[k] - margin && p[k] <= hi[k] + margin))
-    };
-    thickness_map_where(mesh, spacing, near)
+    let at = Regions::new(regions, margin);
+    let around = Regions::new(regions, margin + reach);
+    let p = &mesh.positions;
+    let within: Vec<u32> = (0..mesh.triangles.len() as u32)
+        .into_par_iter()
+        .filter(|&t| {
+            let [a, b, c] = mesh.triangles[t as usize].map(|v| p[v as usize]);
+            around.overlaps(&a.inf(&b).inf(&c), &a.sup(&b).sup(&c))
+        })
+        .collect();
+    thickness_map_where(mesh, spacing, Some((&within, reach)), |p| at.contains(p))
 }
 
 /// Cuts per edge of a triangle with corners `p` for interior samples at `spacing` (1: none).
@@ -245,22 +342,41 @@ fn sub_triangles(p: &[Point3<f64>; 3], k: usize) -> Vec<[Point3<f64>; 3]> {
     out
 }
 
-/// [`thickness_map`] at the samples whose surface point passes `wanted`.
+/// [`thickness_map`] at the samples whose surface point passes `wanted`. With `reach =
+/// Some((triangles, length))`, rays are cast against those triangles only and no further
+/// than `length`: the caller guarantees that every triangle within `length` of a wanted
+/// sample is among them.
 fn thickness_map_where(
     mesh: &Mesh,
     spacing: f64,
+    reach: Option<(&[u32], f64)>,
     wanted: impl Fn(&Point3<f64>) -> bool + Sync,
 ) -> ThicknessMap {
     if mesh.triangles.is_empty() || mesh.positions.is_empty() {
         return ThicknessMap::default();
     }
-    let Ok(tri) = TriMesh::new(mesh.positions.clone(), mesh.triangles.clone()) else {
-        return ThicknessMap::default();
-    };
-    let n_tris = mesh.triangles.len() as u32;
-    let aabb = tri.local_aabb();
-    let diag = (aabb.maxs - aabb.mins).norm();
+    let diag = Aabb::from_points(&mesh.positions).map_or(0.0, |b| b.diagonal());
     let eps = 1e-7 * diag.max(1e-12);
+    // The triangles rays are cast against (by their index in `mesh`), and how far.
+    let (cast_against, max_ray): (Vec<u32>, f64) = match reach {
+        Some((t, length)) => (t.to_vec(), length.min(2.0 * diag)),
+        None => ((0..mesh.triangles.len() as u32).collect(), 2.0 * diag),
+    };
+    // No triangle in reach: every sample is thick (left unmeasured).
+    let tri = match cast_against.is_empty() {
+        true => None,
+        false => match TriMesh::new(
+            mesh.positions.clone(),
+            cast_against
+                .iter()
+                .map(|&t| mesh.triangles[t as usize])
+                .collect(),
+        ) {
+            Ok(tri) => Some(tri),
+            Err(_) => return ThicknessMap::default(),
+        },
+    };
+    let n_tris = cast_against.len() as u32;
     let (vn, fnrm) = normals(mesh);
     let fan = |v: u32, t: u32| mesh.triangles[t as usize].contains(&v);
     let cast = |site: SampleSite, surface: Point3<f64>, n: Vector3<f64>| {
@@ -270,6 +386,9 @@ fn thickness_map_where(
             thickness: f64::INFINITY,
             medial: surface,
         };
+        let Some(tri) = &tri else {
+            return none;
+        };
         if n == Vector3::zeros() || !wanted(&surface) {
             return none;
         }
@@ -278,13 +397,15 @@ fn thickness_map_where(
         let mut t = f64::INFINITY;
         for _ in 0..=MAX_RESTARTS {
             let ray = Ray::new(from, -n);
-            let Some(hit) =
-                tri.cast_local_ray_with_culling(&ray, 2.0 * diag, RayCullingMode::IgnoreFrontfaces)
-            else {
+            let Some(hit) = tri.cast_local_ray_with_culling(
+                &ray,
+                max_ray - travelled,
+                RayCullingMode::IgnoreFrontfaces,
+            ) else {
                 break;
             };
             let face = match hit.feature {
-                parry3d_f64::shape::FeatureId::Face(f) => f % n_tris,
+                parry3d_f64::shape::FeatureId::Face(f) => cast_against[(f % n_tris) as usize],
                 _ => u32::MAX,
             };
             travelled += hit.time_of_impact;
