@@ -8,6 +8,8 @@
 //! transparency and specularity. [`turntable()`] renders N views around the scene;
 //! [`write_png`], [`write_png_sequence`] and [`write_gif`] save them; [`stick_figures()`]
 //! turns poses into a scene of bones and joints for checking a motion before sculpting.
+//! [`Billboard`]s put flat pictures into a prepared scene's view (unlit, see-through,
+//! depth-tested), such as lines of text rasterised by [`text_image()`].
 //!
 //! The renderer needs no display and no GPU: on a CPU-only machine it runs on Mesa's software
 //! Vulkan driver (lavapipe). When no adapter is found, [`RenderError::NoAdapter`] says which
@@ -21,8 +23,10 @@
 //! sources), [`camera`] (views and framing), [`lighting`] (where the lights go), `gpu`
 //! (adapter and device), `scene_buffers` (meshes to vertex buffers), `renderer` (the passes),
 //! `shaders/scene.wgsl`, [`turntable`](mod@turntable), [`output`] (PNG and GIF),
-//! [`stick_figures`](mod@stick_figures).
+//! [`stick_figures`](mod@stick_figures), `billboards` (textured quads after the scene,
+//! `shaders/billboard.wgsl`), [`text_image`](mod@text_image) (text to a picture).
 
+mod billboards;
 pub mod camera;
 mod gpu;
 pub mod lighting;
@@ -33,10 +37,12 @@ mod renderer;
 mod scene_buffers;
 pub mod stick_figures;
 pub mod style;
+pub mod text_image;
 pub mod turntable;
 
 use std::path::PathBuf;
 
+pub use billboards::{Billboard, BillboardTexture};
 pub use camera::{Projection, View, ViewDirection};
 pub use image::RgbaImage;
 pub use lighting::Lights;
@@ -46,6 +52,7 @@ pub use prepared::PreparedScene;
 pub use renderer::Renderer;
 pub use stick_figures::{skeleton_segments, stick_figures, Segment, StickFigureOptions};
 pub use style::{Background, Floor, Style};
+pub use text_image::{text_image, text_image_with, TextImageOptions};
 pub use turntable::{turntable, turntable_with};
 
 use crate::mesh::Scene;

@@ -5,6 +5,7 @@
 
 use image::RgbaImage;
 
+use super::billboards::Billboard;
 use super::camera::{Camera, View};
 use super::gpu::Gpu;
 use super::renderer::{GpuScene, Renderer};
@@ -79,7 +80,23 @@ impl Renderer {
         camera: &Camera,
         options: &RenderOptions,
     ) -> Result<RgbaImage, RenderError> {
+        self.render_camera_with(scene, camera, options, &[])
+    }
+
+    /// [`Renderer::render_camera`], then `billboards` (in the scene's coordinates) over the
+    /// scene: unlit, alpha blended and hidden where the scene is nearer (see
+    /// [`Billboard`]).
+    ///
+    /// # Errors
+    /// As [`Renderer::render_camera`].
+    pub fn render_camera_with(
+        &self,
+        scene: &PreparedScene,
+        camera: &Camera,
+        options: &RenderOptions,
+        billboards: &[Billboard<'_>],
+    ) -> Result<RgbaImage, RenderError> {
         self.check(&View::default(), &scene.style, options)?;
-        self.draw(&scene.gpu, camera, &scene.style, options)
+        self.draw(&scene.gpu, camera, &scene.style, options, billboards)
     }
 }

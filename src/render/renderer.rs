@@ -16,6 +16,7 @@ use image::RgbaImage;
 use nalgebra::{Matrix4, Point3, Vector3};
 use wgpu::util::DeviceExt;
 
+use super::billboards::{Billboard, BILLBOARD_VERTEX_FLOATS};
 use super::camera::{bounds, Camera, CameraProjection, View};
 use super::gpu::{self, Gpu};
 use super::lighting::{place_lights, PlacedLight};
@@ -42,6 +43,9 @@ pub struct Renderer {
     main_layout: wgpu::PipelineLayout,
     shadow_sampler: wgpu::Sampler,
     linear_sampler: wgpu::Sampler,
+    billboard_shader: wgpu::ShaderModule,
+    billboard_group_layout: wgpu::BindGroupLayout,
+    billboard_layout: wgpu::PipelineLayout,
     pipelines: Mutex<HashMap<PipelineKey, Arc<wgpu::RenderPipeline>>>,
 }
 
@@ -68,6 +72,10 @@ enum PipelineKey {
         faces: Faces,
         /// Culling of opaque draws (see-through ones cull by [`Faces`]).
         cull: Cull,
+    },
+    /// Textured quads after the scene ([`super::billboards`]).
+    Billboard {
+        samples: u32,
     },
 }
 
@@ -103,6 +111,7 @@ enum Target {
 
 /// Everything that differs between the renderer's pipelines.
 struct PipelineSpec<'a> {
+    module: &'a wgpu::ShaderModule,
     vs: &'a str,
     fs: Option<&'a str>,
     buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
@@ -244,9 +253,43 @@ impl Renderer {
             min_filter: wgpu::FilterMode::Linear,
             ..Default::default()
         });
+        let billboard_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("billboard.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("shaders/billboard.wgsl").into()),
+        });
+        let billboard_group_layout =
+            device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("billboard"),
+                entries: &[
+                    wgpu::BindGroupLayoutEntry {
+                        binding: 0,
+                        visibility: wgpu::ShaderStages::FRAGMENT,
+                        ty: wgpu::BindingType::Texture {
+                            sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                            view_dimension: wgpu::TextureViewDimension::D2,
+                            multisampled: false,
+                        },
+                        count: None,
+                    },
+                    wgpu::BindGroupLayoutEntry {
+                        binding: 1,
+                        visibility: wgpu::ShaderStages::FRAGMENT,
+                        ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                        count: None,
+                    },
+                ],
+            });
+        let billboard_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("billboard"),
+            bind_group_layouts: &[Some(&billboard_group_layout)],
+            immediate_size: 0,
+        });
         Ok(Renderer {
             gpu,
             shader,
+            billboard_shader,
+            billboard_group_layout,
+            billboard_layout,
             globals_layout,
             textures_layout,
             shadow_layout,
@@ -296,7 +339,7 @@ impl Renderer {
         self.check(view, style, options)?;
         let gpu_scene = self.upload(scene, style)?;
         let camera = view.frame(&gpu_scene.positions, aspect(options));
-        self.draw(&gpu_scene, &camera, style, options)
+        self.draw(&gpu_scene, &camera, style, options, &[])
     }
 
     /// Validates the settings against each other and the device.
@@ -399,8 +442,30 @@ impl Renderer {
                 operation: wgpu::BlendOperation::Add,
             },
         });
+        let billboard_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x2];
+        let billboard_buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: (BILLBOARD_VERTEX_FLOATS * 4) as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &billboard_attrs,
+        })];
         let spec = match key {
+            PipelineKey::Billboard { samples } => PipelineSpec {
+                module: &self.billboard_shader,
+                vs: "vs_billboard",
+                fs: Some("fs_billboard"),
+                buffers: &billboard_buffers,
+                layout: &self.billboard_layout,
+                samples,
+                format: Some(COLOR_FORMAT),
+                blend: alpha_blend,
+                cull: None,
+                // Tested against the scene, written by nothing after it.
+                depth_write: false,
+                compare: wgpu::CompareFunction::LessEqual,
+                bias: wgpu::DepthBiasState::default(),
+            },
             PipelineKey::Shadow { cull } => PipelineSpec {
+                module: &self.shader,
                 vs: "vs_shadow",
                 fs: None,
                 buffers: &object_buffers,
@@ -418,6 +483,7 @@ impl Renderer {
                 },
             },
             PipelineKey::Depth { target, cull } => PipelineSpec {
+                module: &self.shader,
                 vs: "vs_object",
                 fs: None,
                 buffers: &object_buffers,
@@ -434,6 +500,7 @@ impl Renderer {
                 bias: wgpu::DepthBiasState::default(),
             },
             PipelineKey::Background { samples } => PipelineSpec {
+                module: &self.shader,
                 vs: "vs_background",
                 fs: Some("fs_background"),
                 buffers: &[],
@@ -447,6 +514,7 @@ impl Renderer {
                 bias: wgpu::DepthBiasState::default(),
             },
             PipelineKey::Floor { samples } => PipelineSpec {
+                module: &self.shader,
                 vs: "vs_floor",
                 fs: Some("fs_floor"),
                 buffers: &[],
@@ -478,6 +546,7 @@ impl Renderer {
                     Faces::TransparentCcw => (alpha_blend, Some(wgpu::Face::Back), false),
                 };
                 PipelineSpec {
+                    module: &self.shader,
                     vs: "vs_object",
                     fs: Some("fs_object"),
                     buffers: &object_buffers,
@@ -506,7 +575,7 @@ impl Renderer {
                 label: Some(spec.vs),
                 layout: Some(spec.layout),
                 vertex: wgpu::VertexState {
-                    module: &self.shader,
+                    module: spec.module,
                     entry_point: Some(spec.vs),
                     compilation_options: Default::default(),
                     buffers: spec.buffers,
@@ -529,7 +598,7 @@ impl Renderer {
                     ..Default::default()
                 },
                 fragment: spec.fs.map(|entry| wgpu::FragmentState {
-                    module: &self.shader,
+                    module: spec.module,
                     entry_point: Some(entry),
                     compilation_options: Default::default(),
                     targets: &targets,
@@ -648,13 +717,34 @@ impl Renderer {
         );
     }
 
-    /// Draws an uploaded scene from a framed camera.
+    /// The bind group of a billboard picture.
+    pub(crate) fn billboard_group(&self, view: &wgpu::TextureView) -> wgpu::BindGroup {
+        self.gpu
+            .device
+            .create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("billboard"),
+                layout: &self.billboard_group_layout,
+                entries: &[
+                    wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: wgpu::BindingResource::TextureView(view),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: wgpu::BindingResource::Sampler(&self.linear_sampler),
+                    },
+                ],
+            })
+    }
+
+    /// Draws an uploaded scene from a framed camera, then `billboards` over it.
     pub(crate) fn draw(
         &self,
         scene: &GpuScene,
         camera: &Camera,
         style: &Style,
         options: &RenderOptions,
+        billboards: &[Billboard<'_>],
     ) -> Result<RgbaImage, RenderError> {
         let device = &self.gpu.device;
         let (w, h) = (options.width, options.height);
@@ -754,6 +844,18 @@ impl Renderer {
         let depth_view = self
             .texture("depth", (w, h, 1), samples, DEPTH_FORMAT, att)
             .create_view(&Default::default());
+
+        let billboard_vertices = (!billboards.is_empty()).then(|| {
+            let mut v = Vec::with_capacity(billboards.len() * 6 * BILLBOARD_VERTEX_FLOATS);
+            for b in billboards {
+                b.vertices(camera, &mut v);
+            }
+            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("billboards"),
+                contents: bytemuck::cast_slice(&v),
+                usage: wgpu::BufferUsages::VERTEX,
+            })
+        });
 
         let mut encoder = device.create_command_encoder(&Default::default());
         let (closed_n, all_n) = (scene.closed_index_count, scene.index_count);
@@ -926,6 +1028,16 @@ impl Renderer {
             if !opaque {
                 object(&mut pass, Faces::TransparentCw);
                 object(&mut pass, Faces::TransparentCcw);
+            }
+            // Last, over the scene and through its depth: unlit, see-through pictures.
+            if let Some(buffer) = &billboard_vertices {
+                pass.set_pipeline(&self.pipeline(PipelineKey::Billboard { samples }));
+                pass.set_vertex_buffer(0, buffer.slice(..));
+                for (i, b) in billboards.iter().enumerate() {
+                    pass.set_bind_group(0, &b.texture.group, &[]);
+                    let first = 6 * i as u32;
+                    pass.draw(first..first + 6, 0..1);
+                }
             }
         }
 

@@ -61,7 +61,7 @@ pub fn turntable_with(
         .map(|f| {
             let mut f = *f;
             f.half_height = half_height;
-            renderer.draw(&gpu_scene, &f.camera(distance), style, options)
+            renderer.draw(&gpu_scene, &f.camera(distance), style, options, &[])
         })
         .collect()
 }

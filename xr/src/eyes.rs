@@ -1,14 +1,20 @@
 //! Each eye's picture through `mosculp::render`: the eye pose and field of view become a
 //! [`Camera`] in the sculpture's own coordinates (the model transform is folded into the
-//! camera, so the scene is uploaded once per change of what is shown, not per frame).
+//! camera, so the scene is uploaded once per change of what is shown, not per frame), and
+//! the panel, when shown, as a billboard over the scene (its picture made again only when
+//! its lines change).
 
 use std::sync::Arc;
 
 use mosculp::mesh::Scene;
 use mosculp::render::camera::{Camera, CameraProjection};
-use mosculp::render::{PreparedScene, RenderError, RenderOptions, Renderer, RgbaImage, Style};
+use mosculp::render::{
+    text_image, Billboard, BillboardTexture, PreparedScene, RenderError, RenderOptions,
+    Renderer, RgbaImage, Style,
+};
 use nalgebra::{Isometry3, Similarity3, Vector3};
 
+use crate::panel::PanelQuad;
 use crate::scene::ViewerScene;
 
 /// Near and far clipping distances in the stage, metres.
@@ -57,6 +63,26 @@ pub struct EyeRenderer {
     uploaded: Option<(Vec<usize>, PreparedScene)>,
     /// Uploads so far (one per change of the shown parts).
     pub uploads: usize,
+    /// The panel's lines and their picture on the device.
+    panel: Option<(Vec<String>, BillboardTexture)>,
+    /// Panel pictures made so far (one per change of its lines).
+    pub panel_pictures: usize,
+}
+
+/// The billboard that draws a stage-space panel quad with a camera of [`eye_camera`] (in
+/// the sculpture's own coordinates, placed by `model`).
+pub fn panel_billboard<'a>(
+    quad: &PanelQuad,
+    model: &Similarity3<f64>,
+    texture: &'a BillboardTexture,
+) -> Billboard<'a> {
+    let inv = model.inverse();
+    Billboard {
+        texture,
+        centre: inv * quad.centre,
+        half_right: inv.transform_vector(&quad.half_right),
+        half_up: inv.transform_vector(&quad.half_up),
+    }
 }
 
 impl EyeRenderer {
@@ -91,7 +117,29 @@ impl EyeRenderer {
             },
             uploaded: None,
             uploads: 0,
+            panel: None,
+            panel_pictures: 0,
         }
+    }
+
+    /// Makes the panel's picture of `lines` (and uploads it) unless it already shows them;
+    /// returns its size in pixels (width, height), for [`crate::panel::panel_quad`].
+    pub fn panel_picture(&mut self, lines: &[String]) -> (u32, u32) {
+        match &mut self.panel {
+            Some((shown, texture)) if shown.as_slice() == lines => return texture.size(),
+            Some((shown, texture)) => {
+                let picture = text_image(lines);
+                self.renderer.update_billboard_texture(texture, &picture);
+                *shown = lines.to_vec();
+            }
+            None => {
+                let picture = text_image(lines);
+                let texture = self.renderer.billboard_texture(&picture);
+                self.panel = Some((lines.to_vec(), texture));
+            }
+        }
+        self.panel_pictures += 1;
+        self.panel.as_ref().map_or((0, 0), |p| p.1.size())
     }
 
     /// The adapter in use.
@@ -109,6 +157,22 @@ impl EyeRenderer {
         visible: &[usize],
         model: &Similarity3<f64>,
         eyes: &[EyeView],
+    ) -> Result<Vec<RgbaImage>, RenderError> {
+        self.render_with_panel(scene, visible, model, eyes, None)
+    }
+
+    /// [`EyeRenderer::render`], with the panel's last picture ([`EyeRenderer::panel_picture`])
+    /// on `panel` (stage metres) when given.
+    ///
+    /// # Errors
+    /// As [`EyeRenderer::render`].
+    pub fn render_with_panel(
+        &mut self,
+        scene: &ViewerScene,
+        visible: &[usize],
+        model: &Similarity3<f64>,
+        eyes: &[EyeView],
+        panel: Option<&PanelQuad>,
     ) -> Result<Vec<RgbaImage>, RenderError> {
         if visible.is_empty() {
             return Ok(Vec::new());
@@ -128,11 +192,15 @@ impl EyeRenderer {
             return Ok(Vec::new());
         };
         let aspect = self.options.width as f64 / self.options.height as f64;
+        let billboards: Vec<Billboard<'_>> = match (panel, &self.panel) {
+            (Some(quad), Some((_, texture))) => vec![panel_billboard(quad, model, texture)],
+            _ => Vec::new(),
+        };
         eyes.iter()
             .map(|eye| {
                 let camera = eye_camera(eye, model, aspect);
                 self.renderer
-                    .render_camera(prepared, &camera, &self.options)
+                    .render_camera_with(prepared, &camera, &self.options, &billboards)
             })
             .collect()
     }

@@ -1,12 +1,17 @@
 //! The panel beside the sculpture: title, key timing, part groups (shown or hidden, the
 //! selected one marked) and the deviation figures of a volumes comparison report.
 //!
-//! The panel is a model (lines of text) that the frame loop shows; the deviation figures
-//! come from the JSON report `mosculp volumes --compare ... --json` prints (a
+//! The panel is a model (lines of text, [`panel_lines`]) that the frame loop draws in the
+//! headset through the library's renderer, as a picture of the lines
+//! ([`mosculp::render::text_image`], made again only when the lines change) on a quad
+//! ([`panel_quad`]) that floats just above the left controller, turned to face the head.
+//! The deviation figures come from the JSON report `mosculp volumes --compare ... --json` prints (a
 //! `ComparisonReport`: `parts[].name`, `parts[].overall.max_outside`, `.mean_outside`,
 //! `.fraction_outside` and the same per key in `parts[].keys[]`).
 
 use std::path::{Path, PathBuf};
+
+use nalgebra::{Isometry3, Point3, Vector3};
 
 use crate::interaction::{ComparisonView, Viewer};
 use crate::scene::ViewerScene;
@@ -144,6 +149,86 @@ pub fn panel_lines(
     lines
 }
 
+/// Size of one panel picture pixel in the stage, metres: a 24-pixel line is 12 mm tall,
+/// about 1.5 degrees at a held controller's 0.45 m from the eyes (easily read; a 56-column
+/// line is 0.3 m wide).
+pub const PANEL_M_PER_PX: f64 = 0.0005;
+
+/// Gap between the left grip and the panel's bottom edge, metres.
+pub const PANEL_ABOVE_GRIP_M: f64 = 0.06;
+
+/// Where the panel floats when the left hand is not tracked: this far ahead of the head
+/// (horizontally) and this far below the eyes, metres.
+pub const PANEL_UNTRACKED_M: (f64, f64) = (0.6, 0.2);
+
+/// A quad in the stage (metres, Z-up): `centre ± half_right ± half_up`, the picture's top
+/// edge along `centre + half_up`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PanelQuad {
+    /// Centre, metres.
+    pub centre: Point3<f64>,
+    /// Centre to the middle of the right edge, metres.
+    pub half_right: Vector3<f64>,
+    /// Centre to the middle of the top edge, metres.
+    pub half_up: Vector3<f64>,
+}
+
+impl PanelQuad {
+    /// Centre, half right and half up as arrays (for the run summary's JSON).
+    pub fn to_arrays(&self) -> [[f64; 3]; 3] {
+        [
+            self.centre.coords.into(),
+            self.half_right.into(),
+            self.half_up.into(),
+        ]
+    }
+}
+
+/// Where the panel goes for a picture of `picture_px` (width, height) pixels.
+///
+/// It rides just above the left controller's grip ([`PANEL_ABOVE_GRIP_M`]), upright and
+/// turned to face `head` (the point between the eyes). Why there: a coach walks around the
+/// sculpture and stops anywhere, so a panel fixed beside the sculpture would often be seen
+/// edge-on, from behind or hidden by it; held in the off hand like a clipboard it is
+/// readable from everywhere, raised when wanted and lowered out of the view otherwise,
+/// and the right hand stays free for the group buttons. Untracked left hand: ahead of and
+/// below the eyes ([`PANEL_UNTRACKED_M`], along `head_forward` made horizontal).
+pub fn panel_quad(
+    left_grip: Option<&Isometry3<f64>>,
+    head: &Point3<f64>,
+    head_forward: &Vector3<f64>,
+    picture_px: (u32, u32),
+) -> PanelQuad {
+    let half_w = picture_px.0 as f64 * PANEL_M_PER_PX / 2.0;
+    let half_h = picture_px.1 as f64 * PANEL_M_PER_PX / 2.0;
+    let centre = match left_grip {
+        Some(grip) => {
+            Point3::from(grip.translation.vector) + Vector3::z() * (PANEL_ABOVE_GRIP_M + half_h)
+        }
+        None => {
+            let ahead = Vector3::new(head_forward.x, head_forward.y, 0.0)
+                .try_normalize(1e-9)
+                .unwrap_or_else(Vector3::y);
+            head + ahead * PANEL_UNTRACKED_M.0 - Vector3::z() * PANEL_UNTRACKED_M.1
+        }
+    };
+    // Upright, facing the head: looking from the head, right = forward x Z.
+    let toward_panel = centre - head;
+    let right = toward_panel
+        .cross(&Vector3::z())
+        .try_normalize(1e-9)
+        .unwrap_or_else(Vector3::x);
+    let up = right
+        .cross(&toward_panel)
+        .try_normalize(1e-9)
+        .unwrap_or_else(Vector3::z);
+    PanelQuad {
+        centre,
+        half_right: right * half_w,
+        half_up: up * half_h,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -189,5 +274,24 @@ mod tests {
             "right hand: 12 cm outside at most, mean 3 cm, 40% of samples outside; 5 cm at this key"
         );
         assert!(parse_report(&serde_json::json!({"x": 1})).is_none());
+    }
+
+    #[test]
+    fn panel_floats_above_the_left_grip_facing_the_head() {
+        let head = Point3::new(0.0, 0.0, 1.6);
+        let grip = Isometry3::translation(-0.2, 0.4, 1.0);
+        let q = panel_quad(Some(&grip), &head, &Vector3::y(), (600, 200));
+        assert!((q.half_right.norm() - 0.15).abs() < 1e-12);
+        assert!((q.half_up.norm() - 0.05).abs() < 1e-12);
+        // Bottom edge 6 cm above the grip.
+        assert!((q.centre.z - q.half_up.z - (1.0 + PANEL_ABOVE_GRIP_M)).abs() < 0.01);
+        // Faces the head: both edges are square to the line of sight, right is to the
+        // viewer's right (+X when looking along +Y) and up is up.
+        let sight = (q.centre - head).normalize();
+        assert!(sight.dot(&q.half_right).abs() < 1e-12 && sight.dot(&q.half_up).abs() < 1e-12);
+        assert!(q.half_right.x > 0.0 && q.half_up.z > 0.0);
+        // Untracked: ahead of the head, below the eyes.
+        let q = panel_quad(None, &head, &Vector3::new(0.0, 1.0, -1.0), (600, 200));
+        assert!((q.centre - Point3::new(0.0, 0.6, 1.4)).norm() < 1e-12);
     }
 }

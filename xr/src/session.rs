@@ -22,7 +22,7 @@ use mosculp::render::{Renderer, RgbaImage};
 
 use crate::eyes::{eye_camera, EyeRenderer, EyeView};
 use crate::interaction::{FrameInput, ScaleMode, Viewer, ViewerEvent};
-use crate::panel::{panel_lines, PartDeviation};
+use crate::panel::{panel_lines, panel_quad, PartDeviation};
 use crate::scene::ViewerScene;
 
 /// The runtimes a user can install, for the message when none is found.
@@ -196,6 +196,11 @@ pub struct RunSummary {
     pub eye_images: Vec<PathBuf>,
     /// The last drawn eyes: pose (column-major 4x4, Z-up stage) and field of view.
     pub last_eyes: Vec<(Vec<f64>, [f64; 4])>,
+    /// The panel in the last drawn eyes, when it was shown: its lines and its quad (centre,
+    /// half right, half up; Z-up stage metres, see [`crate::panel::panel_quad`]).
+    pub last_panel: Option<(Vec<String>, [[f64; 3]; 3])>,
+    /// Panel pictures made (one per change of its lines while shown).
+    pub panel_pictures: usize,
 }
 
 fn matrix(m: &Similarity3<f64>) -> Vec<f64> {
@@ -680,6 +685,8 @@ fn drive<G: xr::Graphics, P: Present<G>>(
         panel: Vec::new(),
         eye_images: Vec::new(),
         last_eyes: Vec::new(),
+        last_panel: None,
+        panel_pictures: 0,
     };
     let mut event_buffer = xr::EventDataBuffer::new();
     let mut running = false;
@@ -823,9 +830,34 @@ fn drive<G: xr::Graphics, P: Present<G>>(
                     eyes.insert(r)
                 }
             };
+            // The panel's lines are made only on drawn frames; its picture only when they
+            // change.
+            let panel = viewer.panel_visible.then(|| {
+                let lines = panel_lines(scene, &viewer, &options.deviations);
+                let size = renderer.panel_picture(&lines);
+                let n = eye_views.len().max(1) as f64;
+                let head = nalgebra::Point3::from(
+                    eye_views
+                        .iter()
+                        .map(|e| e.pose.translation.vector)
+                        .sum::<nalgebra::Vector3<f64>>()
+                        / n,
+                );
+                let forward = eye_views[0].pose.rotation * nalgebra::Vector3::y();
+                let quad = panel_quad(input.hands[0].pose.as_ref(), &head, &forward, size);
+                (lines, quad)
+            });
             images = renderer
-                .render(scene, &visible, &viewer.model, &eye_views)
+                .render_with_panel(
+                    scene,
+                    &visible,
+                    &viewer.model,
+                    &eye_views,
+                    panel.as_ref().map(|p| &p.1),
+                )
                 .map_err(XrError::Render)?;
+            summary.panel_pictures = renderer.panel_pictures;
+            summary.last_panel = panel.map(|(lines, quad)| (lines, quad.to_arrays()));
             eyes_time += t0.elapsed();
             summary.rendered_frames += 1;
             summary.last_eyes = eye_views
