@@ -283,8 +283,11 @@ mod tests {
         let q = panel_quad(Some(&grip), &head, &Vector3::y(), (600, 200));
         assert!((q.half_right.norm() - 0.15).abs() < 1e-12);
         assert!((q.half_up.norm() - 0.05).abs() < 1e-12);
-        // Bottom edge 6 cm above the grip.
-        assert!((q.centre.z - q.half_up.z - (1.0 + PANEL_ABOVE_GRIP_M)).abs() < 0.01);
+        // The bottom edge is at least 6 cm above the grip (more as it tilts back to face
+        // the head), and the panel's centre right above it.
+        let bottom = q.centre.z - q.half_up.z;
+        assert!(bottom >= 1.0 + PANEL_ABOVE_GRIP_M - 1e-12 && bottom < 1.0 + 0.07 + 0.05);
+        assert_eq!((q.centre.x, q.centre.y), (-0.2, 0.4));
         // Faces the head: both edges are square to the line of sight, right is to the
         // viewer's right (+X when looking along +Y) and up is up.
         let sight = (q.centre - head).normalize();

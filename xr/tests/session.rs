@@ -6,7 +6,8 @@ mod common;
 use mosculp::export::{write_glb, GlbMetadata};
 use mosculp::mesh::Scene;
 use mosculp::render::{Renderer, RgbaImage, Style};
-use mosculp_xr::eyes::{eye_camera, EyeView};
+use mosculp_xr::eyes::{eye_camera, panel_billboard, EyeView};
+use mosculp_xr::panel::PanelQuad;
 use nalgebra::{Isometry3, Matrix4, Similarity3, Translation3, UnitQuaternion, Vector3};
 
 /// Head looking 40 degrees down; right hand grabs at frame 50, moves 10 cm right and 10 cm
@@ -202,8 +203,19 @@ fn scripted_session(graphics: &str) {
         shadow_map_size: 1024,
         ..mosculp::render::RenderOptions::with_size(96, 96)
     };
+    // The panel is shown (the default): drawn in the reference too, from its lines and quad.
+    let (lines, quad): (Vec<String>, [[f64; 3]; 3]) =
+        serde_json::from_value(s["last_panel"].clone()).expect("the panel was drawn");
+    assert_eq!(lines[0], "test volumes");
+    let texture = renderer.billboard_texture(&mosculp::render::text_image(&lines));
+    let quad = PanelQuad {
+        centre: quad[0].into(),
+        half_right: quad[1].into(),
+        half_up: quad[2].into(),
+    };
+    let billboard = panel_billboard(&quad, &model, &texture);
     let reference: RgbaImage = renderer
-        .render_camera(&prepared, &camera, &options)
+        .render_camera_with(&prepared, &camera, &options, &[billboard])
         .unwrap();
     let diff = left
         .pixels()
