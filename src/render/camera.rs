@@ -285,6 +285,21 @@ pub enum CameraProjection {
         /// Half the picture height, metres.
         half_height: f64,
     },
+    /// Perspective with a frustum that need not be centred on the view axis, as a headset's
+    /// eyes have: the angles of the picture's four edges from the axis, radians in
+    /// `(-pi/2, pi/2)` (OpenXR's `XrFovf`), `left < right` and `down < up`. The camera's
+    /// `aspect` is not used (the angles fix the shape); the picture should have the
+    /// frustum's shape, `(tan right - tan left) / (tan up - tan down)`, for square pixels.
+    OffAxis {
+        /// Left edge, radians (negative when left of the axis).
+        left: f64,
+        /// Right edge, radians.
+        right: f64,
+        /// Top edge, radians.
+        up: f64,
+        /// Bottom edge, radians (negative when below the axis).
+        down: f64,
+    },
 }
 
 /// A framed camera: position, orthonormal basis, projection and depth range (metres).
@@ -300,7 +315,8 @@ pub struct Camera {
     pub forward: Vector3<f64>,
     /// Projection.
     pub projection: CameraProjection,
-    /// Width / height of the picture.
+    /// Width / height of the picture (not used by [`CameraProjection::OffAxis`], whose
+    /// angles give the shape).
     pub aspect: f64,
     /// Near clipping distance, metres.
     pub near: f64,
@@ -347,6 +363,32 @@ impl Camera {
                     0.0,
                     t,
                     0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    f / (n - f),
+                    n * f / (n - f),
+                    0.0,
+                    0.0,
+                    -1.0,
+                    0.0,
+                )
+            }
+            CameraProjection::OffAxis {
+                left,
+                right,
+                up,
+                down,
+            } => {
+                let (l, r, u, d) = (left.tan(), right.tan(), up.tan(), down.tan());
+                Matrix4::new(
+                    2.0 / (r - l),
+                    0.0,
+                    (r + l) / (r - l),
+                    0.0,
+                    0.0,
+                    2.0 / (u - d),
+                    (u + d) / (u - d),
                     0.0,
                     0.0,
                     0.0,
@@ -628,6 +670,59 @@ mod tests {
         // Side view (azimuth 90 degrees) looks from +X towards -X.
         let (_, _, f) = basis(FRAC_PI_2, 0.0);
         assert!((f + Vector3::x()).norm() < 1e-12);
+    }
+
+    #[test]
+    fn off_axis_edges_land_on_the_picture_edges() {
+        let (left, right, up, down) = (-0.9, 0.6, 0.7, -1.0);
+        let cam = Camera {
+            eye: Point3::new(1.0, 2.0, 3.0),
+            right: Vector3::x(),
+            up: Vector3::z(),
+            forward: Vector3::y(),
+            projection: CameraProjection::OffAxis {
+                left,
+                right,
+                up,
+                down,
+            },
+            aspect: 123.0, // unused
+            near: 0.1,
+            far: 50.0,
+        };
+        // A point at angle `a` right of the axis and `b` above it, 4 m ahead.
+        let at = |a: f64, b: f64| {
+            let p = cam.eye + 4.0 * (Vector3::y() + a.tan() * Vector3::x() + b.tan() * Vector3::z());
+            cam.project(&p).unwrap()
+        };
+        for (p, x, y) in [
+            (at(left, up), -1.0, 1.0),
+            (at(right, down), 1.0, -1.0),
+            (at(0.5 * (left + right), 0.0), f64::NAN, 0.0),
+        ] {
+            if !x.is_nan() {
+                assert!((p.x - x).abs() < 1e-12, "{p:?}");
+            }
+            assert!((p.y - y).abs() < 1e-12, "{p:?}");
+            assert!(p.z > 0.0 && p.z < 1.0);
+        }
+        // Symmetric angles give the symmetric perspective.
+        let sym = Camera {
+            projection: CameraProjection::OffAxis {
+                left: -0.5,
+                right: 0.5,
+                up: 0.5,
+                down: -0.5,
+            },
+            ..cam
+        };
+        let per = Camera {
+            projection: CameraProjection::Perspective { fov_y: 1.0 },
+            aspect: 1.0,
+            ..cam
+        };
+        let d = sym.projection_matrix() - per.projection_matrix();
+        assert!(d.abs().max() < 1e-12);
     }
 
     #[test]

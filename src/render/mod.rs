@@ -24,7 +24,8 @@
 //! (adapter and device), `scene_buffers` (meshes to vertex buffers), `renderer` (the passes),
 //! `shaders/scene.wgsl`, [`turntable`](mod@turntable), [`output`] (PNG and GIF),
 //! [`stick_figures`](mod@stick_figures), `billboards` (textured quads after the scene,
-//! `shaders/billboard.wgsl`), [`text_image`](mod@text_image) (text to a picture).
+//! `shaders/billboard.wgsl`), [`text_image`](mod@text_image) (text to a picture), `targets`
+//! (render targets kept between draws of one size).
 
 mod billboards;
 pub mod camera;
@@ -37,6 +38,7 @@ mod renderer;
 mod scene_buffers;
 pub mod stick_figures;
 pub mod style;
+mod targets;
 pub mod text_image;
 pub mod turntable;
 

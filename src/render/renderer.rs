@@ -22,12 +22,13 @@ use super::gpu::{self, Gpu};
 use super::lighting::{place_lights, PlacedLight};
 use super::scene_buffers::{self, SceneBuffers, VERTEX_FLOATS};
 use super::style::{Background, Floor, Style};
+use super::targets::{Targets, TargetsKey};
 use super::{RenderError, RenderOptions};
 use crate::mesh::Scene;
 
-const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
-const REFLECTION_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
-const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+pub(super) const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+pub(super) const REFLECTION_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+pub(super) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
 /// A device with the renderer's shaders and pipelines; reusable for many pictures.
 ///
@@ -43,6 +44,8 @@ pub struct Renderer {
     main_layout: wgpu::PipelineLayout,
     shadow_sampler: wgpu::Sampler,
     linear_sampler: wgpu::Sampler,
+    /// Render targets kept between draws ([`super::targets`]).
+    pub(super) targets: Mutex<Vec<Targets>>,
     billboard_shader: wgpu::ShaderModule,
     billboard_group_layout: wgpu::BindGroupLayout,
     billboard_layout: wgpu::PipelineLayout,
@@ -296,6 +299,7 @@ impl Renderer {
             main_layout,
             shadow_sampler,
             linear_sampler,
+            targets: Mutex::new(Vec::new()),
             pipelines: Mutex::new(HashMap::new()),
         })
     }
@@ -608,7 +612,7 @@ impl Renderer {
             })
     }
 
-    fn texture(
+    pub(super) fn texture(
         &self,
         label: &str,
         size: (u32, u32, u32),
@@ -793,57 +797,34 @@ impl Renderer {
             })
             .collect();
 
-        // Targets.
-        let att = wgpu::TextureUsages::RENDER_ATTACHMENT;
-        let shadow_size = if shadows { options.shadow_map_size } else { 16 };
-        let shadow_tex = self.texture(
-            "shadow maps",
-            (shadow_size, shadow_size, 3),
-            1,
-            DEPTH_FORMAT,
-            att | wgpu::TextureUsages::TEXTURE_BINDING,
-        );
-        let shadow_all = shadow_tex.create_view(&wgpu::TextureViewDescriptor {
-            dimension: Some(wgpu::TextureViewDimension::D2Array),
-            ..Default::default()
-        });
+        // Targets, kept between draws of the same size.
         // The reflection is blurred on the floor anyway: half resolution is enough.
-        let (rw, rh) = if glossy {
+        let reflection = if glossy {
             (w.div_ceil(2), h.div_ceil(2))
         } else {
             (1, 1)
         };
-        let refl_tex = self.texture(
-            "reflection",
-            (rw, rh, 1),
-            1,
-            REFLECTION_FORMAT,
-            att | wgpu::TextureUsages::TEXTURE_BINDING,
-        );
-        let refl_view = refl_tex.create_view(&Default::default());
-        let dummy_tex = self.texture(
-            "no reflection",
-            (1, 1, 1),
-            1,
-            REFLECTION_FORMAT,
-            wgpu::TextureUsages::TEXTURE_BINDING,
-        );
-        let dummy_view = dummy_tex.create_view(&Default::default());
-        let resolved = self.texture(
-            "picture",
-            (w, h, 1),
-            1,
-            COLOR_FORMAT,
-            att | wgpu::TextureUsages::COPY_SRC,
-        );
-        let resolved_view = resolved.create_view(&Default::default());
-        let msaa_view = (samples > 1).then(|| {
-            self.texture("picture msaa", (w, h, 1), samples, COLOR_FORMAT, att)
-                .create_view(&Default::default())
+        let targets = self.take_targets(TargetsKey {
+            size: (w, h),
+            samples,
+            shadow_size: if shadows { options.shadow_map_size } else { 16 },
+            reflection,
         });
-        let depth_view = self
-            .texture("depth", (w, h, 1), samples, DEPTH_FORMAT, att)
-            .create_view(&Default::default());
+        let Targets {
+            shadow_all,
+            shadow_layers,
+            reflection: refl_view,
+            reflection_depth: refl_depth,
+            no_reflection: dummy_view,
+            resolved,
+            resolved_view,
+            msaa_view,
+            depth: depth_view,
+            readback,
+            row_bytes: row,
+            ..
+        } = &targets;
+        let row = *row;
 
         let billboard_vertices = (!billboards.is_empty()).then(|| {
             let mut v = Vec::with_capacity(billboards.len() * 6 * BILLBOARD_VERTEX_FLOATS);
@@ -880,12 +861,7 @@ impl Renderer {
                 if light.intensity <= 0.0 {
                     continue;
                 }
-                let layer = shadow_tex.create_view(&wgpu::TextureViewDescriptor {
-                    dimension: Some(wgpu::TextureViewDimension::D2),
-                    base_array_layer: i as u32,
-                    array_layer_count: Some(1),
-                    ..Default::default()
-                });
+                let layer = &shadow_layers[i];
                 let group = self.globals_group(&globals, &shadow_passes[i]);
                 let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                     label: Some("shadow"),
@@ -907,9 +883,6 @@ impl Renderer {
 
         // 2. The scene mirrored about the floor, for the glossy floor to sample.
         if glossy {
-            let refl_depth = self
-                .texture("reflection depth", (rw, rh, 1), 1, DEPTH_FORMAT, att)
-                .create_view(&Default::default());
             let g0 = self.globals_group(&globals, &refl_pass);
             let g1 = self.textures_group(&shadow_all, &dummy_view);
             if opaque {
@@ -966,9 +939,9 @@ impl Renderer {
             let g0 = self.globals_group(&globals, &main_pass);
             let g1 =
                 self.textures_group(&shadow_all, if glossy { &refl_view } else { &dummy_view });
-            let (view, resolve) = match &msaa_view {
-                Some(m) => (m, Some(&resolved_view)),
-                None => (&resolved_view, None),
+            let (view, resolve) = match msaa_view {
+                Some(m) => (m, Some(resolved_view)),
+                None => (resolved_view, None),
             };
             if opaque {
                 self.depth_prepass(
@@ -1042,14 +1015,6 @@ impl Renderer {
         }
 
         // 4. Read back.
-        let row = (w * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
-            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let readback = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: row as u64 * h as u64,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
                 texture: &resolved,
@@ -1096,6 +1061,7 @@ impl Renderer {
         }
         drop(data);
         readback.unmap();
+        self.keep_targets(targets);
         if style.background == Background::Transparent {
             unpremultiply(&mut pixels);
         }

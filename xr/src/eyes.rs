@@ -32,23 +32,27 @@ pub struct EyeView {
 
 /// The camera that sees the model-space scene as `eye` sees the sculpture placed by `model`.
 ///
-/// The renderer's cameras are symmetric: an asymmetric field of view is widened to the
-/// symmetric one that contains it.
+/// The projection is the eye's own frustum (off-axis: a headset's eyes look past the
+/// nose, so their fields of view are asymmetric), so the picture spans exactly the angles
+/// the compositor maps it onto; `aspect` (width / height of the picture) is kept on the
+/// camera for reference only.
 pub fn eye_camera(eye: &EyeView, model: &Similarity3<f64>, aspect: f64) -> Camera {
     let inv = model.inverse();
     let r = eye.pose.rotation;
     let un = inv.isometry.rotation;
-    let [l, rt, u, d] = eye.fov;
-    let half_y = u.abs().max(d.abs());
-    let half_x = l.abs().max(rt.abs());
-    let fov_y = 2.0 * half_y.max((half_x.tan() / aspect.max(1e-9)).atan());
+    let [left, right, up, down] = eye.fov;
     let s = model.scaling();
     Camera {
         eye: inv * nalgebra::Point3::from(eye.pose.translation.vector),
         right: un * (r * Vector3::x()),
         up: un * (r * Vector3::z()),
         forward: un * (r * Vector3::y()),
-        projection: CameraProjection::Perspective { fov_y },
+        projection: CameraProjection::OffAxis {
+            left,
+            right,
+            up,
+            down,
+        },
         aspect,
         near: CLIP_M.0 / s,
         far: CLIP_M.1 / s,
@@ -230,6 +234,29 @@ mod tests {
         let a = cam.project(&p_model).unwrap();
         let b = world_cam.project(&p_world).unwrap();
         assert!((a.x - b.x).abs() < 1e-9 && (a.y - b.y).abs() < 1e-9);
-        assert_eq!(cam.projection, CameraProjection::Perspective { fov_y: 1.6 });
+        assert_eq!(
+            cam.projection,
+            CameraProjection::OffAxis {
+                left: -0.8,
+                right: 0.8,
+                up: 0.8,
+                down: -0.8
+            }
+        );
+        // An asymmetric eye: a point on the left edge of its view lands on the picture's
+        // left edge (not inside a widened symmetric one).
+        let eye = EyeView {
+            fov: [-0.9, 0.7, 0.8, -0.85],
+            ..eye
+        };
+        let cam = eye_camera(&eye, &Similarity3::identity(), 1.0);
+        let ahead = eye.pose.rotation * Vector3::y();
+        let left = eye.pose.rotation * Vector3::new(-(0.9f64).tan(), 0.0, 0.0);
+        let p = Point3::from(eye.pose.translation.vector) + 2.0 * (ahead + left);
+        let ndc = cam.project(&p).unwrap();
+        // Level with the eye: as far below the middle as the frustum is taller upward.
+        let (u, d) = (0.8f64.tan(), (-0.85f64).tan());
+        let y = -(u + d) / (u - d);
+        assert!((ndc.x + 1.0).abs() < 1e-9 && (ndc.y - y).abs() < 1e-9, "{ndc:?}");
     }
 }
