@@ -692,18 +692,18 @@ mod tests {
         };
         // A point at angle `a` right of the axis and `b` above it, 4 m ahead.
         let at = |a: f64, b: f64| {
-            let p = cam.eye + 4.0 * (Vector3::y() + a.tan() * Vector3::x() + b.tan() * Vector3::z());
+            let p =
+                cam.eye + 4.0 * (Vector3::y() + a.tan() * Vector3::x() + b.tan() * Vector3::z());
             cam.project(&p).unwrap()
         };
+        let (tl, tr, tu, td) = (left.tan(), right.tan(), up.tan(), down.tan());
         for (p, x, y) in [
             (at(left, up), -1.0, 1.0),
             (at(right, down), 1.0, -1.0),
-            (at(0.5 * (left + right), 0.0), f64::NAN, 0.0),
+            // The view axis lands off the middle, toward the narrower sides.
+            (at(0.0, 0.0), -(tr + tl) / (tr - tl), -(tu + td) / (tu - td)),
         ] {
-            if !x.is_nan() {
-                assert!((p.x - x).abs() < 1e-12, "{p:?}");
-            }
-            assert!((p.y - y).abs() < 1e-12, "{p:?}");
+            assert!((p.x - x).abs() < 1e-12 && (p.y - y).abs() < 1e-12, "{p:?}");
             assert!(p.z > 0.0 && p.z < 1.0);
         }
         // Symmetric angles give the symmetric perspective.

@@ -86,27 +86,12 @@ impl Renderer {
         });
         let (rw, rh) = key.reflection;
         let view = |t: wgpu::Texture| t.create_view(&Default::default());
-        let reflection = view(self.texture(
-            "reflection",
-            (rw, rh, 1),
-            1,
-            REFLECTION_FORMAT,
-            att | bind,
-        ));
-        let reflection_depth = view(self.texture(
-            "reflection depth",
-            (rw, rh, 1),
-            1,
-            DEPTH_FORMAT,
-            att,
-        ));
-        let no_reflection = view(self.texture(
-            "no reflection",
-            (1, 1, 1),
-            1,
-            REFLECTION_FORMAT,
-            bind,
-        ));
+        let reflection =
+            view(self.texture("reflection", (rw, rh, 1), 1, REFLECTION_FORMAT, att | bind));
+        let reflection_depth =
+            view(self.texture("reflection depth", (rw, rh, 1), 1, DEPTH_FORMAT, att));
+        let no_reflection =
+            view(self.texture("no reflection", (1, 1, 1), 1, REFLECTION_FORMAT, bind));
         let resolved = self.texture(
             "picture",
             (w, h, 1),
@@ -115,22 +100,9 @@ impl Renderer {
             att | wgpu::TextureUsages::COPY_SRC,
         );
         let resolved_view = resolved.create_view(&Default::default());
-        let msaa_view = (key.samples > 1).then(|| {
-            view(self.texture(
-                "picture msaa",
-                (w, h, 1),
-                key.samples,
-                COLOR_FORMAT,
-                att,
-            ))
-        });
-        let depth = view(self.texture(
-            "depth",
-            (w, h, 1),
-            key.samples,
-            DEPTH_FORMAT,
-            att,
-        ));
+        let msaa_view = (key.samples > 1)
+            .then(|| view(self.texture("picture msaa", (w, h, 1), key.samples, COLOR_FORMAT, att)));
+        let depth = view(self.texture("depth", (w, h, 1), key.samples, DEPTH_FORMAT, att));
         let row_bytes = (w * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
             * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let readback = self.gpu.device.create_buffer(&wgpu::BufferDescriptor {

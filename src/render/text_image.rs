@@ -146,7 +146,10 @@ mod tests {
         let image = text_image_with(&["Key 2 of 3", "", "> volumes: shown"], &o);
         let lh = o.line_height_px();
         assert_eq!(image.width(), 2 * o.padding_px + 16 * o.char_width_px());
-        assert_eq!(image.height(), 2 * o.padding_px + 3 * lh + 2 * o.line_gap_px);
+        assert_eq!(
+            image.height(),
+            2 * o.padding_px + 3 * lh + 2 * o.line_gap_px
+        );
         let line = |i: usize| o.line_top_px(i)..o.line_top_px(i) + lh;
         let first = ink_in_rows(&image, line(0), o.card);
         assert!(first > 100, "{first} ink pixels in the first line");

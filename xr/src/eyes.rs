@@ -9,8 +9,8 @@ use std::sync::Arc;
 use mosculp::mesh::Scene;
 use mosculp::render::camera::{Camera, CameraProjection};
 use mosculp::render::{
-    text_image, Billboard, BillboardTexture, PreparedScene, RenderError, RenderOptions,
-    Renderer, RgbaImage, Style,
+    text_image, Billboard, BillboardTexture, PreparedScene, RenderError, RenderOptions, Renderer,
+    RgbaImage, Style,
 };
 use nalgebra::{Isometry3, Similarity3, Vector3};
 
@@ -257,6 +257,9 @@ mod tests {
         // Level with the eye: as far below the middle as the frustum is taller upward.
         let (u, d) = (0.8f64.tan(), (-0.85f64).tan());
         let y = -(u + d) / (u - d);
-        assert!((ndc.x + 1.0).abs() < 1e-9 && (ndc.y - y).abs() < 1e-9, "{ndc:?}");
+        assert!(
+            (ndc.x + 1.0).abs() < 1e-9 && (ndc.y - y).abs() < 1e-9,
+            "{ndc:?}"
+        );
     }
 }

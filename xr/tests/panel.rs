@@ -105,8 +105,7 @@ fn text_pixels(image: &RgbaImage, (x0, y0, x1, y1): (u32, u32, u32, u32)) -> usi
     let mut n = 0;
     for y in y0.max(1)..y1.min(image.height() - 1) {
         for x in x0.max(1)..x1.min(image.width() - 1) {
-            if light(x, y)
-                && (dark(x - 1, y) || dark(x + 1, y) || dark(x, y - 1) || dark(x, y + 1))
+            if light(x, y) && (dark(x - 1, y) || dark(x + 1, y) || dark(x, y - 1) || dark(x, y + 1))
             {
                 n += 1;
             }
@@ -132,15 +131,25 @@ fn panel_text_shows_in_the_headset_and_the_panel_button_hides_it() {
         "panel region {region:?}: too small, or not on the left where the left hand is"
     );
     if let Some(d) = std::env::var_os("MOSCULP_XR_TEST_KEEP") {
-        shown_eye.save(std::path::Path::new(&d).join("panel-shown.png")).unwrap();
-        hidden_eye.save(std::path::Path::new(&d).join("panel-hidden.png")).unwrap();
+        shown_eye
+            .save(std::path::Path::new(&d).join("panel-shown.png"))
+            .unwrap();
+        hidden_eye
+            .save(std::path::Path::new(&d).join("panel-hidden.png"))
+            .unwrap();
     }
     let text = text_pixels(&shown_eye, region);
-    assert!(text >= 30, "{text} text pixels in the panel region {region:?}");
+    assert!(
+        text >= 30,
+        "{text} text pixels in the panel region {region:?}"
+    );
 
     // Hidden by the button: the same region holds no text, and the panel was not drawn.
     let events: Vec<String> = serde_json::from_value(hidden["events"].clone()).unwrap();
-    assert!(events.iter().any(|e| e.ends_with("panel hidden")), "{events:?}");
+    assert!(
+        events.iter().any(|e| e.ends_with("panel hidden")),
+        "{events:?}"
+    );
     assert!(hidden["last_panel"].is_null(), "{hidden}");
     let none = text_pixels(&hidden_eye, region);
     assert!(
@@ -164,5 +173,8 @@ fn panel_text_shows_in_the_headset_and_the_panel_button_hides_it() {
         })
         .max()
         .unwrap();
-    assert!(diff <= 2, "captured eye differs from the offscreen picture by {diff}");
+    assert!(
+        diff <= 2,
+        "captured eye differs from the offscreen picture by {diff}"
+    );
 }
