@@ -13,7 +13,7 @@ use super::camera::Camera;
 use super::renderer::Renderer;
 
 /// Texture format of billboard pictures: sRGB-encoded, straight alpha (as [`RgbaImage`]s
-/// from [`text_image`](super::text_image) are).
+/// from [`text_image()`](super::text_image()) are).
 const BILLBOARD_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 
 /// Floats per billboard vertex: clip position (4) and texture coordinate (2).

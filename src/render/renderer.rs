@@ -866,7 +866,7 @@ impl Renderer {
                 let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                     label: Some("shadow"),
                     color_attachments: &[],
-                    depth_stencil_attachment: Some(depth_attachment(&layer)),
+                    depth_stencil_attachment: Some(depth_attachment(layer)),
                     ..Default::default()
                 });
                 pass.set_bind_group(0, &group, &[]);
@@ -884,11 +884,11 @@ impl Renderer {
         // 2. The scene mirrored about the floor, for the glossy floor to sample.
         if glossy {
             let g0 = self.globals_group(&globals, &refl_pass);
-            let g1 = self.textures_group(&shadow_all, &dummy_view);
+            let g1 = self.textures_group(shadow_all, dummy_view);
             if opaque {
                 self.depth_prepass(
                     &mut encoder,
-                    &refl_depth,
+                    refl_depth,
                     &g0,
                     Target::Reflection,
                     Cull::Front,
@@ -898,7 +898,7 @@ impl Renderer {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("reflection"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &refl_view,
+                    view: refl_view,
                     depth_slice: None,
                     resolve_target: None,
                     ops: wgpu::Operations {
@@ -906,7 +906,7 @@ impl Renderer {
                         store: wgpu::StoreOp::Store,
                     },
                 })],
-                depth_stencil_attachment: Some(depth_attachment_after(&refl_depth, opaque)),
+                depth_stencil_attachment: Some(depth_attachment_after(refl_depth, opaque)),
                 ..Default::default()
             });
             pass.set_bind_group(0, &g0, &[]);
@@ -937,8 +937,7 @@ impl Renderer {
         // 3. Background, floor, scene.
         {
             let g0 = self.globals_group(&globals, &main_pass);
-            let g1 =
-                self.textures_group(&shadow_all, if glossy { &refl_view } else { &dummy_view });
+            let g1 = self.textures_group(shadow_all, if glossy { refl_view } else { dummy_view });
             let (view, resolve) = match msaa_view {
                 Some(m) => (m, Some(resolved_view)),
                 None => (resolved_view, None),
@@ -946,7 +945,7 @@ impl Renderer {
             if opaque {
                 self.depth_prepass(
                     &mut encoder,
-                    &depth_view,
+                    depth_view,
                     &g0,
                     Target::Main { samples },
                     Cull::Back,
@@ -964,7 +963,7 @@ impl Renderer {
                         store: wgpu::StoreOp::Store,
                     },
                 })],
-                depth_stencil_attachment: Some(depth_attachment_after(&depth_view, opaque)),
+                depth_stencil_attachment: Some(depth_attachment_after(depth_view, opaque)),
                 ..Default::default()
             });
             pass.set_bind_group(0, &g0, &[]);
@@ -1017,13 +1016,13 @@ impl Renderer {
         // 4. Read back.
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
-                texture: &resolved,
+                texture: resolved,
                 mip_level: 0,
                 origin: wgpu::Origin3d::ZERO,
                 aspect: wgpu::TextureAspect::All,
             },
             wgpu::TexelCopyBufferInfo {
-                buffer: &readback,
+                buffer: readback,
                 layout: wgpu::TexelCopyBufferLayout {
                     offset: 0,
                     bytes_per_row: Some(row),

@@ -4,6 +4,8 @@
 //!
 //! - `viewer_update_500k`: one frame of the pure frame work: input -> grab transform, shown
 //!   parts, both eye cameras, the panel;
+//! - `panel_text_image`: the panel's picture of its lines, made on the frames where they
+//!   change (not per frame);
 //! - `session_frame_500k`: one frame of the whole OpenXR loop through the real loader and
 //!   the scripted test runtime (`xrWaitFrame` returns at once there), eyes not drawn;
 //! - `eyes_render_500k`: drawing both eyes at 256x256 (on this machine's adapter; on a CPU
@@ -121,6 +123,11 @@ fn bench(c: &mut Criterion) {
             let panel = panel_lines(&scene, &viewer, &[]);
             std::hint::black_box((shown, cams, panel));
         })
+    });
+
+    let lines = panel_lines(&scene, &viewer, &[]);
+    c.bench_function("panel_text_image", |b| {
+        b.iter(|| std::hint::black_box(mosculp::render::text_image(&lines)))
     });
 
     if let Some(env) = session_env() {

@@ -286,7 +286,7 @@ mod tests {
         // The bottom edge is at least 6 cm above the grip (more as it tilts back to face
         // the head), and the panel's centre right above it.
         let bottom = q.centre.z - q.half_up.z;
-        assert!(bottom >= 1.0 + PANEL_ABOVE_GRIP_M - 1e-12 && bottom < 1.0 + 0.07 + 0.05);
+        assert!((1.0 + PANEL_ABOVE_GRIP_M - 1e-12..1.0 + 0.07 + 0.05).contains(&bottom));
         assert_eq!((q.centre.x, q.centre.y), (-0.2, 0.4));
         // Faces the head: both edges are square to the line of sight, right is to the
         // viewer's right (+X when looking along +Y) and up is up.
