@@ -9,10 +9,12 @@
 //!   part groups, key timings and comparison sets by the names mosculp gives them;
 //! - [`interaction`]: controller input per frame -> model transform and what is shown
 //!   (pure, unit-tested: grab, two-hand scale, key stepping, toggles);
-//! - [`panel`]: the panel's lines, with the deviation figures of a comparison report;
+//! - [`panel`]: the panel's lines, with the deviation figures of a comparison report, and
+//!   where it floats (just above the left controller, facing the head);
 //! - [`convert`]: OpenXR's Y-up stage space -> the library's Z-up metres;
 //! - [`eyes`]: eye pose + field of view -> a `mosculp::render` camera; pictures through the
-//!   same renderer as `mosculp render` (materials, lights, floor, shadows);
+//!   same renderer as `mosculp render` (materials, lights, floor, shadows), with an
+//!   off-axis projection of each eye's own field of view and the panel as a billboard;
 //! - [`session`]: the OpenXR instance, actions and suggested bindings (Khronos simple
 //!   controller, Oculus Touch, Valve Index), the session state machine and frame loop;
 //! - [`vulkan`]: `XR_KHR_vulkan_enable2`: wgpu on the Vulkan device the runtime asks for,

@@ -3,7 +3,7 @@
 //!
 //! The panel is a model (lines of text, [`panel_lines`]) that the frame loop draws in the
 //! headset through the library's renderer, as a picture of the lines
-//! ([`mosculp::render::text_image`], made again only when the lines change) on a quad
+//! ([`mosculp::render::text_image()`], made again only when the lines change) on a quad
 //! ([`panel_quad`]) that floats just above the left controller, turned to face the head.
 //! The deviation figures come from the JSON report `mosculp volumes --compare ... --json` prints (a
 //! `ComparisonReport`: `parts[].name`, `parts[].overall.max_outside`, `.mean_outside`,
