@@ -10,7 +10,9 @@
 //!   the scripted test runtime (`xrWaitFrame` returns at once there), eyes not drawn;
 //! - `eyes_render_500k`: drawing both eyes at 256x256 (on this machine's adapter; on a CPU
 //!   machine that is Mesa's software rasteriser, so this is rasterising time, not the
-//!   driver overhead a GPU would leave on the CPU).
+//!   driver overhead a GPU would leave on the CPU);
+//! - `eyes_render_500k_panel`: the same with the panel drawn over the scene (its picture
+//!   made once, before).
 
 use std::f64::consts::{PI, TAU};
 use std::time::Duration;
@@ -157,6 +159,19 @@ fn bench(c: &mut Criterion) {
                 b.iter(|| {
                     let images = eyes
                         .render(&scene, &shown, &viewer.model, &eye_views)
+                        .unwrap();
+                    std::hint::black_box(images)
+                })
+            });
+            let lines = panel_lines(&scene, &viewer, &[]);
+            let size = eyes.panel_picture(&lines);
+            let head = Point3::new(0.0, 0.0, 1.6);
+            let grip = Isometry3::translation(-0.2, 0.4, 1.0);
+            let quad = mosculp_xr::panel::panel_quad(Some(&grip), &head, &Vector3::y(), size);
+            group.bench_function("eyes_render_500k_panel", |b| {
+                b.iter(|| {
+                    let images = eyes
+                        .render_with_panel(&scene, &shown, &viewer.model, &eye_views, Some(&quad))
                         .unwrap();
                     std::hint::black_box(images)
                 })
