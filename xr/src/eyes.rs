@@ -262,4 +262,24 @@ mod tests {
             "{ndc:?}"
         );
     }
+
+    #[test]
+    fn panel_picture_is_made_again_only_when_the_lines_change() {
+        let mut eyes = match EyeRenderer::new(8, 8, Style::default()) {
+            Ok(e) => e,
+            Err(e) => {
+                eprintln!("SKIPPED: {e}");
+                return;
+            }
+        };
+        let one = vec!["key 1 of 2".to_owned()];
+        let small = eyes.panel_picture(&one);
+        eyes.panel_picture(&one);
+        assert_eq!(eyes.panel_pictures, 1);
+        let two = vec!["key 1 of 2".to_owned(), "> volumes: hidden".to_owned()];
+        let big = eyes.panel_picture(&two);
+        eyes.panel_picture(&two);
+        assert_eq!(eyes.panel_pictures, 2);
+        assert!(big.0 > small.0 && big.1 > small.1, "{small:?} -> {big:?}");
+    }
 }
