@@ -13,7 +13,9 @@ use mosculp_xr::{load_scene, run, RunOptions, ScaleMode, SceneError, XrError};
 ///
 /// Controls: squeeze to grab (both hands: scale and turn), thumbstick left/right to step
 /// through key timings, A to show/hide the selected part group, B to select the next group,
-/// X (Index: left A) to switch comparison sets, Y (Index: left B) for the panel.
+/// X (Index: left A) to switch comparison sets, Y (Index: left B) to show/hide the panel
+/// (title, key timing, part groups, deviation figures), which floats above the left
+/// controller.
 ///
 /// Exit codes: 0 done, 1 error, 2 bad arguments, 3 no OpenXR runtime, 4 unusable scene.
 #[derive(Parser, Debug)]
