@@ -16,17 +16,19 @@ use image::RgbaImage;
 use nalgebra::{Matrix4, Point3, Vector3};
 use wgpu::util::DeviceExt;
 
+use super::billboards::{Billboard, BILLBOARD_VERTEX_FLOATS};
 use super::camera::{bounds, Camera, CameraProjection, View};
 use super::gpu::{self, Gpu};
 use super::lighting::{place_lights, PlacedLight};
 use super::scene_buffers::{self, SceneBuffers, VERTEX_FLOATS};
 use super::style::{Background, Floor, Style};
+use super::targets::{Targets, TargetsKey};
 use super::{RenderError, RenderOptions};
 use crate::mesh::Scene;
 
-const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
-const REFLECTION_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
-const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+pub(super) const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+pub(super) const REFLECTION_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+pub(super) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
 /// A device with the renderer's shaders and pipelines; reusable for many pictures.
 ///
@@ -42,6 +44,11 @@ pub struct Renderer {
     main_layout: wgpu::PipelineLayout,
     shadow_sampler: wgpu::Sampler,
     linear_sampler: wgpu::Sampler,
+    /// Render targets kept between draws ([`super::targets`]).
+    pub(super) targets: Mutex<Vec<Targets>>,
+    billboard_shader: wgpu::ShaderModule,
+    billboard_group_layout: wgpu::BindGroupLayout,
+    billboard_layout: wgpu::PipelineLayout,
     pipelines: Mutex<HashMap<PipelineKey, Arc<wgpu::RenderPipeline>>>,
 }
 
@@ -68,6 +75,10 @@ enum PipelineKey {
         faces: Faces,
         /// Culling of opaque draws (see-through ones cull by [`Faces`]).
         cull: Cull,
+    },
+    /// Textured quads after the scene ([`super::billboards`]).
+    Billboard {
+        samples: u32,
     },
 }
 
@@ -103,6 +114,7 @@ enum Target {
 
 /// Everything that differs between the renderer's pipelines.
 struct PipelineSpec<'a> {
+    module: &'a wgpu::ShaderModule,
     vs: &'a str,
     fs: Option<&'a str>,
     buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
@@ -244,15 +256,50 @@ impl Renderer {
             min_filter: wgpu::FilterMode::Linear,
             ..Default::default()
         });
+        let billboard_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("billboard.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("shaders/billboard.wgsl").into()),
+        });
+        let billboard_group_layout =
+            device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("billboard"),
+                entries: &[
+                    wgpu::BindGroupLayoutEntry {
+                        binding: 0,
+                        visibility: wgpu::ShaderStages::FRAGMENT,
+                        ty: wgpu::BindingType::Texture {
+                            sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                            view_dimension: wgpu::TextureViewDimension::D2,
+                            multisampled: false,
+                        },
+                        count: None,
+                    },
+                    wgpu::BindGroupLayoutEntry {
+                        binding: 1,
+                        visibility: wgpu::ShaderStages::FRAGMENT,
+                        ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                        count: None,
+                    },
+                ],
+            });
+        let billboard_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("billboard"),
+            bind_group_layouts: &[Some(&billboard_group_layout)],
+            immediate_size: 0,
+        });
         Ok(Renderer {
             gpu,
             shader,
+            billboard_shader,
+            billboard_group_layout,
+            billboard_layout,
             globals_layout,
             textures_layout,
             shadow_layout,
             main_layout,
             shadow_sampler,
             linear_sampler,
+            targets: Mutex::new(Vec::new()),
             pipelines: Mutex::new(HashMap::new()),
         })
     }
@@ -296,7 +343,7 @@ impl Renderer {
         self.check(view, style, options)?;
         let gpu_scene = self.upload(scene, style)?;
         let camera = view.frame(&gpu_scene.positions, aspect(options));
-        self.draw(&gpu_scene, &camera, style, options)
+        self.draw(&gpu_scene, &camera, style, options, &[])
     }
 
     /// Validates the settings against each other and the device.
@@ -399,8 +446,30 @@ impl Renderer {
                 operation: wgpu::BlendOperation::Add,
             },
         });
+        let billboard_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x2];
+        let billboard_buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: (BILLBOARD_VERTEX_FLOATS * 4) as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &billboard_attrs,
+        })];
         let spec = match key {
+            PipelineKey::Billboard { samples } => PipelineSpec {
+                module: &self.billboard_shader,
+                vs: "vs_billboard",
+                fs: Some("fs_billboard"),
+                buffers: &billboard_buffers,
+                layout: &self.billboard_layout,
+                samples,
+                format: Some(COLOR_FORMAT),
+                blend: alpha_blend,
+                cull: None,
+                // Tested against the scene, written by nothing after it.
+                depth_write: false,
+                compare: wgpu::CompareFunction::LessEqual,
+                bias: wgpu::DepthBiasState::default(),
+            },
             PipelineKey::Shadow { cull } => PipelineSpec {
+                module: &self.shader,
                 vs: "vs_shadow",
                 fs: None,
                 buffers: &object_buffers,
@@ -418,6 +487,7 @@ impl Renderer {
                 },
             },
             PipelineKey::Depth { target, cull } => PipelineSpec {
+                module: &self.shader,
                 vs: "vs_object",
                 fs: None,
                 buffers: &object_buffers,
@@ -434,6 +504,7 @@ impl Renderer {
                 bias: wgpu::DepthBiasState::default(),
             },
             PipelineKey::Background { samples } => PipelineSpec {
+                module: &self.shader,
                 vs: "vs_background",
                 fs: Some("fs_background"),
                 buffers: &[],
@@ -447,6 +518,7 @@ impl Renderer {
                 bias: wgpu::DepthBiasState::default(),
             },
             PipelineKey::Floor { samples } => PipelineSpec {
+                module: &self.shader,
                 vs: "vs_floor",
                 fs: Some("fs_floor"),
                 buffers: &[],
@@ -478,6 +550,7 @@ impl Renderer {
                     Faces::TransparentCcw => (alpha_blend, Some(wgpu::Face::Back), false),
                 };
                 PipelineSpec {
+                    module: &self.shader,
                     vs: "vs_object",
                     fs: Some("fs_object"),
                     buffers: &object_buffers,
@@ -506,7 +579,7 @@ impl Renderer {
                 label: Some(spec.vs),
                 layout: Some(spec.layout),
                 vertex: wgpu::VertexState {
-                    module: &self.shader,
+                    module: spec.module,
                     entry_point: Some(spec.vs),
                     compilation_options: Default::default(),
                     buffers: spec.buffers,
@@ -529,7 +602,7 @@ impl Renderer {
                     ..Default::default()
                 },
                 fragment: spec.fs.map(|entry| wgpu::FragmentState {
-                    module: &self.shader,
+                    module: spec.module,
                     entry_point: Some(entry),
                     compilation_options: Default::default(),
                     targets: &targets,
@@ -539,7 +612,7 @@ impl Renderer {
             })
     }
 
-    fn texture(
+    pub(super) fn texture(
         &self,
         label: &str,
         size: (u32, u32, u32),
@@ -648,13 +721,34 @@ impl Renderer {
         );
     }
 
-    /// Draws an uploaded scene from a framed camera.
+    /// The bind group of a billboard picture.
+    pub(crate) fn billboard_group(&self, view: &wgpu::TextureView) -> wgpu::BindGroup {
+        self.gpu
+            .device
+            .create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("billboard"),
+                layout: &self.billboard_group_layout,
+                entries: &[
+                    wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: wgpu::BindingResource::TextureView(view),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: wgpu::BindingResource::Sampler(&self.linear_sampler),
+                    },
+                ],
+            })
+    }
+
+    /// Draws an uploaded scene from a framed camera, then `billboards` over it.
     pub(crate) fn draw(
         &self,
         scene: &GpuScene,
         camera: &Camera,
         style: &Style,
         options: &RenderOptions,
+        billboards: &[Billboard<'_>],
     ) -> Result<RgbaImage, RenderError> {
         let device = &self.gpu.device;
         let (w, h) = (options.width, options.height);
@@ -703,57 +797,46 @@ impl Renderer {
             })
             .collect();
 
-        // Targets.
-        let att = wgpu::TextureUsages::RENDER_ATTACHMENT;
-        let shadow_size = if shadows { options.shadow_map_size } else { 16 };
-        let shadow_tex = self.texture(
-            "shadow maps",
-            (shadow_size, shadow_size, 3),
-            1,
-            DEPTH_FORMAT,
-            att | wgpu::TextureUsages::TEXTURE_BINDING,
-        );
-        let shadow_all = shadow_tex.create_view(&wgpu::TextureViewDescriptor {
-            dimension: Some(wgpu::TextureViewDimension::D2Array),
-            ..Default::default()
-        });
+        // Targets, kept between draws of the same size.
         // The reflection is blurred on the floor anyway: half resolution is enough.
-        let (rw, rh) = if glossy {
+        let reflection = if glossy {
             (w.div_ceil(2), h.div_ceil(2))
         } else {
             (1, 1)
         };
-        let refl_tex = self.texture(
-            "reflection",
-            (rw, rh, 1),
-            1,
-            REFLECTION_FORMAT,
-            att | wgpu::TextureUsages::TEXTURE_BINDING,
-        );
-        let refl_view = refl_tex.create_view(&Default::default());
-        let dummy_tex = self.texture(
-            "no reflection",
-            (1, 1, 1),
-            1,
-            REFLECTION_FORMAT,
-            wgpu::TextureUsages::TEXTURE_BINDING,
-        );
-        let dummy_view = dummy_tex.create_view(&Default::default());
-        let resolved = self.texture(
-            "picture",
-            (w, h, 1),
-            1,
-            COLOR_FORMAT,
-            att | wgpu::TextureUsages::COPY_SRC,
-        );
-        let resolved_view = resolved.create_view(&Default::default());
-        let msaa_view = (samples > 1).then(|| {
-            self.texture("picture msaa", (w, h, 1), samples, COLOR_FORMAT, att)
-                .create_view(&Default::default())
+        let targets = self.take_targets(TargetsKey {
+            size: (w, h),
+            samples,
+            shadow_size: if shadows { options.shadow_map_size } else { 16 },
+            reflection,
         });
-        let depth_view = self
-            .texture("depth", (w, h, 1), samples, DEPTH_FORMAT, att)
-            .create_view(&Default::default());
+        let Targets {
+            shadow_all,
+            shadow_layers,
+            reflection: refl_view,
+            reflection_depth: refl_depth,
+            no_reflection: dummy_view,
+            resolved,
+            resolved_view,
+            msaa_view,
+            depth: depth_view,
+            readback,
+            row_bytes: row,
+            ..
+        } = &targets;
+        let row = *row;
+
+        let billboard_vertices = (!billboards.is_empty()).then(|| {
+            let mut v = Vec::with_capacity(billboards.len() * 6 * BILLBOARD_VERTEX_FLOATS);
+            for b in billboards {
+                b.vertices(camera, &mut v);
+            }
+            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("billboards"),
+                contents: bytemuck::cast_slice(&v),
+                usage: wgpu::BufferUsages::VERTEX,
+            })
+        });
 
         let mut encoder = device.create_command_encoder(&Default::default());
         let (closed_n, all_n) = (scene.closed_index_count, scene.index_count);
@@ -778,17 +861,12 @@ impl Renderer {
                 if light.intensity <= 0.0 {
                     continue;
                 }
-                let layer = shadow_tex.create_view(&wgpu::TextureViewDescriptor {
-                    dimension: Some(wgpu::TextureViewDimension::D2),
-                    base_array_layer: i as u32,
-                    array_layer_count: Some(1),
-                    ..Default::default()
-                });
+                let layer = &shadow_layers[i];
                 let group = self.globals_group(&globals, &shadow_passes[i]);
                 let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                     label: Some("shadow"),
                     color_attachments: &[],
-                    depth_stencil_attachment: Some(depth_attachment(&layer)),
+                    depth_stencil_attachment: Some(depth_attachment(layer)),
                     ..Default::default()
                 });
                 pass.set_bind_group(0, &group, &[]);
@@ -805,15 +883,12 @@ impl Renderer {
 
         // 2. The scene mirrored about the floor, for the glossy floor to sample.
         if glossy {
-            let refl_depth = self
-                .texture("reflection depth", (rw, rh, 1), 1, DEPTH_FORMAT, att)
-                .create_view(&Default::default());
             let g0 = self.globals_group(&globals, &refl_pass);
-            let g1 = self.textures_group(&shadow_all, &dummy_view);
+            let g1 = self.textures_group(shadow_all, dummy_view);
             if opaque {
                 self.depth_prepass(
                     &mut encoder,
-                    &refl_depth,
+                    refl_depth,
                     &g0,
                     Target::Reflection,
                     Cull::Front,
@@ -823,7 +898,7 @@ impl Renderer {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("reflection"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &refl_view,
+                    view: refl_view,
                     depth_slice: None,
                     resolve_target: None,
                     ops: wgpu::Operations {
@@ -831,7 +906,7 @@ impl Renderer {
                         store: wgpu::StoreOp::Store,
                     },
                 })],
-                depth_stencil_attachment: Some(depth_attachment_after(&refl_depth, opaque)),
+                depth_stencil_attachment: Some(depth_attachment_after(refl_depth, opaque)),
                 ..Default::default()
             });
             pass.set_bind_group(0, &g0, &[]);
@@ -862,16 +937,15 @@ impl Renderer {
         // 3. Background, floor, scene.
         {
             let g0 = self.globals_group(&globals, &main_pass);
-            let g1 =
-                self.textures_group(&shadow_all, if glossy { &refl_view } else { &dummy_view });
-            let (view, resolve) = match &msaa_view {
-                Some(m) => (m, Some(&resolved_view)),
-                None => (&resolved_view, None),
+            let g1 = self.textures_group(shadow_all, if glossy { refl_view } else { dummy_view });
+            let (view, resolve) = match msaa_view {
+                Some(m) => (m, Some(resolved_view)),
+                None => (resolved_view, None),
             };
             if opaque {
                 self.depth_prepass(
                     &mut encoder,
-                    &depth_view,
+                    depth_view,
                     &g0,
                     Target::Main { samples },
                     Cull::Back,
@@ -889,7 +963,7 @@ impl Renderer {
                         store: wgpu::StoreOp::Store,
                     },
                 })],
-                depth_stencil_attachment: Some(depth_attachment_after(&depth_view, opaque)),
+                depth_stencil_attachment: Some(depth_attachment_after(depth_view, opaque)),
                 ..Default::default()
             });
             pass.set_bind_group(0, &g0, &[]);
@@ -927,26 +1001,28 @@ impl Renderer {
                 object(&mut pass, Faces::TransparentCw);
                 object(&mut pass, Faces::TransparentCcw);
             }
+            // Last, over the scene and through its depth: unlit, see-through pictures.
+            if let Some(buffer) = &billboard_vertices {
+                pass.set_pipeline(&self.pipeline(PipelineKey::Billboard { samples }));
+                pass.set_vertex_buffer(0, buffer.slice(..));
+                for (i, b) in billboards.iter().enumerate() {
+                    pass.set_bind_group(0, &b.texture.group, &[]);
+                    let first = 6 * i as u32;
+                    pass.draw(first..first + 6, 0..1);
+                }
+            }
         }
 
         // 4. Read back.
-        let row = (w * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
-            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let readback = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: row as u64 * h as u64,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
-                texture: &resolved,
+                texture: resolved,
                 mip_level: 0,
                 origin: wgpu::Origin3d::ZERO,
                 aspect: wgpu::TextureAspect::All,
             },
             wgpu::TexelCopyBufferInfo {
-                buffer: &readback,
+                buffer: readback,
                 layout: wgpu::TexelCopyBufferLayout {
                     offset: 0,
                     bytes_per_row: Some(row),
@@ -984,6 +1060,7 @@ impl Renderer {
         }
         drop(data);
         readback.unmap();
+        self.keep_targets(targets);
         if style.background == Background::Transparent {
             unpremultiply(&mut pixels);
         }
