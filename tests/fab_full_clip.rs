@@ -147,7 +147,6 @@ fn the_full_01_01_clip_prints_for_the_prusa_mk4_passing_every_check() {
 }
 
 #[test]
-#[ignore = "issue 3: for the Form 3 (0.6 mm wall) thickening does not converge on the full clip: one sample at 0.557 mm left after 5 rounds, and one degenerate triangle"]
 fn the_full_01_01_clip_prints_for_the_form3_passing_every_check() {
     full_clip_print("form3", 0.6);
 }

@@ -140,6 +140,40 @@ fn two_hands_come_out_as_one_piece() {
 }
 
 #[test]
+fn a_sculpture_is_closed_for_the_printer_unless_its_gaps_are_kept() {
+    let dir = TestDir::new();
+    let print = |extra: &[&str], out: &str| {
+        let mut args = vec!["print", "--parts", "hands", "--frames", "0..120", "--json"];
+        args.extend(extra);
+        args.extend(["-o", out]);
+        let run = dir.run(&args);
+        run.assert_success();
+        let summary: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+        for check in summary["report"]["checks"].as_array().unwrap() {
+            assert_eq!(check["pass"], true, "{extra:?}: {check}");
+        }
+        summary["report"]["notes"].clone()
+    };
+    let closed = print(&[], "closed.3mf");
+    assert!(
+        closed[0]
+            .as_str()
+            .unwrap()
+            .contains("gaps and necks under 2.2 mm closed"),
+        "{closed}"
+    );
+    let kept = print(&["--keep-gaps"], "kept.3mf");
+    assert!(
+        !kept
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|n| n.as_str().unwrap().contains("closed")),
+        "{kept}"
+    );
+}
+
+#[test]
 fn check_and_profiles_report() {
     let dir = TestDir::new();
     dir.run(&["print", "--frames", "0..60", "--stl", "-o", "p.stl"])

@@ -357,6 +357,12 @@ pub struct PrintArgs {
     /// Write STL (no colour) instead of 3MF.
     #[arg(long)]
     pub stl: bool,
+    /// Keep the sculpture's narrow gaps: by default a motion's sculpture is closed by a ball
+    /// of the printer's wall (at the print's scale) before meshing, which fills gaps, slits
+    /// and thin necks narrower than two walls, where the body passed close to itself; a
+    /// printer cannot build them, and thickening them afterwards is slower.
+    #[arg(long)]
+    pub keep_gaps: bool,
     /// The preview picture beside the output (the prepared solid on the tray).
     #[command(flatten)]
     pub preview: PreviewArgs,

@@ -13,7 +13,8 @@ use super::progress::spinner;
 use super::sculpt_cmd::sculpt_options;
 use crate::export::{ensure_not_input, read_mesh_file, write_3mf, write_stl, ThreeMfMetadata};
 use crate::fab::{
-    check, min_life_radius, prepare_with, Base, Orient, PrepareOptions, PrintReport, Profile,
+    check, min_life_radius, prepare_with, wall_life_length, Base, Orient, PrepareOptions,
+    PrintReport, Profile,
 };
 use crate::mesh::{Mesh, Scene};
 use crate::sculpt::{sculpt_with, sculpture_bounds};
@@ -126,6 +127,8 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
             last = Instant::now();
         }
     };
+    // What sculpting did for the printer, for the report.
+    let mut sculpt_notes = Vec::new();
     let (scene, source) = match &args.input.motion {
         Some(path) if is_mesh_file(path) => (read_mesh_file(path)?, path.display().to_string()),
         _ => {
@@ -138,8 +141,8 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
             // can fold the two sides of a narrow gap through each other, which then costs a
             // slow winding-number repair and leaves slivers to thicken.
             sculpting.smoothing = args.sculpture.smooth.unwrap_or(0);
-            // No limb thinner than the printer's wall at the print's scale: prepare then has
-            // (almost) nothing to thicken.
+            // No limb thinner than the printer's wall at the print's scale, and no gap or
+            // neck narrower than two walls: prepare then has little to thicken.
             let (lo, hi) = sculpture_bounds(&motion, &sculpting)
                 .with_context(|| format!("sculpting {}", motion.source))?;
             let min_radius = min_life_radius(&(hi - lo), &profile, &options);
@@ -148,6 +151,13 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
                     .min_radius
                     .map_or(min_radius, |r| r.max(min_radius)),
             );
+            if !args.keep_gaps {
+                sculpting.closing_radius = Some(wall_life_length(&(hi - lo), &profile, &options));
+                sculpt_notes.push(format!(
+                    "sculpted with gaps and necks under {:.1} mm closed (--keep-gaps keeps them)",
+                    2.0 * profile.min_wall_mm * options.wall_margin
+                ));
+            }
             let sculpture = sculpt_with(&motion, &sculpting)
                 .with_context(|| format!("sculpting {}", motion.source))?;
             lap(&mut steps, "sculpt");
@@ -158,8 +168,9 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
         lap(&mut steps, "read");
     }
     bar.set_message(format!("preparing for {}", profile.name));
-    let job = prepare_with(&scene, &profile, &options)
+    let mut job = prepare_with(&scene, &profile, &options)
         .with_context(|| format!("preparing {source} for {}", profile.name))?;
+    job.report.notes.splice(0..0, sculpt_notes);
     lap(&mut steps, "prepare");
     bar.set_message(format!("writing {}", output.display()));
     let mesh = job.solid_mm.mesh();

@@ -12,8 +12,9 @@
 //! 2. the parts are united as a balanced tree, in parallel ([`union_parts`]), and enclosed
 //!    cavities (inner shells) are filled, so they are neither thin walls nor floating pieces;
 //! 3. oriented ([`Orient`]) and scaled: an explicit `height_mm` or `scale`, or by default a
-//!    longest side of 150 mm reduced to fit the tray ([`min_life_radius`] tells a sculptor
-//!    beforehand how thick to make things for that scale);
+//!    longest side of 150 mm reduced to fit the tray ([`min_life_radius`] and
+//!    [`wall_life_length`] tell a sculptor beforehand how thick to make things, and which
+//!    gaps to close, for that scale);
 //! 4. walls thinner than the profile's minimum are found by inward ray casts
 //!    ([`measure_wall_thickness`]) and their medial surface is dilated to the minimum, in
 //!    rounds that re-measure only the surface the last round changed;
@@ -47,7 +48,7 @@ pub use check::{check, Check, PrintReport, StageTime, DEGENERATE_AREA_MM2};
 pub use error::PrepareError;
 pub use orient_place::Orient;
 pub use prepare::{prepare, prepare_with, Base, PrepareOptions, PrintJob, MM_PER_M};
-pub use print_scale::min_life_radius;
+pub use print_scale::{min_life_radius, wall_life_length};
 pub use profile::{ColourCapability, FileFormat, Profile, ProfileError, Technology};
 pub use self_intersections::{self_intersections, SelfIntersections};
 pub use union_parts::union_parts;

@@ -30,6 +30,11 @@ use std::time::Instant;
 /// Millimetres per metre: scene geometry is in metres, print jobs in millimetres.
 pub const MM_PER_M: f64 = 1000.0;
 
+/// Walls under `min_wall_mm * (1 + THIN_ALLOWANCE)` are thickened (the check still compares
+/// with `min_wall_mm`): 2 %, the most that the clean-up of tiny boolean triangles was seen to
+/// shorten a ray across a wall (0.6 % on CMU 01_01 for the J750).
+pub const THIN_ALLOWANCE: f64 = 0.02;
+
 /// What to put under the sculpture.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Base {
@@ -306,12 +311,16 @@ pub fn prepare_with(
     // The wall samples of the solid as it is now, while they are still valid for it.
     let mut measured: Option<Walls> = None;
     if options.thicken_walls {
-        let mut mesh = to_mesh(&solid);
+        let mut mesh = cleaned_mesh(&solid, profile);
         let first_map = thickness_map(&mesh, profile.min_wall_mm);
         // The map of the last round, near its pieces.
         let mut latest: Option<ThicknessMap> = None;
-        let mut summary = summarise(&first_map, profile.min_wall_mm);
-        wall_before = Some(summary.clone());
+        wall_before = Some(summarise(&first_map, profile.min_wall_mm));
+        // Walls only just over the minimum are grown too: the clean-up after the booleans
+        // turns facets near the tiny triangles it collapses, which moves a ray's exit by a
+        // fraction of a percent.
+        let thin_below = profile.min_wall_mm * (1.0 + THIN_ALLOWANCE);
+        let mut summary = summarise(&first_map, thin_below);
         measured = Some(Walls {
             samples: first_map.samples().copied().collect(),
         });
@@ -325,10 +334,12 @@ pub fn prepare_with(
                 break;
             }
             // What is still thin after a round is mostly where its pieces only just met the
-            // surface; later rounds grow by more, so that they swallow those spots.
-            let grown = target_wall * (1.0 + 0.5 * round as f64);
+            // surface, so pieces grow past the target (1.5x from the first round: the full CMU
+            // 01_01 clip for the J750 takes 2 rounds, against 4 at 1x), and later rounds by
+            // more, so that they swallow those spots.
+            let grown = target_wall * (1.5 + 0.5 * round as f64);
             let map = latest.as_ref().unwrap_or(&first_map);
-            let Some(t) = thicken(&solid, &mesh, map, profile.min_wall_mm, grown) else {
+            let Some(t) = thicken(&solid, &mesh, map, thin_below, grown) else {
                 break;
             };
             engine_ok(&t.solid, "thickening")?;
@@ -336,7 +347,7 @@ pub fn prepare_with(
             // walls are measured again or pieces are counted.
             let (filled, pockets) = fill_cavities(t.solid);
             notes.push(format!(
-                "round {}: thickened {} thin samples (thinnest {:.3} mm) with {} pieces to {:.2} mm{}",
+                "round {}: thickened {} samples under {thin_below:.2} mm (thinnest {:.3} mm) with {} pieces to {:.2} mm{}",
                 round + 1,
                 summary.below,
                 summary.min_mm.unwrap_or(0.0),
@@ -349,9 +360,9 @@ pub fn prepare_with(
                 }
             ));
             solid = filled;
-            mesh = to_mesh(&solid);
+            mesh = cleaned_mesh(&solid, profile);
             let map = thickness_map_near(&mesh, &t.regions, 2.0 * grown, profile.min_wall_mm);
-            summary = summarise(&map, profile.min_wall_mm);
+            summary = summarise(&map, thin_below);
             latest = Some(map);
             changed.extend(t.regions);
             changed_margin = 2.0 * grown;
@@ -422,7 +433,7 @@ pub fn prepare_with(
         drop_cavities_and_slivers(placed_mesh.clone(), profile.min_feature_mm);
     // Tiny triangles (a few ten-thousandths of a mm across) that the booleans leave where
     // surfaces cross near a vertex would become zero-area facets in a float STL.
-    let tiny = collapse_tiny_triangles(&mut mesh, DEGENERATE_AREA_MM2, 0.1 * profile.layer_min_mm);
+    let tiny = clean_up(&mut mesh, profile);
     // The engine's parallel booleans emit vertices and triangles in an order that varies
     // from run to run; the same print must be the same file.
     mesh.sort_canonically();
@@ -479,6 +490,31 @@ pub fn prepare_with(
         report,
         profile_name: profile.name.clone(),
     })
+}
+
+/// Collapses the tiny triangles that booleans leave where surfaces cross near a vertex (they
+/// would be zero-area facets, or close up, in a float STL): under [`DEGENERATE_AREA_MM2`],
+/// or with an edge a few float ulps long at the tray's size; returns how many. Deterministic.
+fn clean_up(mesh: &mut Mesh, profile: &Profile) -> usize {
+    // The engine's parallel booleans emit triangles in an order that varies from run to run,
+    // and which tiny triangle is collapsed first decides the result: canonical order first.
+    mesh.sort_canonically();
+    let f32_edge = 8.0 * f64::from(f32::EPSILON) * profile.tray().max();
+    collapse_tiny_triangles(
+        mesh,
+        DEGENERATE_AREA_MM2,
+        0.1 * profile.layer_min_mm,
+        f32_edge,
+    )
+}
+
+/// The mesh of `solid` as it will be printed: cleaned up ([`clean_up`]), for measuring walls.
+/// The clean-up turns the facets around what it collapses, which moves their inward rays'
+/// exits by up to a few percent of a wall, so walls are measured after it.
+fn cleaned_mesh(solid: &Manifold, profile: &Profile) -> Mesh {
+    let mut mesh = to_mesh(solid);
+    clean_up(&mut mesh, profile);
+    mesh
 }
 
 /// Fills the enclosed cavities of a solid: the inner shells (negative volume) that a sweep

@@ -72,12 +72,20 @@ pub(crate) fn scale_for(
 ///
 /// A sculptor that makes nothing thinner than twice this leaves prepare little to thicken.
 pub fn min_life_radius(size_m: &Vector3<f64>, profile: &Profile, options: &PrepareOptions) -> f64 {
+    0.5 * MESHING_ALLOWANCE * wall_life_length(size_m, profile, options)
+}
+
+/// The target wall (`min_wall_mm * wall_margin`) at life size (metres), over the smallest
+/// scale a scene whose bounding box is at most `size_m` (metres) can be printed at with
+/// `options` (see [`min_life_radius`]). A sculptor that closes its solid by a ball of this
+/// radius leaves no gap, slit or neck that the print would need to thicken.
+pub fn wall_life_length(size_m: &Vector3<f64>, profile: &Profile, options: &PrepareOptions) -> f64 {
     let mut bound = *size_m;
     if options.height_mm.is_some() && options.orient != super::Orient::AsIs {
         bound.z = size_m.max();
     }
     let k = scale_for(&bound, profile, options).mm_per_m;
-    0.5 * profile.min_wall_mm * options.wall_margin * MESHING_ALLOWANCE / k.max(f64::MIN_POSITIVE)
+    profile.min_wall_mm * options.wall_margin / k.max(f64::MIN_POSITIVE)
 }
 
 #[cfg(test)]
@@ -95,6 +103,8 @@ mod tests {
         // 1.0 mm wall x 1.1 margin x 1.15 / 2 at 50 mm per metre.
         let r = min_life_radius(&size, &j750, &o);
         assert!((r - 0.5 * 1.1 * 1.15 / 50.0).abs() < 1e-12, "{r}");
+        let wall = wall_life_length(&size, &j750, &o);
+        assert!((wall - 1.1 / 50.0).abs() < 1e-12, "{wall}");
         let o = PrepareOptions {
             scale: Some(0.1),
             ..PrepareOptions::default()

@@ -85,14 +85,28 @@ fn flip_caps(mesh: &mut Mesh, min_area: f64, max_edge: f64) -> usize {
     flipped
 }
 
-/// Collapses triangles of `mesh` with less area than `min_area` whose shortest edge is under
-/// `max_edge`, and flips away those whose edges are all longer (caps, see [`flip_caps`]);
+/// Collapses the shortest edge of the triangles of `mesh` with less area than `min_area`, or
+/// with an edge under `min_edge` (<= `max_edge`), where that edge is under `max_edge`; flips
+/// away the tiny ones whose edges are all longer (caps, see [`flip_caps`]);
 /// returns how many triangles were removed or flipped away. Vertices left unused are dropped.
-pub(crate) fn collapse_tiny_triangles(mesh: &mut Mesh, min_area: f64, max_edge: f64) -> usize {
+pub(crate) fn collapse_tiny_triangles(
+    mesh: &mut Mesh,
+    min_area: f64,
+    max_edge: f64,
+    min_edge: f64,
+) -> usize {
     let flipped = flip_caps(mesh, min_area, max_edge);
     let area = |m: &Mesh, t: &[u32; 3]| 0.5 * normal(m, t).norm();
+    let shortest = |m: &Mesh, t: &[u32; 3]| {
+        (0..3)
+            .map(|k| (m.positions[t[k] as usize] - m.positions[t[(k + 1) % 3] as usize]).norm())
+            .fold(f64::INFINITY, f64::min)
+    };
+    // Tiny in area, or with an edge so short that its ends could meet in a float STL (a
+    // sliver can have a long side and an edge of a few nanometres, and still some area).
+    let is_tiny = |m: &Mesh, t: &[u32; 3]| area(m, t) < min_area || shortest(m, t) < min_edge;
     let tiny: Vec<usize> = (0..mesh.triangles.len())
-        .filter(|&t| area(mesh, &mesh.triangles[t]) < min_area)
+        .filter(|&t| is_tiny(mesh, &mesh.triangles[t]))
         .collect();
     if tiny.is_empty() {
         return flipped;
@@ -106,7 +120,7 @@ pub(crate) fn collapse_tiny_triangles(mesh: &mut Mesh, min_area: f64, max_edge: 
     let mut removed = vec![false; mesh.triangles.len()];
     let mut count = 0;
     for t in tiny {
-        if removed[t] || area(mesh, &mesh.triangles[t]) >= min_area {
+        if removed[t] || !is_tiny(mesh, &mesh.triangles[t]) {
             continue;
         }
         let tri = mesh.triangles[t];
@@ -202,7 +216,7 @@ mod tests {
         m.triangles.push([c, a, n]);
         assert!(m.is_watertight());
         let before = m.signed_volume();
-        let removed = collapse_tiny_triangles(&mut m, 1e-8, 1e-3);
+        let removed = collapse_tiny_triangles(&mut m, 1e-8, 1e-3, 0.0);
         assert_eq!(removed, 2, "{:?}", m.triangles);
         assert!(m.is_watertight() && m.is_edge_manifold());
         assert_eq!(m.triangles.len(), 12);
@@ -252,7 +266,7 @@ mod tests {
         assert!(m.is_watertight(), "{:?}", m.triangles);
         let before = m.signed_volume();
         assert_eq!(m.degenerate_triangles(1e-8).len(), 1);
-        assert_eq!(collapse_tiny_triangles(&mut m, 1e-8, 1e-3), 1);
+        assert_eq!(collapse_tiny_triangles(&mut m, 1e-8, 1e-3, 0.0), 1);
         assert!(m.is_watertight() && m.is_edge_manifold());
         assert!((m.signed_volume() - before).abs() < 1e-9);
         assert!(m.degenerate_triangles(1e-8).is_empty());

@@ -28,6 +28,7 @@ mod aabb;
 mod canonical_order;
 mod error;
 mod grid;
+mod grid_closing;
 mod marching_cubes;
 mod marching_cubes_table;
 mod metrics;

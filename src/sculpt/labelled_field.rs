@@ -1,7 +1,7 @@
 //! A sampled distance field of the union of many primitives, each sample labelled with the
 //! time and body part of the primitive nearest to it, so the mesh can be coloured by either.
 //!
-//! Only samples inside a primitive's bounds (grown by a band of two voxels) are evaluated:
+//! Only samples inside a primitive's bounds (grown by a band, two voxels by default) are evaluated:
 //! the union is the minimum of the primitives' distances, and marching cubes needs exact
 //! values only next to the surface. Samples already deeper inside than the band are skipped,
 //! since no later primitive can move the surface there.
@@ -32,6 +32,9 @@ pub struct LabelledField {
     pub time: Vec<f32>,
     /// Part label per sample.
     pub part: Vec<u16>,
+    /// Distance from the surface (metres) up to which the samples are exact; beyond it they
+    /// hold the band itself (outside) or a little below its negative (inside).
+    band: f64,
 }
 
 /// Number of z layers one parallel task owns; small enough to balance two cores, big enough
@@ -40,24 +43,42 @@ const SLAB_LAYERS: usize = 4;
 
 impl LabelledField {
     /// An empty field (every sample outside) over `dims` samples from `origin` at `spacing`
-    /// metres.
+    /// metres, exact to two voxels from the surface (what marching cubes needs).
     pub fn new(origin: Point3<f64>, spacing: f64, dims: [usize; 3]) -> Self {
+        Self::with_band(origin, spacing, dims, 2.0 * spacing)
+    }
+
+    /// As [`LabelledField::new`], exact to `band` metres from the surface (at least two
+    /// voxels): a field to be closed by a radius `r` needs a band over `r`.
+    pub fn with_band(origin: Point3<f64>, spacing: f64, dims: [usize; 3], band: f64) -> Self {
+        let band = band.max(2.0 * spacing);
         let n = dims[0] * dims[1] * dims[2];
         LabelledField {
             grid: ScalarGrid {
                 origin,
                 spacing,
                 dims,
-                values: vec![Self::band(spacing); n],
+                values: vec![band; n],
             },
             time: vec![0.0; n],
             part: vec![0; n],
+            band,
         }
     }
 
-    /// The distance beyond which samples are not evaluated exactly: two voxels.
-    fn band(spacing: f64) -> f64 {
-        2.0 * spacing
+    /// Distance from the surface (metres) up to which the samples are exact.
+    pub fn band(&self) -> f64 {
+        self.band
+    }
+
+    /// Closes the union by a ball of `radius` metres ([`ScalarGrid::close`]): slits, gaps
+    /// and the necks where two limbs only just meet are filled, so that nothing joins by much
+    /// less than the radius. The filled samples keep the labels of their nearest primitive.
+    ///
+    /// # Panics
+    /// If `radius` is not below [`LabelledField::band`].
+    pub fn close(&mut self, radius: f64) {
+        self.grid.close(radius, self.band);
     }
 
     /// Writes the union of `primitives` into the field (minimum of distances; ties keep the
@@ -67,7 +88,7 @@ impl LabelledField {
         let [nx, ny, nz] = self.grid.dims;
         let spacing = self.grid.spacing;
         let origin = self.grid.origin;
-        let band = Self::band(spacing);
+        let band = self.band;
         let slab_count = nz.div_ceil(SLAB_LAYERS);
         // Voxel index box of each primitive, and the primitives touching each slab.
         let boxes: Vec<Option<[[usize; 2]; 3]>> = primitives

@@ -3,8 +3,8 @@
 //! The flow: forward kinematics of every frame -> the limb model of the chosen parts ->
 //! poses sampled so no joint moves more than a voxel between two of them -> primitives
 //! (round cones for the swept style, thick contour strips for the ribbon style) written into
-//! one labelled distance field -> marching cubes -> vertex colours from the labels -> Taubin
-//! smoothing. Keyframe figures are meshed the same way, one field each.
+//! one labelled distance field -> closed by a ball, for prints -> marching cubes -> vertex
+//! colours from the labels -> Taubin smoothing. Keyframe figures are meshed the same way, one field each.
 //!
 //! Imports `motion`, `mesh` and `body`.
 
@@ -125,7 +125,7 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
         })
         .collect();
 
-    let mut field = new_field(&lo, &hi, voxel)?;
+    let mut field = new_field(&lo, &hi, voxel, options.closing_radius)?;
     match options.style {
         Style::Swept => {
             let cones: Vec<_> = limb_samples
@@ -149,6 +149,7 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
             field.add(&ribbon_strips(&body, &limb_samples, &view, thickness));
         }
     }
+    close(&mut field, options.closing_radius);
     let colour_of = |time: f32, part: u16| match options.color {
         ColorMode::Time => time_color(relative(time as f64)),
         ColorMode::Part => part_color(body.limbs[part as usize].bone.part as usize),
@@ -176,8 +177,9 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
             })
             .collect();
         let (flo, fhi) = joint_bounds(&frames[frame..=frame], &used_joints, margin);
-        let mut figure_field = new_field(&flo, &fhi, voxel)?;
+        let mut figure_field = new_field(&flo, &fhi, voxel, options.closing_radius)?;
         figure_field.add(&cones);
+        close(&mut figure_field, options.closing_radius);
         let mesh = labelled_mesh(&figure_field, &colour_of, options.smoothing);
         let color = time_color(relative(time));
         scene.parts.push(Part {
@@ -251,6 +253,7 @@ fn validate(options: &SculptOptions) -> Result<(), SculptError> {
     positive("figure scale", Some(options.figure_scale))?;
     positive("radius scale", Some(options.body.radius_scale))?;
     positive("minimum radius", options.min_radius)?;
+    positive("closing radius", options.closing_radius)?;
     Ok(())
 }
 
@@ -272,10 +275,18 @@ fn joint_bounds(
     (lo - m, hi + m)
 }
 
-/// A field covering `[lo, hi]` with a margin of three voxels, so the surface is inside it.
-fn new_field(lo: &Point3<f64>, hi: &Point3<f64>, voxel: f64) -> Result<LabelledField, SculptError> {
-    let origin = lo - Vector3::repeat(3.0 * voxel);
-    let size = (hi - lo) + Vector3::repeat(6.0 * voxel);
+/// A field covering `[lo, hi]` with a margin of three voxels (and the closing radius), so the
+/// surface is inside it; exact to a voxel beyond the closing radius, when there is one.
+fn new_field(
+    lo: &Point3<f64>,
+    hi: &Point3<f64>,
+    voxel: f64,
+    closing_radius: Option<f64>,
+) -> Result<LabelledField, SculptError> {
+    let closing = closing_radius.unwrap_or(0.0);
+    let margin = Vector3::repeat(3.0 * voxel + closing);
+    let origin = lo - margin;
+    let size = (hi - lo) + 2.0 * margin;
     let dims = [0, 1, 2].map(|a| (size[a] / voxel).ceil() as usize + 1);
     let samples = dims
         .iter()
@@ -288,7 +299,19 @@ fn new_field(lo: &Point3<f64>, hi: &Point3<f64>, voxel: f64) -> Result<LabelledF
             limit: MAX_GRID_SAMPLES,
         });
     }
-    Ok(LabelledField::new(origin, voxel, dims))
+    Ok(LabelledField::with_band(
+        origin,
+        voxel,
+        dims,
+        closing + voxel,
+    ))
+}
+
+/// Closes `field` by `radius` metres, if given.
+fn close(field: &mut LabelledField, radius: Option<f64>) {
+    if let Some(r) = radius {
+        field.close(r);
+    }
 }
 
 /// Meshes a field, colours its vertices from the labels, and smooths it.

@@ -54,6 +54,11 @@ pub struct SculptOptions {
     /// sets it from the printer's minimum wall at the print's scale. Default `None`: radii
     /// as the body model gives them.
     pub min_radius: Option<f64>,
+    /// Closing radius, metres: the field is closed by a ball this size before meshing
+    /// ([`crate::mesh::ScalarGrid::close`]), which fills the slits, narrow gaps and thin
+    /// necks where the swept body passes close to itself (gaps narrower than twice it). A
+    /// print sets it from the printer's wall at the print's scale. Default `None`: no closing.
+    pub closing_radius: Option<f64>,
 }
 
 impl Default for SculptOptions {
@@ -69,6 +74,7 @@ impl Default for SculptOptions {
             ribbon_thickness: None,
             smoothing: 6,
             min_radius: None,
+            closing_radius: None,
         }
     }
 }
