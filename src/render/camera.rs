@@ -354,52 +354,16 @@ impl Camera {
         let (n, f) = (self.near, self.far);
         match self.projection {
             CameraProjection::Perspective { fov_y } => {
-                let t = 1.0 / (fov_y / 2.0).tan();
-                Matrix4::new(
-                    t / self.aspect,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    t,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    f / (n - f),
-                    n * f / (n - f),
-                    0.0,
-                    0.0,
-                    -1.0,
-                    0.0,
-                )
+                let u = (fov_y / 2.0).tan();
+                let r = u * self.aspect;
+                frustum(-r, r, u, -u, n, f)
             }
             CameraProjection::OffAxis {
                 left,
                 right,
                 up,
                 down,
-            } => {
-                let (l, r, u, d) = (left.tan(), right.tan(), up.tan(), down.tan());
-                Matrix4::new(
-                    2.0 / (r - l),
-                    0.0,
-                    (r + l) / (r - l),
-                    0.0,
-                    0.0,
-                    2.0 / (u - d),
-                    (u + d) / (u - d),
-                    0.0,
-                    0.0,
-                    0.0,
-                    f / (n - f),
-                    n * f / (n - f),
-                    0.0,
-                    0.0,
-                    -1.0,
-                    0.0,
-                )
-            }
+            } => frustum(left.tan(), right.tan(), up.tan(), down.tan(), n, f),
             CameraProjection::Orthographic { half_height } => {
                 let hw = half_height * self.aspect;
                 Matrix4::new(
@@ -634,6 +598,31 @@ pub(crate) fn bounds(points: &[Point3<f64>]) -> (Point3<f64>, Point3<f64>) {
         hi = hi.sup(p);
     }
     (lo, hi)
+}
+
+/// The perspective projection of the frustum whose sides lie at the tangents `left < right`
+/// and `down < up` of the view direction (one metre ahead), with depth `near..far` mapped to
+/// `[0, 1]` (wgpu's convention).
+fn frustum(left: f64, right: f64, up: f64, down: f64, near: f64, far: f64) -> Matrix4<f64> {
+    let (l, r, u, d, n, f) = (left, right, up, down, near, far);
+    Matrix4::new(
+        2.0 / (r - l),
+        0.0,
+        (r + l) / (r - l),
+        0.0,
+        0.0,
+        2.0 / (u - d),
+        (u + d) / (u - d),
+        0.0,
+        0.0,
+        0.0,
+        f / (n - f),
+        n * f / (n - f),
+        0.0,
+        0.0,
+        -1.0,
+        0.0,
+    )
 }
 
 #[cfg(test)]

@@ -44,7 +44,7 @@ pub mod turntable;
 
 use std::path::PathBuf;
 
-pub use billboards::{Billboard, BillboardTexture};
+pub use billboards::{write_rgba, Billboard, BillboardTexture};
 pub use camera::{Projection, View, ViewDirection};
 pub use image::RgbaImage;
 pub use lighting::Lights;

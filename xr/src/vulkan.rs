@@ -296,26 +296,9 @@ impl EyeSwapchain {
             .wait_image(xr::Duration::INFINITE)
             .map_err(|r| failed("xrWaitSwapchainImage", r))?;
         let texture = &self.textures[index as usize];
-        let (w, h) = self.size;
-        renderer.queue().write_texture(
-            wgpu::TexelCopyTextureInfo {
-                texture,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            picture.as_raw(),
-            wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(4 * w),
-                rows_per_image: Some(h),
-            },
-            wgpu::Extent3d {
-                width: w,
-                height: h,
-                depth_or_array_layers: 1,
-            },
-        );
+        // Eyes are rendered at the swapchain's size; a smaller picture would fill a corner.
+        debug_assert_eq!(picture.dimensions(), self.size);
+        mosculp::render::write_rgba(renderer.queue(), texture, picture);
         // An empty pass that keeps the picture leaves the image as a colour attachment
         // (COLOR_ATTACHMENT_OPTIMAL), the layout OpenXR wants at release.
         let view = texture.create_view(&Default::default());

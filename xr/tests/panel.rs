@@ -161,18 +161,7 @@ fn panel_text_shows_in_the_headset_and_the_panel_button_hides_it() {
     let offscreen = image::open(shown_dir.path().join("eyes/last-left.png"))
         .unwrap()
         .to_rgba8();
-    let diff = shown_eye
-        .pixels()
-        .zip(offscreen.pixels())
-        .map(|(a, b)| {
-            a.0.iter()
-                .zip(b.0.iter())
-                .map(|(x, y)| (*x as i32 - *y as i32).abs())
-                .max()
-                .unwrap()
-        })
-        .max()
-        .unwrap();
+    let diff = common::max_channel_difference(&shown_eye, &offscreen);
     assert!(
         diff <= 2,
         "captured eye differs from the offscreen picture by {diff}"

@@ -217,18 +217,7 @@ fn scripted_session(graphics: &str) {
     let reference: RgbaImage = renderer
         .render_camera_with(&prepared, &camera, &options, &[billboard])
         .unwrap();
-    let diff = left
-        .pixels()
-        .zip(reference.pixels())
-        .map(|(a, b)| {
-            a.0.iter()
-                .zip(b.0.iter())
-                .map(|(x, y)| (*x as i32 - *y as i32).abs())
-                .max()
-                .unwrap()
-        })
-        .max()
-        .unwrap();
+    let diff = common::max_channel_difference(&left, &reference);
     assert!(
         diff <= 2,
         "eye picture differs from the offscreen render by {diff}"

@@ -254,3 +254,18 @@ pub fn volumes_scene() -> Scene {
         ],
     }
 }
+
+/// The largest difference of one channel between two pictures of the same size.
+pub fn max_channel_difference(a: &image::RgbaImage, b: &image::RgbaImage) -> i32 {
+    a.pixels()
+        .zip(b.pixels())
+        .map(|(a, b)| {
+            a.0.iter()
+                .zip(b.0.iter())
+                .map(|(x, y)| (*x as i32 - *y as i32).abs())
+                .max()
+                .unwrap_or(0)
+        })
+        .max()
+        .unwrap_or(0)
+}
