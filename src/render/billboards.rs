@@ -132,6 +132,35 @@ impl Renderer {
     }
 }
 
+/// Writes `image` into the top-left corner of `texture` (RGBA8, at least as large), through
+/// `queue`; an empty image writes nothing. For billboards, and for whoever shows a rendered
+/// picture on a texture of its own (the viewer's swapchain images).
+pub fn write_rgba(queue: &wgpu::Queue, texture: &wgpu::Texture, image: &RgbaImage) {
+    let (w, h) = image.dimensions();
+    if w == 0 || h == 0 {
+        return;
+    }
+    queue.write_texture(
+        wgpu::TexelCopyTextureInfo {
+            texture,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
+        image.as_raw(),
+        wgpu::TexelCopyBufferLayout {
+            offset: 0,
+            bytes_per_row: Some(4 * w),
+            rows_per_image: Some(h),
+        },
+        wgpu::Extent3d {
+            width: w,
+            height: h,
+            depth_or_array_layers: 1,
+        },
+    );
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::camera::CameraProjection;
@@ -228,33 +257,4 @@ mod tests {
         assert_eq!(draw(&[]), plain);
         assert_eq!(renderer.targets.lock().unwrap().len(), 1);
     }
-}
-
-/// Writes `image` into the top-left corner of `texture` (RGBA8, at least as large), through
-/// `queue`; an empty image writes nothing. For billboards, and for whoever shows a rendered
-/// picture on a texture of its own (the viewer's swapchain images).
-pub fn write_rgba(queue: &wgpu::Queue, texture: &wgpu::Texture, image: &RgbaImage) {
-    let (w, h) = image.dimensions();
-    if w == 0 || h == 0 {
-        return;
-    }
-    queue.write_texture(
-        wgpu::TexelCopyTextureInfo {
-            texture,
-            mip_level: 0,
-            origin: wgpu::Origin3d::ZERO,
-            aspect: wgpu::TextureAspect::All,
-        },
-        image.as_raw(),
-        wgpu::TexelCopyBufferLayout {
-            offset: 0,
-            bytes_per_row: Some(4 * w),
-            rows_per_image: Some(h),
-        },
-        wgpu::Extent3d {
-            width: w,
-            height: h,
-            depth_or_array_layers: 1,
-        },
-    );
 }
