@@ -65,8 +65,8 @@ pub(crate) fn import_strict(mesh: &Mesh, colour: Rgba) -> Manifold {
 }
 
 /// The engine's solid as an indexed mesh: vertices that the engine split only because their
-/// properties differ are merged back (first colour wins), so the mesh is edge-manifold by
-/// index.
+/// properties differ are merged back (taking the smallest of their colours, so the result
+/// does not depend on the engine's order), so the mesh is edge-manifold by index.
 pub(crate) fn to_mesh(m: &Manifold) -> Mesh {
     let gl: MeshGLP<f64, u32> = m.get_mesh_glp(-1);
     let np = gl.num_prop as usize;
@@ -106,6 +106,23 @@ pub(crate) fn to_mesh(m: &Manifold) -> Mesh {
         })
         .collect();
     let has_colour = np >= NUM_PROP;
+    if has_colour {
+        // Which of the split copies is the merge target varies with the engine's parallel
+        // order: the merged vertex takes the smallest of their colours, whatever the order.
+        let key = |c: &Rgba| c.map(f32::to_bits);
+        for v in 0..nv {
+            let out = new_index[canonical[v]];
+            if out == u32::MAX {
+                continue;
+            }
+            let p = &gl.vert_properties[v * np..v * np + np];
+            let colour = [p[3] as f32, p[4] as f32, p[5] as f32, p[6] as f32];
+            let kept = &mut colors[out as usize];
+            if key(&colour) < key(kept) {
+                *kept = colour;
+            }
+        }
+    }
     Mesh {
         positions,
         triangles,

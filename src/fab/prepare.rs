@@ -500,13 +500,25 @@ fn clean_up(mesh: &mut Mesh, profile: &Profile) -> usize {
     // and which tiny triangle is collapsed first decides the result: canonical order first.
     mesh.sort_canonically();
     let f32_edge = 8.0 * f64::from(f32::EPSILON) * profile.tray().max();
-    collapse_tiny_triangles(
-        mesh,
-        DEGENERATE_AREA_MM2,
-        0.1 * profile.layer_min_mm,
-        f32_edge,
-    )
+    // A collapse can unblock another (or leave a new cap): a few passes, until none is left.
+    let mut total = 0;
+    for _ in 0..CLEAN_UP_PASSES {
+        let n = collapse_tiny_triangles(
+            mesh,
+            DEGENERATE_AREA_MM2,
+            0.1 * profile.layer_min_mm,
+            f32_edge,
+        );
+        total += n;
+        if n == 0 {
+            break;
+        }
+    }
+    total
 }
+
+/// Passes of the tiny-triangle clean-up at most.
+const CLEAN_UP_PASSES: usize = 4;
 
 /// The mesh of `solid` as it will be printed: cleaned up ([`clean_up`]), for measuring walls.
 /// The clean-up turns the facets around what it collapses, which moves their inward rays'
