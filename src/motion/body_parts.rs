@@ -279,7 +279,7 @@ pub fn parse_parts(spec: &str) -> Result<Vec<BodyPart>, MotionError> {
     Ok(out)
 }
 
-/// A normalised joint name: side and core (see the [module docs](self)).
+/// A normalised joint name: side and core (see the docs atop `body_parts.rs`).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct JointKey {
     /// Side read from the name, if any.
@@ -313,7 +313,7 @@ fn side_word(w: &str) -> Option<Side> {
     }
 }
 
-/// Normalises a joint name into side and core (see the [module docs](self)).
+/// Normalises a joint name into side and core (see the docs atop `body_parts.rs`).
 pub fn normalise_joint_name(name: &str) -> JointKey {
     let mut s = name.trim();
     if let Some(i) = s.rfind([':', '|']) {
@@ -706,7 +706,7 @@ impl<'a> Finder<'a> {
 }
 
 impl Skeleton {
-    /// Locates a body part (rules in the [module docs](self)).
+    /// Locates a body part (rules in the docs atop `body_parts.rs`).
     ///
     /// # Errors
     /// [`MotionError::UnknownPart`] saying which joint is missing and listing all joint names.
@@ -724,7 +724,7 @@ impl Skeleton {
     }
 
     /// Index of the joint called `name`: an exact match, else a case-insensitive one, else the
-    /// first joint whose normalised name (side and core, see the [module docs](self)) equals
+    /// first joint whose normalised name (side and core, see the docs atop `body_parts.rs`) equals
     /// that of `name` (so "LeftArm" finds "mixamorig:LeftArm" and "left_arm").
     pub fn find_joint(&self, name: &str) -> Option<usize> {
         let joints = &self.joints;

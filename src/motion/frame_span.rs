@@ -148,7 +148,7 @@ impl Motion {
     }
 
     /// Frames per second: `1 / frame_time`, snapped to a whole rate when within 0.01% of one
-    /// (see the [module docs](self)).
+    /// (see the docs atop `frame_span.rs`).
     pub fn frame_rate(&self) -> f64 {
         let raw = 1.0 / self.frame_time;
         let whole = raw.round();

@@ -172,7 +172,7 @@ impl Motion {
         FkPlan::new(&self.skeleton, self.metres_per_unit(), self.up)
     }
 
-    /// World transforms of every joint at `frame` (see the [module docs](self)).
+    /// World transforms of every joint at `frame` (see the docs atop `kinematics.rs`).
     ///
     /// # Panics
     /// If `frame >= self.frame_count()`.

@@ -59,7 +59,7 @@ fn slerp(a: &UnitQuaternion<f64>, b: &UnitQuaternion<f64>, t: f64) -> UnitQuater
 }
 
 impl Motion {
-    /// The motion resampled to `fps` frames per second (see the [module docs](self)).
+    /// The motion resampled to `fps` frames per second (see the docs atop `resample.rs`).
     ///
     /// # Errors
     /// [`MotionError::BadRate`] when `fps` is not finite and positive;
