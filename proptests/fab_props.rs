@@ -272,11 +272,12 @@ mod fab_regressions {
         }
     }
 
-    /// The smallest run still thin after issue 3 (the known bug above): thickening leaves the
-    /// sheet above the minimum, then the MK4's plate base, added after, meets it at a shallow
-    /// angle and leaves 0.880 mm of a 0.9 mm minimum (reported: min_wall 0.890 mm).
+    /// The smallest run that was still thin after issue 3's first fix: thickening left the
+    /// sheet just above the minimum, then the MK4's plate base, added after, met it at a
+    /// shallow angle and left 0.880 mm of a 0.9 mm minimum. Passes since thickening grows
+    /// pieces 1.5x the target wall and walls within 2 % of the minimum: the base now meets a
+    /// sheet with room to spare (a base that cuts a wall thin is not thickened again).
     #[test]
-    #[ignore = "known bug: a plate base added after thickening can leave a wall 2% under the minimum"]
     fn a_sheet_over_a_plate_base_keeps_the_mk4_minimum() {
         let s = PrintScene {
             prims: vec![

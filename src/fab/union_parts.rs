@@ -118,7 +118,7 @@ pub(crate) fn import_part(part: &Part, scale: f64) -> Result<Imported, PrepareEr
         }
     }
     // The print check's own test (a BVH of triangle boxes and exact-enough separating axes,
-    // about 1.6x faster here than the engine's on a 470k-triangle sculpture), on the mesh as
+    // about 1.5x faster than the engine's on a 470k-triangle sculpture), on the mesh as
     // the engine holds it when a repair above changed it.
     let crossing = if repairs.is_empty() {
         self_intersections(&scaled)
