@@ -16,7 +16,9 @@ mod shapes;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use mosculp::export::{write_3mf, ThreeMfMetadata};
-use mosculp::fab::{min_life_radius, prepare, prepare_with, union_parts, PrepareOptions, Profile};
+use mosculp::fab::{
+    min_life_radius, prepare, prepare_with, union_parts, wall_life_length, PrepareOptions, Profile,
+};
 use mosculp::mesh::{Part, Scene};
 use mosculp::sculpt::{sculpt_with, sculpture_bounds, SculptOptions};
 use nalgebra::{Point3, Vector3};
@@ -149,7 +151,8 @@ fn compare_with_manifold3d(scene: &Scene) {
 }
 
 /// `mosculp print CLIP --profile PROFILE` as library calls: read, sculpt unsmoothed with no
-/// limb thinner than the printer's wall, prepare, write the 3MF.
+/// limb thinner than the printer's wall and gaps narrower than two walls closed, prepare,
+/// write the 3MF.
 fn print_clip(clip: &Path, profile: &Profile, out: &Path) -> mosculp::fab::PrintJob {
     let motion = mosculp::motion::read_bvh(clip).expect("BVH");
     let options = PrepareOptions::default();
@@ -159,6 +162,7 @@ fn print_clip(clip: &Path, profile: &Profile, out: &Path) -> mosculp::fab::Print
     };
     let (lo, hi) = sculpture_bounds(&motion, &sculpting).expect("bounds");
     sculpting.min_radius = Some(min_life_radius(&(hi - lo), profile, &options));
+    sculpting.closing_radius = Some(wall_life_length(&(hi - lo), profile, &options));
     let sculpture = sculpt_with(&motion, &sculpting).expect("sculpt");
     let job = prepare_with(&sculpture.scene, profile, &options).expect("prepare");
     let meta = ThreeMfMetadata {
