@@ -42,8 +42,13 @@ impl ScalarGrid {
         // Values below this are not needed: marching cubes reads values only at the ends of
         // an edge that crosses the surface, and a 1-Lipschitz field is above -spacing there.
         let floor = -spacing;
-        let stencil = ball_stencil((exact_to - floor) / spacing, spacing);
         let [nx, ny, nz] = self.dims;
+        let stencil = ball_stencil((exact_to - floor) / spacing, spacing, [nx, ny]);
+        let reach_cells = stencil
+            .iter()
+            .map(|s| s.offset.iter().map(|o| o.unsigned_abs()).max().unwrap_or(0))
+            .max()
+            .unwrap_or(0);
         let layer = nx * ny;
         if layer == 0 || nz == 0 {
             return;
@@ -65,20 +70,30 @@ impl ScalarGrid {
                         if here <= 0.0 && !touches_air(source, [nx, ny, nz], [i, j, k]) {
                             continue;
                         }
+                        // Away from the grid's border every offset lands inside it.
+                        let inside = [i, j, k]
+                            .iter()
+                            .zip([nx, ny, nz])
+                            .all(|(&c, n)| c >= reach_cells && c + reach_cells < n);
+                        let here_index = (i + nx * (j + ny * k)) as isize;
                         let mut best = floor;
                         for step in &stencil {
                             // No centre further away can raise `best`.
                             if exact_to - step.length <= best {
                                 break;
                             }
-                            let (Some(a), Some(b), Some(c)) = (
-                                i.checked_add_signed(step.offset[0]).filter(|&a| a < nx),
-                                j.checked_add_signed(step.offset[1]).filter(|&b| b < ny),
-                                k.checked_add_signed(step.offset[2]).filter(|&c| c < nz),
-                            ) else {
-                                continue;
+                            let centre = if inside {
+                                source[(here_index + step.linear) as usize]
+                            } else {
+                                let (Some(a), Some(b), Some(c)) = (
+                                    i.checked_add_signed(step.offset[0]).filter(|&a| a < nx),
+                                    j.checked_add_signed(step.offset[1]).filter(|&b| b < ny),
+                                    k.checked_add_signed(step.offset[2]).filter(|&c| c < nz),
+                                ) else {
+                                    continue;
+                                };
+                                source[a + nx * (b + ny * c)]
                             };
-                            let centre = source[a + nx * (b + ny * c)];
                             if centre >= radius {
                                 best = best.max(centre.min(exact_to) - step.length);
                             }
@@ -109,14 +124,17 @@ fn touches_air(values: &[f64], [nx, ny, nz]: [usize; 3], [i, j, k]: [usize; 3]) 
         || at(i, j, k + 1)
 }
 
-/// One lattice offset of the stencil and its length (the grid's units).
+/// One lattice offset of the stencil, as a linear index offset too, and its length (the
+/// grid's units).
 struct Step {
     offset: [isize; 3],
+    linear: isize,
     length: f64,
 }
 
-/// The lattice offsets within `cells` voxels of the centre, shortest first.
-fn ball_stencil(cells: f64, spacing: f64) -> Vec<Step> {
+/// The lattice offsets within `cells` voxels of the centre, shortest first, for a grid of
+/// `nx * ny` samples a layer.
+fn ball_stencil(cells: f64, spacing: f64, [nx, ny]: [usize; 2]) -> Vec<Step> {
     let n = cells.ceil() as isize;
     let mut steps = Vec::new();
     for z in -n..=n {
@@ -126,6 +144,7 @@ fn ball_stencil(cells: f64, spacing: f64) -> Vec<Step> {
                 if cells_away <= cells {
                     steps.push(Step {
                         offset: [x, y, z],
+                        linear: x + nx as isize * (y + ny as isize * z),
                         length: cells_away * spacing,
                     });
                 }
