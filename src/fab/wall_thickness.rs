@@ -184,14 +184,24 @@ const MAX_RESTARTS: usize = 4;
 /// of one of them) is continued past that triangle, since no wall is that thin there.
 /// Triangles longer than `spacing` get interior samples (none when `spacing` is not positive
 /// and finite).
+///
+/// Rays look [`REACH_WALLS`] times `spacing` far, and walls thicker than that are left
+/// unmeasured (infinitely thick), which takes two thirds of the time on the CMU 01_01
+/// sculpture for the J750. The thinnest wall stays exact: when every wall is thicker than
+/// the reach, the rays are cast again without it.
 pub(crate) fn thickness_map(mesh: &Mesh, spacing: f64) -> ThicknessMap {
-    thickness_map_where(mesh, spacing, None, |_| true)
+    let reach = REACH_WALLS * spacing;
+    let within_reach = thickness_map_where(mesh, spacing, None, reach, |_| true);
+    if reach.is_finite() && !within_reach.samples().any(|s| s.thickness.is_finite()) {
+        return thickness_map_where(mesh, spacing, None, f64::INFINITY, |_| true);
+    }
+    within_reach
 }
 
-/// How far (in walls of the threshold) the rays of [`thickness_map_near`] look: a wall at
-/// least this thick counts as thick (its thickness is not needed), so only the triangles
-/// within this reach of the regions take part.
-pub(crate) const NEAR_REACH_WALLS: f64 = 4.0;
+/// How far rays look, in thresholds: a wall at least this thick is left unmeasured (thick;
+/// its thickness is not needed to judge it against the threshold), so rays through thick
+/// parts stop early, and [`thickness_map_near`] takes only the triangles within reach.
+pub(crate) const REACH_WALLS: f64 = 4.0;
 
 /// Axis-aligned boxes `(min, max)` grown by a margin, binned in a hash grid so that a point
 /// or a box is tested against the few boxes of its cells only.
@@ -285,7 +295,7 @@ impl<'a> Regions<'a> {
 
 /// [`thickness_map`] at the samples within `margin` of one of the boxes `regions` (`(min,
 /// max)`) only; the others are left unmeasured (infinitely thick). Rays look
-/// [`NEAR_REACH_WALLS`] times `spacing` far: a wall thicker than that is reported as
+/// [`REACH_WALLS`] times `spacing` far: a wall thicker than that is reported as
 /// infinitely thick, and only the triangles within that reach are cast against, so the cost
 /// follows the regions, not the mesh.
 pub(crate) fn thickness_map_near(
@@ -294,10 +304,10 @@ pub(crate) fn thickness_map_near(
     margin: f64,
     spacing: f64,
 ) -> ThicknessMap {
-    let reach = NEAR_REACH_WALLS * spacing;
+    let reach = REACH_WALLS * spacing;
     if !(reach.is_finite() && reach > 0.0) {
         let at = Regions::new(regions, margin);
-        return thickness_map_where(mesh, spacing, None, |p| at.contains(p));
+        return thickness_map_where(mesh, spacing, None, reach, |p| at.contains(p));
     }
     let at = Regions::new(regions, margin);
     let around = Regions::new(regions, margin + reach);
@@ -309,7 +319,7 @@ pub(crate) fn thickness_map_near(
             around.overlaps(&a.inf(&b).inf(&c), &a.sup(&b).sup(&c))
         })
         .collect();
-    thickness_map_where(mesh, spacing, Some((&within, reach)), |p| at.contains(p))
+    thickness_map_where(mesh, spacing, Some(&within), reach, |p| at.contains(p))
 }
 
 /// Cuts per edge of a triangle with corners `p` for interior samples at `spacing` (1: none).
@@ -342,14 +352,15 @@ fn sub_triangles(p: &[Point3<f64>; 3], k: usize) -> Vec<[Point3<f64>; 3]> {
     out
 }
 
-/// [`thickness_map`] at the samples whose surface point passes `wanted`. With `reach =
-/// Some((triangles, length))`, rays are cast against those triangles only and no further
-/// than `length`: the caller guarantees that every triangle within `length` of a wanted
-/// sample is among them.
+/// [`thickness_map`] at the samples whose surface point passes `wanted`, with rays looking
+/// `reach` far (a wall at least that thick is left unmeasured; not positive and finite: no
+/// limit). With `triangles`, rays are cast against those only: the caller guarantees that
+/// every triangle within `reach` of a wanted sample is among them.
 fn thickness_map_where(
     mesh: &Mesh,
     spacing: f64,
-    reach: Option<(&[u32], f64)>,
+    triangles: Option<&[u32]>,
+    reach: f64,
     wanted: impl Fn(&Point3<f64>) -> bool + Sync,
 ) -> ThicknessMap {
     if mesh.triangles.is_empty() || mesh.positions.is_empty() {
@@ -358,9 +369,14 @@ fn thickness_map_where(
     let diag = Aabb::from_points(&mesh.positions).map_or(0.0, |b| b.diagonal());
     let eps = 1e-7 * diag.max(1e-12);
     // The triangles rays are cast against (by their index in `mesh`), and how far.
-    let (cast_against, max_ray): (Vec<u32>, f64) = match reach {
-        Some((t, length)) => (t.to_vec(), length.min(2.0 * diag)),
-        None => ((0..mesh.triangles.len() as u32).collect(), 2.0 * diag),
+    let cast_against: Vec<u32> = match triangles {
+        Some(t) => t.to_vec(),
+        None => (0..mesh.triangles.len() as u32).collect(),
+    };
+    let max_ray = if reach.is_finite() && reach > 0.0 {
+        reach.min(2.0 * diag)
+    } else {
+        2.0 * diag
     };
     // No triangle in reach: every sample is thick (left unmeasured).
     let tri = match cast_against.is_empty() {
