@@ -57,12 +57,7 @@ fn run(h: &common::Harness, dir: &std::path::Path, script: &str) -> (serde_json:
         ],
     );
     assert_eq!(out.code, 0, "{}\n{}", out.stderr, out.runtime_log);
-    assert_eq!(
-        out.validation_errors(),
-        Vec::<&str>::new(),
-        "{}",
-        out.validation
-    );
+    out.assert_no_validation_errors();
     let s = out.summary.expect("summary written");
     assert!(s["layers_submitted"].as_u64().unwrap() >= 2, "{s}");
     let captured = image::open(dir.join("captured/eye-0.pam"))

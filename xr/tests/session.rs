@@ -91,12 +91,7 @@ fn scripted_session(graphics: &str) {
         out.stdout,
         out.stderr
     );
-    assert_eq!(
-        out.validation_errors(),
-        Vec::<&str>::new(),
-        "{}",
-        out.validation
-    );
+    out.assert_no_validation_errors();
     let s = out.summary.expect("summary written");
 
     // Session states, in order, ending through STOPPING.

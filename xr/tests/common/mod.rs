@@ -132,6 +132,16 @@ impl Outcome {
             .filter(|l| l.contains("VALID_ERROR"))
             .collect()
     }
+
+    /// Fails with the validation layer's log when it reported an error.
+    pub fn assert_no_validation_errors(&self) {
+        assert_eq!(
+            self.validation_errors(),
+            Vec::<&str>::new(),
+            "{}",
+            self.validation
+        );
+    }
 }
 
 impl Harness {
