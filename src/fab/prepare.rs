@@ -435,8 +435,11 @@ pub fn prepare_with(
     // surfaces cross near a vertex would become zero-area facets in a float STL.
     let tiny = clean_up(&mut mesh, profile);
     // The engine's parallel booleans emit vertices and triangles in an order that varies
-    // from run to run; the same print must be the same file.
-    mesh.sort_canonically();
+    // from run to run; the same print must be the same file. The clean-up sorted the mesh
+    // already: again only when it changed it.
+    if tiny > 0 {
+        mesh.sort_canonically();
+    }
     if tiny > 0 {
         notes.push(format!(
             "collapsed {tiny} tiny triangle{} left by the booleans",
