@@ -109,15 +109,31 @@ impl PrintReport {
 /// indices, so a triangle soup (STL as read) should be welded first
 /// ([`Mesh::weld_vertices`]).
 pub fn check(mesh_mm: &Mesh, profile: &Profile) -> PrintReport {
-    let wall = measure_wall_thickness(mesh_mm, profile.min_wall_mm);
-    check_with_wall(mesh_mm, profile, wall)
+    check_with_wall(mesh_mm, profile, || {
+        measure_wall_thickness(mesh_mm, profile.min_wall_mm)
+    })
 }
 
-/// [`check`] with the wall thickness already measured.
-pub(crate) fn check_with_wall(mesh: &Mesh, profile: &Profile, wall: WallThickness) -> PrintReport {
-    let r = mesh.report();
-    let si = self_intersections(mesh);
-    let degenerate = mesh.degenerate_triangles(DEGENERATE_AREA_MM2).len();
+/// [`check`] with the wall thickness measured by `measure_wall` (which may reuse earlier
+/// measurements). The self-intersection test, whose tree is built on one thread, runs beside
+/// the other measurements.
+pub(crate) fn check_with_wall(
+    mesh: &Mesh,
+    profile: &Profile,
+    measure_wall: impl FnOnce() -> WallThickness + Send,
+) -> PrintReport {
+    let (si, (wall, (r, degenerate))) = rayon::join(
+        || self_intersections(mesh),
+        || {
+            (
+                measure_wall(),
+                (
+                    mesh.report(),
+                    mesh.degenerate_triangles(DEGENERATE_AREA_MM2).len(),
+                ),
+            )
+        },
+    );
     let size = r.bbox_size.unwrap_or([0.0; 3]);
     let lo = r.bbox_min.unwrap_or([0.0; 3]);
     let hi = r.bbox_max.unwrap_or([0.0; 3]);

@@ -461,26 +461,28 @@ pub fn prepare_with(
     clock.lap("place");
     // The walls measured before (or after thickening) still hold, moved with the solid,
     // except near what the clean-up changed; after a base or struts they are measured anew.
-    let walls_after = match (measured, bounds(&solid), bounds(&placed)) {
-        (Some(w), Some((a, _)), Some((b, _))) => {
-            let changed = changed_triangles(&placed_mesh, &mesh);
-            w.shifted(&(b - a)).after_change(
-                &mesh,
-                &changed,
-                profile.min_wall_mm,
-                profile.min_wall_mm,
-            )
-        }
-        _ => Walls {
-            samples: thickness_map(&mesh, profile.min_wall_mm)
-                .samples()
-                .copied()
-                .collect(),
-        },
+    // They are measured during the check (its step time includes them).
+    let measure_wall = || {
+        let walls_after = match (measured, bounds(&solid), bounds(&placed)) {
+            (Some(w), Some((a, _)), Some((b, _))) => {
+                let changed = changed_triangles(&placed_mesh, &mesh);
+                w.shifted(&(b - a)).after_change(
+                    &mesh,
+                    &changed,
+                    profile.min_wall_mm,
+                    profile.min_wall_mm,
+                )
+            }
+            _ => Walls {
+                samples: thickness_map(&mesh, profile.min_wall_mm)
+                    .samples()
+                    .copied()
+                    .collect(),
+            },
+        };
+        summarise_samples(walls_after.samples.iter(), profile.min_wall_mm)
     };
-    let wall_after = summarise_samples(walls_after.samples.iter(), profile.min_wall_mm);
-    clock.lap("walls");
-    let mut report = check_with_wall(&mesh, profile, wall_after);
+    let mut report = check_with_wall(&mesh, profile, measure_wall);
     clock.lap("check");
     report.wall_before = wall_before;
     report.scale = Some(k);

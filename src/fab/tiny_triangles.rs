@@ -8,6 +8,7 @@
 //! the mesh's units (mm for a print job).
 
 use crate::mesh::Mesh;
+use rayon::prelude::*;
 
 /// Twice the vector area of triangle `t` of `m`.
 fn normal(m: &Mesh, t: &[u32; 3]) -> nalgebra::Vector3<f64> {
@@ -23,6 +24,14 @@ fn normal(m: &Mesh, t: &[u32; 3]) -> nalgebra::Vector3<f64> {
 fn flip_caps(mesh: &mut Mesh, min_area: f64, max_edge: f64) -> usize {
     let area = |m: &Mesh, t: &[u32; 3]| 0.5 * normal(m, t).norm();
     let len = |m: &Mesh, a: u32, b: u32| (m.positions[a as usize] - m.positions[b as usize]).norm();
+    let caps: Vec<usize> = (0..mesh.triangles.len())
+        .into_par_iter()
+        .filter(|&t| area(mesh, &mesh.triangles[t]) < min_area)
+        .collect();
+    // Most meshes have none: the edge map is built only for those that do.
+    if caps.is_empty() {
+        return 0;
+    }
     let mut edges: std::collections::HashMap<(u32, u32), usize> =
         std::collections::HashMap::with_capacity(3 * mesh.triangles.len());
     for (t, tri) in mesh.triangles.iter().enumerate() {
@@ -30,9 +39,6 @@ fn flip_caps(mesh: &mut Mesh, min_area: f64, max_edge: f64) -> usize {
             edges.insert((tri[k], tri[(k + 1) % 3]), t);
         }
     }
-    let caps: Vec<usize> = (0..mesh.triangles.len())
-        .filter(|&t| area(mesh, &mesh.triangles[t]) < min_area)
-        .collect();
     let mut flipped = 0;
     for t in caps {
         let tri = mesh.triangles[t];
@@ -106,6 +112,7 @@ pub(crate) fn collapse_tiny_triangles(
     // sliver can have a long side and an edge of a few nanometres, and still some area).
     let is_tiny = |m: &Mesh, t: &[u32; 3]| area(m, t) < min_area || shortest(m, t) < min_edge;
     let tiny: Vec<usize> = (0..mesh.triangles.len())
+        .into_par_iter()
         .filter(|&t| is_tiny(mesh, &mesh.triangles[t]))
         .collect();
     if tiny.is_empty() {

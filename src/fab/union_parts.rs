@@ -72,7 +72,12 @@ pub(crate) fn import_part(part: &Part, scale: f64) -> Result<Imported, PrepareEr
         colors: part.mesh.colors.clone(),
     };
     let mut repairs = Vec::new();
-    let mut solid = import_strict(&scaled, part.color);
+    // The engine's import runs on one thread, so the self-intersection test of the part as
+    // given (needed unless a repair below changes it) runs beside it.
+    let (mut solid, crossing_as_given) = rayon::join(
+        || import_strict(&scaled, part.color),
+        || self_intersections(&scaled),
+    );
     if solid.status() != EngineError::NoError {
         let mut gl = to_mesh_glp(&scaled, part.color);
         if gl.merge() {
@@ -118,10 +123,10 @@ pub(crate) fn import_part(part: &Part, scale: f64) -> Result<Imported, PrepareEr
         }
     }
     // The print check's own test (a BVH of triangle boxes and exact-enough separating axes,
-    // about 1.5x faster than the engine's on a 470k-triangle sculpture), on the mesh as
-    // the engine holds it when a repair above changed it.
+    // about 1.5x faster than the engine's on a 470k-triangle sculpture), again on the mesh
+    // as the engine holds it when a repair above changed it.
     let crossing = if repairs.is_empty() {
-        self_intersections(&scaled)
+        crossing_as_given
     } else {
         self_intersections(&to_mesh(&solid))
     };
