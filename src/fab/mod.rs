@@ -32,6 +32,7 @@
 mod check;
 mod connect_parts;
 mod error;
+mod inner_shells;
 mod manifold_io;
 mod orient_place;
 mod prepare;

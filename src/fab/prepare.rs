@@ -7,12 +7,13 @@
 
 use super::check::{check_with_wall, PrintReport, StageTime, DEGENERATE_AREA_MM2};
 use super::connect_parts::{strut, struts, Component};
+use super::inner_shells::{drop_cavities_and_slivers, fill_cavities};
 use super::manifold_io::{bounds, status_text, to_mesh, transform, with_colour};
 use super::orient_place::{fits, orientation, place, quarter_turn, Orient};
 use super::print_scale::{room, scale_for};
 use super::thicken_walls::thicken;
 use super::tiny_triangles::collapse_tiny_triangles;
-use super::union_parts::{import_part, signed_volume, union_all, union_into};
+use super::union_parts::{import_part, union_all, union_into};
 use super::wall_thickness::{
     summarise, summarise_samples, thickness_map, thickness_map_near, ThicknessMap, WallThickness,
 };
@@ -248,11 +249,21 @@ pub fn prepare_with(
             notes.push(format!("part `{}`: {r}", part.name));
         }
     }
+    let mut cavities: usize = imported.iter().map(|i| i.cavities).sum();
+    // Parts can enclose air together, and a repair can enclose some: only one part that
+    // needed none is free of cavities already.
+    let cavity_free = imported.len() == 1 && imported[0].repair.is_none();
     clock.lap("import");
     let life = union_all(imported.into_iter().map(|i| i.solid).collect());
     engine_ok(&life, "union")?;
-    // Made solid before anything measures walls or counts pieces (see `fill_cavities`).
-    let (life, cavities) = fill_cavities(life);
+    // Made solid before anything measures walls or counts pieces (see `inner_shells`).
+    let life = if cavity_free {
+        life
+    } else {
+        let (filled, n) = fill_cavities(life);
+        cavities += n;
+        filled
+    };
     if cavities > 0 {
         notes.push(format!(
             "filled {cavities} enclosed cavit{} (made solid)",
@@ -429,8 +440,9 @@ pub fn prepare_with(
     let (placed, _) = place(&solid, &Matrix3::identity(), &tray);
     engine_ok(&placed, "placement")?;
     let placed_mesh = to_mesh(&placed);
+    // Slivers: under 5% of a cube of the printer's minimum feature.
     let (mut mesh, cavities, slivers) =
-        drop_cavities_and_slivers(placed_mesh.clone(), profile.min_feature_mm);
+        drop_cavities_and_slivers(placed_mesh.clone(), 0.05 * profile.min_feature_mm.powi(3));
     // Tiny triangles (a few ten-thousandths of a mm across) that the booleans leave where
     // surfaces cross near a vertex would become zero-area facets in a float STL.
     let tiny = clean_up(&mut mesh, profile);
@@ -532,77 +544,6 @@ fn cleaned_mesh(solid: &Manifold, profile: &Profile) -> Mesh {
     let mut mesh = to_mesh(solid);
     clean_up(&mut mesh, profile);
     mesh
-}
-
-/// Fills the enclosed cavities of a solid: the inner shells (negative volume) that a sweep
-/// leaves where the body passed around a pocket of air. A printer would fill them with
-/// trapped support, and they would count as floating pieces. Returns the solid and how many
-/// cavities were filled.
-fn fill_cavities(solid: Manifold) -> (Manifold, usize) {
-    let shells = solid.decompose();
-    // The engine's `volume()` is unsigned; a cavity's shell faces inward.
-    let signed: Vec<f64> = shells.iter().map(signed_volume).collect();
-    let cavities = signed.iter().filter(|&&v| v < 0.0).count();
-    if cavities == 0 || cavities == shells.len() {
-        return (solid, 0);
-    }
-    let kept: Vec<Manifold> = shells
-        .into_iter()
-        .zip(&signed)
-        .filter(|(_, &v)| v >= 0.0)
-        .map(|(s, _)| s)
-        .collect();
-    (Manifold::compose(&kept), cavities)
-}
-
-/// Removes the shells that are not material to print: enclosed cavities (inner shells with
-/// negative volume, which a sweep leaves where the body passed around a pocket of air; a
-/// printer would fill them with trapped support, so the sculpture is made solid) and
-/// slivers (|volume| under 5% of a cube of the printer's minimum feature: flat, closed shells
-/// that coplanar faces in the booleans can leave). Returns the mesh and the counts of
-/// cavities filled and slivers removed.
-fn drop_cavities_and_slivers(mesh: Mesh, min_feature_mm: f64) -> (Mesh, usize, usize) {
-    let min_shell_volume_mm3 = 0.05 * min_feature_mm.powi(3);
-    let shells = mesh.connected_components();
-    if shells.len() < 2 {
-        return (mesh, 0, 0);
-    }
-    let p = &mesh.positions;
-    let volumes: Vec<f64> = shells
-        .par_iter()
-        .map(|tris| {
-            tris.iter()
-                .map(|&t| {
-                    let [a, b, c] = mesh.triangles[t].map(|i| p[i as usize].coords);
-                    a.dot(&b.cross(&c)) / 6.0
-                })
-                .sum()
-        })
-        .collect();
-    let cavities = volumes
-        .iter()
-        .filter(|&&v| v <= -min_shell_volume_mm3)
-        .count();
-    let slivers = volumes
-        .iter()
-        .filter(|&&v| v.abs() < min_shell_volume_mm3)
-        .count();
-    if cavities + slivers == 0 || cavities + slivers == shells.len() {
-        return (mesh, 0, 0);
-    }
-    let mut keep = vec![false; mesh.triangles.len()];
-    for (tris, v) in shells.iter().zip(&volumes) {
-        if *v >= min_shell_volume_mm3 {
-            for &t in tris {
-                keep[t] = true;
-            }
-        }
-    }
-    let mut out = mesh;
-    let mut k = keep.iter();
-    out.triangles.retain(|_| *k.next().unwrap_or(&false));
-    out.remove_unreferenced_vertices();
-    (out, cavities, slivers)
 }
 
 fn plural(n: usize) -> &'static str {

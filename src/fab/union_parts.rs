@@ -7,6 +7,7 @@
 //! input order, so the result is deterministic. A part is never added one at a time to a
 //! growing solid.
 
+use super::inner_shells::drop_cavities_and_slivers;
 use super::manifold_io::{import_strict, status_text, to_mesh, to_mesh_glp};
 use super::self_intersections::self_intersections;
 use super::PrepareError;
@@ -22,6 +23,8 @@ pub(crate) struct Imported {
     pub solid: Manifold,
     /// A repair that was needed, for the report (`None` when the part was clean).
     pub repair: Option<String>,
+    /// Enclosed cavities filled (made solid) before the import.
+    pub cavities: usize,
 }
 
 /// Imports one part, scaling its positions by `scale` (metres to millimetres, say).
@@ -71,6 +74,9 @@ pub(crate) fn import_part(part: &Part, scale: f64) -> Result<Imported, PrepareEr
         triangles: part.mesh.triangles.clone(),
         colors: part.mesh.colors.clone(),
     };
+    // Cavities are filled here, on the indexed mesh, which costs a fraction of splitting
+    // the engine's solid into shells after it.
+    let (scaled, cavities, _) = drop_cavities_and_slivers(scaled, 0.0);
     let mut repairs = Vec::new();
     // The engine's import runs on one thread, so the self-intersection test of the part as
     // given (needed unless a repair below changes it) runs beside it.
@@ -147,6 +153,7 @@ pub(crate) fn import_part(part: &Part, scale: f64) -> Result<Imported, PrepareEr
     Ok(Imported {
         solid,
         repair: (!repairs.is_empty()).then(|| repairs.join(", ")),
+        cavities,
     })
 }
 
