@@ -90,7 +90,8 @@ struct PrintSummary<'a> {
     format: &'static str,
     seconds: f64,
     preview: Option<PathBuf>,
-    /// Wall-clock seconds of the command's steps: read, sculpt, prepare, write, preview.
+    /// Wall-clock seconds of the command's steps: read, sculpt, prepare, write, preview
+    /// (write and preview run at the same time).
     step_seconds: Vec<(&'static str, f64)>,
     report: &'a PrintReport,
 }
@@ -174,25 +175,48 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
     lap(&mut steps, "prepare");
     bar.set_message(format!("writing {}", output.display()));
     let mesh = job.solid_mm.mesh();
-    if as_stl {
-        write_stl(mesh, &output)?;
-    } else {
-        let title = Path::new(&source)
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_else(|| source.clone());
-        let meta = ThreeMfMetadata {
-            title,
-            source: source.clone(),
-            description: format!("mosculp print for {}", profile.name),
-        };
-        write_3mf(mesh, &output, &meta)?;
-    }
-    lap(&mut steps, "write");
-    bar.set_message("rendering the preview");
-    let preview = super::preview::write_beside_mm(&output, &inputs, mesh, &args.preview);
+    let write = || -> Result<()> {
+        if as_stl {
+            write_stl(mesh, &output)?;
+        } else {
+            let title = Path::new(&source)
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| source.clone());
+            let meta = ThreeMfMetadata {
+                title,
+                source: source.clone(),
+                description: format!("mosculp print for {}", profile.name),
+            };
+            write_3mf(mesh, &output, &meta)?;
+        }
+        Ok(())
+    };
+    // The preview is rendered while the file is written: both are mostly one thread's work.
+    let (written, preview) = std::thread::scope(|scope| {
+        let preview = scope.spawn(|| {
+            let t = Instant::now();
+            let path = super::preview::write_beside_mm(&output, &inputs, mesh, &args.preview);
+            (path, t.elapsed().as_secs_f64())
+        });
+        let t = Instant::now();
+        let written = write().map(|()| t.elapsed().as_secs_f64());
+        (written, preview.join().unwrap_or((None, 0.0)))
+    });
+    let (preview, preview_seconds) = preview;
+    let write_seconds = match written {
+        Ok(s) => s,
+        Err(e) => {
+            // No picture of a print that was not written.
+            if let Some(p) = &preview {
+                let _ = std::fs::remove_file(p);
+            }
+            return Err(e);
+        }
+    };
+    steps.push(("write", write_seconds));
     if preview.is_some() {
-        lap(&mut steps, "preview");
+        steps.push(("preview", preview_seconds));
     }
     bar.finish_and_clear();
     let seconds = started.elapsed().as_secs_f64();
