@@ -39,6 +39,7 @@ mod prepare;
 mod print_scale;
 mod profile;
 mod self_intersections;
+mod spatial_groups;
 mod thicken_walls;
 mod tiny_triangles;
 mod union_parts;

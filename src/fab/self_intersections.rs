@@ -6,6 +6,7 @@
 //! coplanar overlaps count too). Pairs that only touch, within a relative tolerance, do not
 //! count. Pairs that share a vertex are not tested (in a closed mesh they always touch).
 
+use super::spatial_groups::{group_count, spatial_groups};
 use crate::mesh::Mesh;
 use nalgebra::{Point3, Vector3};
 use parry3d_f64::bounding_volume::Aabb;
@@ -65,6 +66,11 @@ pub(crate) fn triangles_cross(a: &[Point3<f64>; 3], b: &[Point3<f64>; 3], tol: f
 
 /// Counts the crossing triangle pairs of `mesh` (see the module doc).
 pub fn self_intersections(mesh: &Mesh) -> SelfIntersections {
+    self_intersections_in(mesh, group_count(mesh.triangles.len()))
+}
+
+/// [`self_intersections`] with the triangles searched in `groups` slabs.
+fn self_intersections_in(mesh: &Mesh, groups: usize) -> SelfIntersections {
     let p = &mesh.positions;
     let tris: Vec<[Point3<f64>; 3]> = mesh
         .triangles
@@ -88,12 +94,26 @@ pub fn self_intersections(mesh: &Mesh) -> SelfIntersections {
         .iter()
         .fold(Point3::from([f64::NEG_INFINITY; 3]), |m, b| m.sup(&b.maxs));
     let tol = 1e-9 * (hi - lo).norm();
-    let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes);
+    // One tree per slab of triangles, built in parallel (see `spatial_groups`).
+    let all: Vec<u32> = (0..tris.len() as u32).collect();
+    let trees: Vec<(Bvh, Vec<u32>)> = spatial_groups(mesh, &all, groups)
+        .into_par_iter()
+        .map(|group| {
+            let leaves: Vec<Aabb> = group.iter().map(|&t| boxes[t as usize]).collect();
+            (Bvh::from_leaves(BvhBuildStrategy::Binned, &leaves), group)
+        })
+        .collect();
     let mut pairs: Vec<[u32; 2]> = (0..tris.len())
         .into_par_iter()
         .flat_map_iter(|i| {
             let ti = mesh.triangles[i];
-            bvh.intersect_aabb(&boxes[i])
+            let query = &boxes[i];
+            trees
+                .iter()
+                .flat_map(move |(bvh, group)| {
+                    bvh.intersect_aabb(query)
+                        .map(move |local| group[local as usize])
+                })
                 .filter(move |&j| (j as usize) > i)
                 .filter(move |&j| {
                     let tj = mesh.triangles[j as usize];
@@ -157,6 +177,49 @@ mod tests {
         assert!(s.pairs >= 8, "{s:?}");
         for [i, j] in s.examples {
             assert!(i < 12 && j >= 12, "pairs are between the boxes: {i} {j}");
+        }
+    }
+
+    #[test]
+    fn slabs_find_the_pairs_that_every_pair_tested_finds() {
+        use crate::mesh::test_shapes::uv_sphere;
+        // Two overlapping spheres: their surfaces cross along a circle.
+        let mut m = uv_sphere([0.0; 3], 1.0, 12, 16);
+        let b = uv_sphere([1.2, 0.3, 0.1], 1.0, 12, 16);
+        let n = m.positions.len() as u32;
+        m.positions.extend(b.positions);
+        m.triangles
+            .extend(b.triangles.iter().map(|t| t.map(|v| v + n)));
+        let tris: Vec<[Point3<f64>; 3]> = m
+            .triangles
+            .iter()
+            .map(|t| t.map(|i| m.positions[i as usize]))
+            .collect();
+        let lo = m
+            .positions
+            .iter()
+            .fold(Point3::from([f64::MAX; 3]), |a, p| a.inf(p));
+        let hi = m
+            .positions
+            .iter()
+            .fold(Point3::from([f64::MIN; 3]), |a, p| a.sup(p));
+        let tol = 1e-9 * (hi - lo).norm();
+        let mut brute = 0;
+        for i in 0..tris.len() {
+            for j in i + 1..tris.len() {
+                let shared = m.triangles[i].iter().any(|v| m.triangles[j].contains(v));
+                if !shared && triangles_cross(&tris[i], &tris[j], tol) {
+                    brute += 1;
+                }
+            }
+        }
+        assert!(brute > 20, "{brute}");
+        for groups in [1, 2, 5] {
+            assert_eq!(
+                self_intersections_in(&m, groups).pairs,
+                brute,
+                "{groups} slabs"
+            );
         }
     }
 }
