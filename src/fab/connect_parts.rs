@@ -10,12 +10,11 @@
 //! BVH). Lengths are in the solid's units (mm).
 
 use super::manifold_io::{point, to_mesh, vec3, with_colour};
+use super::spatial_groups::SlabTriMesh;
 use crate::mesh::{Mesh, Rgba};
 use manifold_rust::linalg::Vec3;
 use manifold_rust::manifold::Manifold;
 use nalgebra::{Point3, Vector3};
-use parry3d_f64::query::PointQuery;
-use parry3d_f64::shape::TriMesh;
 use rayon::prelude::*;
 
 /// Segments of a strut's circular cross-section.
@@ -25,8 +24,8 @@ const STRUT_SEGMENTS: usize = 16;
 pub(crate) struct Component {
     /// Its surface as a mesh (with colours).
     pub mesh: Mesh,
-    /// The same surface with a BVH for point projection.
-    tri: Option<TriMesh>,
+    /// The same surface with search trees for point projection.
+    tri: Option<SlabTriMesh>,
     /// Bounds `(min, max)`.
     lo: Point3<f64>,
     hi: Point3<f64>,
@@ -36,7 +35,7 @@ impl Component {
     /// Prepares one component.
     pub fn new(solid: Manifold) -> Component {
         let mesh = to_mesh(&solid);
-        let tri = TriMesh::new(mesh.positions.clone(), mesh.triangles.clone()).ok();
+        let tri = SlabTriMesh::whole(&mesh);
         let b = solid.bounding_box();
         Component {
             mesh,
@@ -102,7 +101,7 @@ fn closest(a: &Component, b: &Component) -> (Point3<f64>, Point3<f64>, f64) {
             .par_iter()
             .filter(|p| (0..3).all(|k| p[k] >= lo[k] && p[k] <= hi[k]))
             .map(|p| {
-                let q = tri.project_local_point(p, false).point;
+                let q = tri.project(p);
                 (*p, q, (q - p).norm())
             })
             .min_by(|x, y| {

@@ -389,14 +389,16 @@ pub fn prepare_with(
     let strut_d = options
         .strut_diameter_mm
         .unwrap_or(1.5 * profile.min_wall_mm.max(profile.min_feature_mm));
+    // Where struts or a base added material to the solid that `measured` describes (mm).
+    let mut added: Vec<(Point3<f64>, Point3<f64>)> = Vec::new();
     let mut parts = solid.decompose();
     if parts.len() > 1 {
         parts.sort_by(|a, b| b.volume().total_cmp(&a.volume()));
     }
     match base {
         Base::Plate | Base::Disc => {
-            let comps: Vec<Component> = parts.into_iter().map(Component::new).collect();
-            let (with_base, posts) = add_base(
+            let comps: Vec<Component> = parts.into_par_iter().map(Component::new).collect();
+            let (with_base, posts, boxes) = add_base(
                 &solid,
                 &comps,
                 base,
@@ -405,7 +407,7 @@ pub fn prepare_with(
                 options.connect_floating,
             );
             solid = with_base;
-            measured = None;
+            added = boxes;
             engine_ok(&solid, "base")?;
             notes.push(format!(
                 "added a {} base {plate_t:.1} mm thick{}",
@@ -419,11 +421,11 @@ pub fn prepare_with(
         }
         _ if parts.len() > 1 && options.connect_floating => {
             let n = parts.len();
-            let comps: Vec<Component> = parts.into_iter().map(Component::new).collect();
+            let comps: Vec<Component> = parts.into_par_iter().map(Component::new).collect();
             let (bars, links) = struts(&comps, strut_d);
             let longest = links.iter().map(|l| l.gap).fold(0.0, f64::max);
+            added = boxes_of(&bars);
             solid = union_into(&solid, bars);
-            measured = None;
             engine_ok(&solid, "struts")?;
             notes.push(format!(
                 "joined {} floating component{} with {} strut{} {strut_d:.2} mm thick (longest gap {longest:.1} mm)",
@@ -472,18 +474,24 @@ pub fn prepare_with(
     }
     clock.lap("place");
     // The walls measured before (or after thickening) still hold, moved with the solid,
-    // except near what the clean-up changed; after a base or struts they are measured anew.
-    // They are measured during the check (its step time includes them).
+    // except near what struts, a base or the clean-up changed (struts and bases only add
+    // material, like thickening: see `walls_after_change`). They are measured during the
+    // check (its step time includes them).
     let measure_wall = || {
         let walls_after = match (measured, bounds(&solid), bounds(&placed)) {
             (Some(w), Some((a, _)), Some((b, _))) => {
-                let changed = changed_triangles(&placed_mesh, &mesh);
-                w.shifted(&(b - a)).after_change(
-                    &mesh,
-                    &changed,
-                    profile.min_wall_mm,
-                    profile.min_wall_mm,
-                )
+                let shift = b - a;
+                let mut changed = changed_triangles(&placed_mesh, &mesh);
+                changed.extend(added.iter().map(|(lo, hi)| (lo + shift, hi + shift)));
+                // A wall's width around the clean-up's changes; around struts and posts,
+                // where the new surface meets the old, two of their diameters.
+                let margin = if added.is_empty() {
+                    profile.min_wall_mm
+                } else {
+                    profile.min_wall_mm.max(2.0 * strut_d)
+                };
+                w.shifted(&shift)
+                    .after_change(&mesh, &changed, margin, profile.min_wall_mm)
             }
             _ => Walls {
                 samples: thickness_map(&mesh, profile.min_wall_mm)
@@ -580,7 +588,7 @@ fn too_big(
 
 /// Adds a plate or disc (`(thickness, margin)` in mm) under `solid` and, when `posts`, a
 /// vertical post from the lowest point of every component that does not reach the plate.
-/// Returns the solid and the number of posts.
+/// Returns the solid, the number of posts, and the boxes of the plate and posts.
 fn add_base(
     solid: &Manifold,
     comps: &[Component],
@@ -588,9 +596,9 @@ fn add_base(
     (thickness, margin): (f64, f64),
     post_d: f64,
     posts: bool,
-) -> (Manifold, usize) {
+) -> (Manifold, usize, Vec<(Point3<f64>, Point3<f64>)>) {
     let Some((lo, hi)) = bounds(solid) else {
-        return (solid.clone(), 0);
+        return (solid.clone(), 0, Vec::new());
     };
     // The sculpture's lowest point sinks a little into the plate so they weld.
     let sink = 0.25 * thickness;
@@ -632,5 +640,11 @@ fn add_base(
             }
         }
     }
-    (union_into(solid, all), count)
+    let boxes = boxes_of(&all);
+    (union_into(solid, all), count, boxes)
+}
+
+/// The bounding boxes `(min, max)` of `solids`.
+fn boxes_of(solids: &[Manifold]) -> Vec<(Point3<f64>, Point3<f64>)> {
+    solids.iter().filter_map(bounds).collect()
 }

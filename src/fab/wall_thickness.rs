@@ -12,11 +12,10 @@
 //! sub-triangle's centroid, so that a thin spot between a coarse triangle's vertices and
 //! centroid is seen too.
 
-use super::spatial_groups::{group_count, spatial_groups};
+use super::spatial_groups::{group_count, SlabTriMesh};
 use crate::mesh::{Aabb, Mesh};
 use nalgebra::{Point3, Vector3};
-use parry3d_f64::query::{Ray, RayCullingMode};
-use parry3d_f64::shape::{FeatureId, TriMesh};
+use parry3d_f64::query::Ray;
 use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::HashMap;
@@ -353,53 +352,6 @@ fn sub_triangles(p: &[Point3<f64>; 3], k: usize) -> Vec<[Point3<f64>; 3]> {
     out
 }
 
-/// The triangles inward rays are cast against: one parry `TriMesh` per slab of triangles,
-/// built in parallel (see [`spatial_groups`]), with each slab's triangle indices in the mesh.
-struct RayTargets {
-    slabs: Vec<(TriMesh, Vec<u32>)>,
-}
-
-impl RayTargets {
-    /// Targets for `triangles` of `mesh` (not empty) in `slabs` slabs (see
-    /// [`group_count`]); `None` if parry rejects the mesh.
-    fn new(mesh: &Mesh, triangles: &[u32], slabs: usize) -> Option<RayTargets> {
-        let slabs = spatial_groups(mesh, triangles, slabs)
-            .into_par_iter()
-            .map(|group| {
-                let indices = group.iter().map(|&t| mesh.triangles[t as usize]).collect();
-                TriMesh::new(mesh.positions.clone(), indices)
-                    .ok()
-                    .map(|tri| (tri, group))
-            })
-            .collect::<Option<Vec<_>>>()?;
-        Some(RayTargets { slabs })
-    }
-
-    /// The nearest back face that `ray` reaches within `max_time`: its time of impact and
-    /// its triangle in the mesh (`u32::MAX` when parry names an edge or vertex instead).
-    fn cast(&self, ray: &Ray, max_time: f64) -> Option<(f64, u32)> {
-        let mut nearest: Option<(f64, u32)> = None;
-        for (tri, group) in &self.slabs {
-            let reach = nearest.map_or(max_time, |(t, _)| t);
-            let Some(hit) =
-                tri.cast_local_ray_with_culling(ray, reach, RayCullingMode::IgnoreFrontfaces)
-            else {
-                continue;
-            };
-            if nearest.is_some_and(|(t, _)| t <= hit.time_of_impact) {
-                continue;
-            }
-            let face = match hit.feature {
-                // parry numbers back faces after the front ones.
-                FeatureId::Face(f) => group[(f as usize) % group.len()],
-                _ => u32::MAX,
-            };
-            nearest = Some((hit.time_of_impact, face));
-        }
-        nearest
-    }
-}
-
 /// [`thickness_map`] at the samples whose surface point passes `wanted`, with rays looking
 /// `reach` far (a wall at least that thick is left unmeasured; not positive and finite: no
 /// limit). With `triangles`, rays are cast against those only: the caller guarantees that
@@ -429,7 +381,7 @@ fn thickness_map_where(
     // No triangle in reach: every sample is thick (left unmeasured).
     let tri = match cast_against.is_empty() {
         true => None,
-        false => match RayTargets::new(mesh, &cast_against, group_count(cast_against.len())) {
+        false => match SlabTriMesh::new(mesh, &cast_against, group_count(cast_against.len())) {
             Some(targets) => Some(targets),
             None => return ThicknessMap::default(),
         },
@@ -454,7 +406,8 @@ fn thickness_map_where(
         let mut t = f64::INFINITY;
         for _ in 0..=MAX_RESTARTS {
             let ray = Ray::new(from, -n);
-            let Some((time_of_impact, face)) = tri.cast(&ray, max_ray - travelled) else {
+            let Some((time_of_impact, face)) = tri.cast_to_back_face(&ray, max_ray - travelled)
+            else {
                 break;
             };
             travelled += time_of_impact;
@@ -526,39 +479,7 @@ fn thickness_map_where(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh::test_shapes::{box_mesh, cylinder, uv_sphere};
-
-    #[test]
-    fn rays_hit_the_same_faces_in_slabs_as_in_one_tree() {
-        let sphere = uv_sphere([0.2, -0.1, 0.3], 2.0, 24, 32);
-        let all: Vec<u32> = (0..sphere.triangles.len() as u32).collect();
-        let one = RayTargets::new(&sphere, &all, 1).expect("a mesh");
-        let slabs = RayTargets::new(&sphere, &all, 4).expect("a mesh");
-        assert_eq!(slabs.slabs.len(), 4);
-        let (vn, _) = normals(&sphere);
-        let mut hits = 0;
-        for (p, n) in sphere.positions.iter().zip(&vn) {
-            let ray = Ray::new(p - n * 1e-6, -n);
-            let (a, b) = (one.cast(&ray, 10.0), slabs.cast(&ray, 10.0));
-            assert_eq!(a.is_some(), b.is_some());
-            if let (Some((ta, fa)), Some((tb, fb))) = (a, b) {
-                // Across the sphere: a chord of at most the diameter.
-                assert!(ta > 0.1 && ta <= 4.0 + 1e-9, "{ta}");
-                assert!((ta - tb).abs() < 1e-12, "{ta} {tb}");
-                // The same face, or one that the ray meets at the same point (an edge).
-                let hit = ray.point_at(ta);
-                let corners =
-                    |f: u32| sphere.triangles[f as usize].map(|v| sphere.positions[v as usize]);
-                let on = |f: u32| {
-                    let [a, b, c] = corners(f);
-                    ((b - a).cross(&(c - a))).normalize().dot(&(hit - a)).abs() < 1e-9
-                };
-                assert!(fa == fb || (on(fa) && on(fb)), "{fa} {fb}");
-                hits += 1;
-            }
-        }
-        assert!(hits > sphere.positions.len() / 2, "{hits}");
-    }
+    use crate::mesh::test_shapes::{box_mesh, cylinder};
 
     #[test]
     fn a_slab_measures_its_thickness_at_every_face() {
