@@ -390,7 +390,7 @@ pub fn prepare_with(
         .strut_diameter_mm
         .unwrap_or(1.5 * profile.min_wall_mm.max(profile.min_feature_mm));
     // Where struts or a base added material to the solid that `measured` describes (mm).
-    let mut added: Vec<(Point3<f64>, Point3<f64>)> = Vec::new();
+    let mut added: Vec<BoxMm> = Vec::new();
     let mut parts = solid.decompose();
     if parts.len() > 1 {
         parts.sort_by(|a, b| b.volume().total_cmp(&a.volume()));
@@ -596,7 +596,7 @@ fn add_base(
     (thickness, margin): (f64, f64),
     post_d: f64,
     posts: bool,
-) -> (Manifold, usize, Vec<(Point3<f64>, Point3<f64>)>) {
+) -> (Manifold, usize, Vec<BoxMm>) {
     let Some((lo, hi)) = bounds(solid) else {
         return (solid.clone(), 0, Vec::new());
     };
@@ -644,7 +644,10 @@ fn add_base(
     (union_into(solid, all), count, boxes)
 }
 
-/// The bounding boxes `(min, max)` of `solids`.
-fn boxes_of(solids: &[Manifold]) -> Vec<(Point3<f64>, Point3<f64>)> {
+/// An axis-aligned box `(min, max)`, mm.
+type BoxMm = (Point3<f64>, Point3<f64>);
+
+/// The bounding boxes of `solids`.
+fn boxes_of(solids: &[Manifold]) -> Vec<BoxMm> {
     solids.iter().filter_map(bounds).collect()
 }
