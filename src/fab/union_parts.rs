@@ -29,10 +29,11 @@ pub(crate) struct Imported {
 
 /// Imports one part, scaling its positions by `scale` (metres to millimetres, say).
 ///
-/// A clean part is imported as is. Otherwise, in order: coincident vertices are merged; an
-/// inside-out part is turned outside-in; a part that is closed but not manifold, or that
-/// intersects itself, is rebuilt from its winding numbers (the region enclosed at least
-/// once is kept).
+/// Enclosed cavities of a closed part are filled first (its inner shells dropped: see
+/// [`drop_cavities_and_slivers`]); a clean part is then imported as is. Otherwise, in
+/// order: coincident vertices are merged; an inside-out part is turned outside-in; a part
+/// that is closed but not manifold, or that intersects itself, is rebuilt from its winding
+/// numbers (the region enclosed at least once is kept).
 ///
 /// # Errors
 /// [`PrepareError::BadPart`] when the part is empty, has non-finite positions, or is not
