@@ -173,7 +173,11 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
         .with_context(|| format!("preparing {source} for {}", profile.name))?;
     job.report.notes.splice(0..0, sculpt_notes);
     lap(&mut steps, "prepare");
-    bar.set_message(format!("writing {}", output.display()));
+    bar.set_message(if args.preview.no_preview {
+        format!("writing {}", output.display())
+    } else {
+        format!("writing {} and its preview", output.display())
+    });
     let mesh = job.solid_mm.mesh();
     let write = || -> Result<()> {
         if as_stl {
