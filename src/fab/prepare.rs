@@ -453,8 +453,6 @@ pub fn prepare_with(
     // already: again only when it changed it.
     if tiny > 0 {
         mesh.sort_canonically();
-    }
-    if tiny > 0 {
         notes.push(format!(
             "collapsed {tiny} tiny triangle{} left by the booleans",
             plural(tiny)

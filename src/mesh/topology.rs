@@ -40,13 +40,7 @@ impl EdgeTopology {
     /// Builds the edge map of `mesh` in O(V + F).
     pub fn new(mesh: &Mesh) -> Self {
         let tris = &mesh.triangles;
-        let n = tris
-            .iter()
-            .flatten()
-            .map(|&i| i as usize + 1)
-            .max()
-            .unwrap_or(0)
-            .max(mesh.positions.len());
+        let n = vertex_slots(mesh);
         let nh = tris.len() * 3;
         assert!(
             nh < u32::MAX as usize,
@@ -416,6 +410,17 @@ pub(crate) fn non_manifold_vertices(mesh: &Mesh, topo: &EdgeTopology) -> Vec<u32
         .collect()
 }
 
+/// Size of the vertex index space of `mesh`: `max(positions, largest index + 1)`.
+fn vertex_slots(mesh: &Mesh) -> usize {
+    mesh.triangles
+        .iter()
+        .flatten()
+        .map(|&i| i as usize + 1)
+        .max()
+        .unwrap_or(0)
+        .max(mesh.positions.len())
+}
+
 impl Mesh {
     /// The shared edge map; build it once when several checks are needed.
     pub fn topology(&self) -> EdgeTopology {
@@ -441,7 +446,8 @@ impl Mesh {
     /// share a vertex). Largest component first, ties broken by the smallest triangle index;
     /// indices ascending in each list.
     pub fn connected_components(&self) -> Vec<Vec<usize>> {
-        Components::new(self, self.topology().vertex_slots).lists()
+        // Only the index space is needed, not the edge map.
+        Components::new(self, vertex_slots(self)).lists()
     }
 
     /// One mesh per connected component (order of [`Mesh::connected_components`]), each with
