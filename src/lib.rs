@@ -29,4 +29,5 @@ pub mod motion;
 #[cfg(feature = "render")]
 pub mod render;
 pub mod sculpt;
+pub mod units;
 pub mod volumes;

@@ -29,7 +29,7 @@ use serde::{Deserialize, Serialize};
 use std::time::Instant;
 
 /// Millimetres per metre: scene geometry is in metres, print jobs in millimetres.
-pub const MM_PER_M: f64 = 1000.0;
+pub use crate::units::MM_PER_M;
 
 /// Walls under `min_wall_mm * (1 + THIN_ALLOWANCE)` are thickened (the check still compares
 /// with `min_wall_mm`): 2 %, the most that the clean-up of tiny boolean triangles was seen to
