@@ -16,11 +16,9 @@ mod shapes;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use mosculp::export::{write_3mf, ThreeMfMetadata};
-use mosculp::fab::{
-    min_life_radius, prepare, prepare_with, union_parts, wall_life_length, PrepareOptions, Profile,
-};
+use mosculp::fab::{prepare, union_parts, Profile};
 use mosculp::mesh::{Part, Scene};
-use mosculp::sculpt::{sculpt_with, sculpture_bounds, SculptOptions};
+use mosculp::pipeline::{print_motion, PrintOptions};
 use nalgebra::{Point3, Vector3};
 use std::f64::consts::PI;
 use std::fmt::Write as _;
@@ -150,21 +148,11 @@ fn compare_with_manifold3d(scene: &Scene) {
     }
 }
 
-/// `mosculp print CLIP --profile PROFILE` as library calls: read, sculpt unsmoothed with no
-/// limb thinner than the printer's wall and gaps narrower than two walls closed, prepare,
-/// write the 3MF.
+/// `mosculp print CLIP --profile PROFILE` as library calls: read, the pipeline's print of a
+/// motion (the sculpture made for the printer, then prepared), write the 3MF.
 fn print_clip(clip: &Path, profile: &Profile, out: &Path) -> mosculp::fab::PrintJob {
     let motion = mosculp::motion::read_bvh(clip).expect("BVH");
-    let options = PrepareOptions::default();
-    let mut sculpting = SculptOptions {
-        smoothing: 0,
-        ..SculptOptions::default()
-    };
-    let (lo, hi) = sculpture_bounds(&motion, &sculpting).expect("bounds");
-    sculpting.min_radius = Some(min_life_radius(&(hi - lo), profile, &options));
-    sculpting.closing_radius = Some(wall_life_length(&(hi - lo), profile, &options));
-    let sculpture = sculpt_with(&motion, &sculpting).expect("sculpt");
-    let job = prepare_with(&sculpture.scene, profile, &options).expect("prepare");
+    let job = print_motion(&motion, profile, &PrintOptions::default()).expect("print");
     let meta = ThreeMfMetadata {
         title: "01_01".into(),
         source: clip.display().to_string(),

@@ -21,11 +21,11 @@
 #![warn(missing_docs)]
 
 pub mod body;
-pub mod cli;
 pub mod export;
 pub mod fab;
 pub mod mesh;
 pub mod motion;
+pub mod pipeline;
 #[cfg(feature = "render")]
 pub mod render;
 pub mod sculpt;

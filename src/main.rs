@@ -1,4 +1,8 @@
-//! The `mosculp` binary: parses arguments and hands over to [`mosculp::cli`].
+//! The `mosculp` binary: the command line ([`cli`]) over the `mosculp` library. Everything the
+//! commands do is in the library; this crate parses flags, shows progress and reports.
+
+mod cli;
+
 fn main() -> std::process::ExitCode {
-    mosculp::cli::main()
+    cli::main()
 }

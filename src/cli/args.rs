@@ -67,6 +67,22 @@ pub struct PreviewArgs {
     pub preview_size: (u32, u32),
 }
 
+/// Where `sculpt`, `volumes` and `print` write: the output file, the preview picture beside
+/// it, and whether the summary is printed as JSON.
+#[derive(Debug, Args, Clone)]
+pub struct OutputArgs {
+    /// Output file. Default: named after the input, in the current folder (the command's
+    /// help says which extension).
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// The preview picture beside the output.
+    #[command(flatten)]
+    pub preview: PreviewArgs,
+    /// Print the summary (for `print`, the report) as JSON on standard output.
+    #[arg(long)]
+    pub json: bool,
+}
+
 /// Surface material of a rendering (MoSculp's six).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum MaterialArg {
@@ -238,7 +254,7 @@ fn parse_positive(text: &str) -> Result<f32, String> {
 /// Checks a `--view` value (kept as text; the render command parses it again).
 fn parse_view(text: &str) -> Result<String, String> {
     #[cfg(feature = "render")]
-    text.parse::<crate::render::View>()
+    text.parse::<mosculp::render::View>()
         .map_err(|e| e.to_string())?;
     Ok(text.to_owned())
 }
@@ -246,7 +262,7 @@ fn parse_view(text: &str) -> Result<String, String> {
 /// Checks a `--lights` value (kept as text; the render command parses it again).
 fn parse_lights(text: &str) -> Result<String, String> {
     #[cfg(feature = "render")]
-    text.parse::<crate::render::Lights>()
+    text.parse::<mosculp::render::Lights>()
         .map_err(|e| e.to_string())?;
     Ok(text.to_owned())
 }
@@ -284,15 +300,10 @@ pub struct VolumesArgs {
     /// Length unit of the BVH files (m, cm, mm, in, cmu). Default: detected.
     #[arg(long, value_name = "UNIT")]
     pub units: Option<String>,
-    /// Output GLB. Default: the first take's name with _volumes.glb.
-    #[arg(short, long, value_name = "FILE")]
-    pub output: Option<PathBuf>,
-    /// The preview picture beside the output.
+    /// The output GLB (default: the first take's name with _volumes.glb), its preview, and
+    /// the summary (with the comparison's report) as JSON.
     #[command(flatten)]
-    pub preview: PreviewArgs,
-    /// Print the summary (and the comparison report) as JSON.
-    #[arg(long)]
-    pub json: bool,
+    pub out: OutputArgs,
 }
 
 /// Base under a print.
@@ -351,9 +362,6 @@ pub struct PrintArgs {
     /// How to prepare the print.
     #[command(flatten)]
     pub prepare: PrepareArgs,
-    /// Output file (.3mf or .stl). Default: the input's name with .3mf (.stl with --stl).
-    #[arg(short, long, value_name = "FILE")]
-    pub output: Option<PathBuf>,
     /// Write STL (no colour) instead of 3MF.
     #[arg(long)]
     pub stl: bool,
@@ -363,12 +371,10 @@ pub struct PrintArgs {
     /// printer cannot build them, and thickening them afterwards is slower.
     #[arg(long)]
     pub keep_gaps: bool,
-    /// The preview picture beside the output (the prepared solid on the tray).
+    /// The output .3mf or .stl (default: the input's name with .3mf, .stl with --stl), its
+    /// preview (the prepared solid on the tray), and the report as JSON.
     #[command(flatten)]
-    pub preview: PreviewArgs,
-    /// Print the report as JSON on standard output.
-    #[arg(long)]
-    pub json: bool,
+    pub out: OutputArgs,
 }
 
 /// Arguments of `mosculp check`.
@@ -477,14 +483,8 @@ pub struct SculptArgs {
     /// How to sculpt it.
     #[command(flatten)]
     pub sculpture: SculptureArgs,
-    /// Output file, .glb (scene with colours, one node per part) or .stl (one solid).
-    /// Default: the motion's name with .glb, in the current folder.
-    #[arg(short, long, value_name = "FILE")]
-    pub output: Option<PathBuf>,
-    /// The preview picture beside the output.
+    /// The output .glb (scene with colours, one node per part) or .stl (one solid),
+    /// default the motion's name with .glb; its preview; the summary as JSON.
     #[command(flatten)]
-    pub preview: PreviewArgs,
-    /// Print the summary as JSON on standard output.
-    #[arg(long)]
-    pub json: bool,
+    pub out: OutputArgs,
 }

@@ -1,9 +1,10 @@
-//! The `mosculp` command line: clap definitions ([`args`]), and one file per command that
+//! The `mosculp` command line (the binary's glue, not part of the library): clap definitions ([`args`]), and one file per command that
 //! resolves its flags into library options, runs the library, and reports to people or as
 //! JSON. No geometry lives here.
 
-pub mod args;
+mod args;
 mod motion_input;
+mod output;
 mod preview;
 mod print_cmd;
 mod progress;
@@ -32,6 +33,8 @@ pub fn main() -> ExitCode {
     };
     match run(&cli) {
         Ok(code) => code,
+        // The reader of our output has gone (`| head -1`): not a failure.
+        Err(e) if output::is_broken_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e}");
             for cause in e.chain().skip(1) {

@@ -6,7 +6,7 @@ use std::path::Path;
 use anyhow::{bail, Context, Result};
 
 use super::args::MotionArgs;
-use crate::motion::{
+use mosculp::motion::{
     default_motion, read_bvh_with, BvhOptions, FrameSpan, LengthUnit, Motion, UpAxis,
 };
 

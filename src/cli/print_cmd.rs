@@ -9,15 +9,14 @@ use serde::Serialize;
 
 use super::args::{BaseArg, CheckArgs, OrientArg, PrepareArgs, PrintArgs, ProfilesArgs};
 use super::motion_input::{load_motion, motion_stem};
+use super::output::outln;
 use super::progress::spinner;
 use super::sculpt_cmd::sculpt_options;
-use crate::export::{ensure_not_input, read_mesh_file, write_3mf, write_stl, ThreeMfMetadata};
-use crate::fab::{
-    check, min_life_radius, prepare_with, wall_life_length, Base, Orient, PrepareOptions,
-    PrintReport, Profile,
-};
-use crate::mesh::{Mesh, Scene};
-use crate::sculpt::{sculpt_with, sculpture_bounds};
+use mosculp::export::{ensure_not_input, read_mesh_file, write_3mf, write_stl, ThreeMfMetadata};
+use mosculp::fab::{check, Base, Orient, PrepareOptions, PrintReport, Profile};
+use mosculp::mesh::{Mesh, Scene};
+use mosculp::pipeline::{prepare_scene, print_preview_scene, sculpt_for_print, PrintOptions};
+use mosculp::units::{is_positive_finite, m_to_mm};
 
 /// Extensions read as meshes rather than motions.
 const MESH_EXTENSIONS: [&str; 5] = ["stl", "3mf", "glb", "gltf", "obj"];
@@ -36,7 +35,7 @@ pub fn parse_length_mm(text: &str) -> Result<f64> {
     } else if let Some(n) = t.strip_suffix("cm") {
         (n, 10.0)
     } else if let Some(n) = t.strip_suffix('m') {
-        (n, 1000.0)
+        (n, m_to_mm(1.0))
     } else if let Some(n) = t.strip_suffix("in") {
         (n, 25.4)
     } else {
@@ -46,7 +45,7 @@ pub fn parse_length_mm(text: &str) -> Result<f64> {
         .trim()
         .parse()
         .map_err(|_| anyhow::anyhow!("'{text}' is not a length (examples: 150mm, 12cm, 0.2m)"))?;
-    if !(value.is_finite() && value > 0.0) {
+    if !is_positive_finite(value) {
         bail!("'{text}': a length must be positive");
     }
     Ok(value * factor)
@@ -60,7 +59,7 @@ pub fn prepare_options(args: &PrepareArgs) -> Result<PrepareOptions> {
         .map(|h| parse_length_mm(h).with_context(|| format!("--height {h}")))
         .transpose()?;
     if let Some(s) = args.scale {
-        if !(s.is_finite() && s > 0.0) {
+        if !is_positive_finite(s) {
             bail!("--scale {s}: must be a positive factor");
         }
     }
@@ -103,6 +102,7 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
     let options = prepare_options(&args.prepare)?;
     let extension = if args.stl { "stl" } else { "3mf" };
     let output = args
+        .out
         .output
         .clone()
         .unwrap_or_else(|| PathBuf::from(format!("{}.{extension}", motion_stem(&args.input))));
@@ -119,7 +119,7 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
     let inputs: Vec<&Path> = args.input.motion.as_deref().into_iter().collect();
     ensure_not_input(&output, &inputs)?;
 
-    let bar = spinner("reading input", args.json);
+    let bar = spinner("reading input", args.out.json);
     let mut steps = Vec::new();
     let mut lap = {
         let mut last = Instant::now();
@@ -136,44 +136,25 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
             let motion = load_motion(&args.input)?;
             lap(&mut steps, "read");
             bar.set_message(format!("sculpting {} frames", motion.frame_count()));
-            let mut sculpting = sculpt_options(&args.sculpture)?;
-            // A print is meshed unsmoothed unless asked: the field is a true distance field,
-            // so its marching-cubes surface is already accurate to the voxel, while smoothing
-            // can fold the two sides of a narrow gap through each other, which then costs a
-            // slow winding-number repair and leaves slivers to thicken.
-            sculpting.smoothing = args.sculpture.smooth.unwrap_or(0);
-            // No limb thinner than the printer's wall at the print's scale, and no gap or
-            // neck narrower than two walls: prepare then has little to thicken.
-            let (lo, hi) = sculpture_bounds(&motion, &sculpting)
-                .with_context(|| format!("sculpting {}", motion.source))?;
-            let min_radius = min_life_radius(&(hi - lo), &profile, &options);
-            sculpting.min_radius = Some(
-                sculpting
-                    .min_radius
-                    .map_or(min_radius, |r| r.max(min_radius)),
-            );
-            if !args.keep_gaps {
-                sculpting.closing_radius = Some(wall_life_length(&(hi - lo), &profile, &options));
-                sculpt_notes.push(format!(
-                    "sculpted with gaps and necks under {:.1} mm closed (--keep-gaps keeps them)",
-                    2.0 * profile.min_wall_mm * options.wall_margin
-                ));
-            }
-            let sculpture = sculpt_with(&motion, &sculpting)
-                .with_context(|| format!("sculpting {}", motion.source))?;
+            let print = PrintOptions {
+                sculpture: sculpt_options(&args.sculpture, PrintOptions::default().sculpture)?,
+                prepare: options.clone(),
+                keep_gaps: args.keep_gaps,
+            };
+            let made = sculpt_for_print(&motion, &profile, &print)?;
+            sculpt_notes = made.notes;
             lap(&mut steps, "sculpt");
-            (sculpture.scene, motion.source.clone())
+            (made.sculpture.scene, motion.source.clone())
         }
     };
     if steps.is_empty() {
         lap(&mut steps, "read");
     }
     bar.set_message(format!("preparing for {}", profile.name));
-    let mut job = prepare_with(&scene, &profile, &options)
-        .with_context(|| format!("preparing {source} for {}", profile.name))?;
+    let mut job = prepare_scene(&scene, &source, &profile, &options)?;
     job.report.notes.splice(0..0, sculpt_notes);
     lap(&mut steps, "prepare");
-    bar.set_message(if args.preview.no_preview {
+    bar.set_message(if args.out.preview.no_preview {
         format!("writing {}", output.display())
     } else {
         format!("writing {} and its preview", output.display())
@@ -200,7 +181,12 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
     let (written, preview) = std::thread::scope(|scope| {
         let preview = scope.spawn(|| {
             let t = Instant::now();
-            let path = super::preview::write_beside_mm(&output, &inputs, mesh, &args.preview);
+            let path = super::preview::write_beside(
+                &output,
+                &inputs,
+                &print_preview_scene(mesh),
+                &args.out.preview,
+            );
             (path, t.elapsed().as_secs_f64())
         });
         let t = Instant::now();
@@ -224,7 +210,7 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
     }
     bar.finish_and_clear();
     let seconds = started.elapsed().as_secs_f64();
-    if args.json {
+    if args.out.json {
         let summary = PrintSummary {
             input: source,
             output: output.clone(),
@@ -234,21 +220,21 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
             step_seconds: steps,
             report: &job.report,
         };
-        println!("{}", serde_json::to_string_pretty(&summary)?);
+        outln!("{}", serde_json::to_string_pretty(&summary)?)?;
     } else {
-        println!("{}", job.report);
+        outln!("{}", job.report)?;
         let steps: Vec<String> = steps
             .iter()
             .map(|(name, s)| format!("{name} {s:.2}"))
             .collect();
-        println!(
+        outln!(
             "wrote {} ({}) in {seconds:.2} s ({})",
             output.display(),
             if as_stl { "STL" } else { "3MF with colour" },
             steps.join(", ")
-        );
+        )?;
         if let Some(p) = &preview {
-            println!("preview {}", p.display());
+            outln!("preview {}", p.display())?;
         }
     }
     if !job.report.passes() {
@@ -269,12 +255,12 @@ pub fn run_check(args: &CheckArgs) -> Result<bool> {
         mesh_mm.append(part);
     }
     // read_mesh_file gives metres; the check works in millimetres.
-    mesh_mm.scale(1000.0);
+    mesh_mm.scale(m_to_mm(1.0));
     let report = check(&mesh_mm, &profile);
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        outln!("{}", serde_json::to_string_pretty(&report)?)?;
     } else {
-        println!("{report}");
+        outln!("{report}")?;
     }
     Ok(report.passes())
 }
@@ -290,14 +276,12 @@ pub fn run_profiles(args: &ProfilesArgs) -> Result<()> {
         .map(Profile::builtin)
         .collect::<Result<_, _>>()?;
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&profiles)?);
+        outln!("{}", serde_json::to_string_pretty(&profiles)?)?;
     } else {
         for (name, p) in Profile::builtin_names().iter().zip(&profiles) {
-            println!("{name:<10} {p}");
+            outln!("{name:<10} {p}")?;
         }
-        println!(
-            "\nUse one with --profile NAME, or your own with --profile FILE.toml (same keys)."
-        );
+        outln!("\nUse one with --profile NAME, or your own with --profile FILE.toml (same keys).")?;
     }
     Ok(())
 }

@@ -9,11 +9,12 @@ use serde::Serialize;
 
 use super::args::{BackgroundArg, ColorSourceArg, FloorArg, MaterialArg, RenderArgs};
 use super::motion_input::{load_motion, motion_stem};
+use super::output::outln;
 use super::print_cmd::is_mesh_file;
 use super::progress::spinner;
-use crate::export::{ensure_not_input, read_mesh_file};
-use crate::mesh::Scene;
-use crate::render::{
+use mosculp::export::{ensure_not_input, read_mesh_file};
+use mosculp::mesh::Scene;
+use mosculp::render::{
     skeleton_segments, stick_figures, turntable_with, write_gif, write_png, write_png_sequence,
     Background, ColorSource, Floor, Lights, Material, RenderOptions, Renderer, StickFigureOptions,
     Style, View,
@@ -308,9 +309,9 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         seconds: started.elapsed().as_secs_f64(),
     };
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&summary)?);
+        outln!("{}", serde_json::to_string_pretty(&summary)?)?;
     } else {
-        print_summary(&summary);
+        print_summary(&summary)?;
     }
     Ok(())
 }
@@ -328,29 +329,37 @@ fn dir_and_stem(output: &Path) -> (PathBuf, String) {
     (dir, stem)
 }
 
-fn print_summary(s: &RenderSummary) {
+fn print_summary(s: &RenderSummary) -> std::io::Result<()> {
     let what = if s.kind == "motion" {
         format!("{} stick figures", s.keyframes.len())
     } else {
         format!("{} parts, {} triangles", s.parts, s.triangles)
     };
-    println!(
+    outln!(
         "Rendered {} ({what}) in {}, view {}, lights {}, floor {}, {}x{} on {}",
-        s.input, s.material, s.view, s.lights, s.floor, s.width, s.height, s.adapter
-    );
+        s.input,
+        s.material,
+        s.view,
+        s.lights,
+        s.floor,
+        s.width,
+        s.height,
+        s.adapter
+    )?;
     if let Some(out) = &s.output {
-        println!("  wrote:     {} in {:.2} s", out.display(), s.seconds);
+        outln!("  wrote:     {} in {:.2} s", out.display(), s.seconds)?;
     } else {
         if let (Some(first), Some(last)) = (s.frames.first(), s.frames.last()) {
-            println!(
+            outln!(
                 "  frames:    {} .. {} ({})",
                 first.display(),
                 last.display(),
                 s.frames.len()
-            );
+            )?;
         }
         if let Some(gif) = &s.gif {
-            println!("  wrote:     {} in {:.2} s", gif.display(), s.seconds);
+            outln!("  wrote:     {} in {:.2} s", gif.display(), s.seconds)?;
         }
     }
+    Ok(())
 }

@@ -8,19 +8,21 @@ use serde::Serialize;
 
 use super::args::{ColorArg, SculptArgs, SculptureArgs, StyleArg};
 use super::motion_input::{load_motion, motion_stem};
+use super::output::outln;
 use super::preview::write_beside;
 use super::progress::spinner;
-use crate::body::BodyOptions;
-use crate::export::{ensure_not_input, write_glb, write_stl, GlbMetadata};
-use crate::mesh::{Mesh, Scene};
-use crate::motion::{parse_parts, Motion};
-use crate::sculpt::{sculpt_with, ColorMode, SculptOptions, Sculpture, Style};
+use mosculp::body::BodyOptions;
+use mosculp::export::{ensure_not_input, write_glb, write_stl, GlbMetadata};
+use mosculp::mesh::{Mesh, Scene};
+use mosculp::motion::{parse_parts, Motion};
+use mosculp::sculpt::{sculpt_with, ColorMode, SculptOptions, Sculpture, Style};
+use mosculp::units::{m_to_mm, mm_to_m};
 
-/// The resolved sculpture options of a command line.
-pub fn sculpt_options(args: &SculptureArgs) -> Result<SculptOptions> {
+/// The resolved sculpture options of a command line: `defaults` where a flag is not given
+/// (`sculpt` and `print` differ, see [`mosculp::pipeline::PrintOptions`]).
+pub fn sculpt_options(args: &SculptureArgs, defaults: SculptOptions) -> Result<SculptOptions> {
     let parts = parse_parts(&args.parts).with_context(|| format!("--parts {}", args.parts))?;
-    let mm = |v: Option<f64>| v.map(|mm| mm / 1000.0);
-    let defaults = SculptOptions::default();
+    let mm = |v: Option<f64>| v.map(mm_to_m);
     Ok(SculptOptions {
         parts,
         style: match args.style {
@@ -42,6 +44,9 @@ pub fn sculpt_options(args: &SculptureArgs) -> Result<SculptOptions> {
         ..defaults
     })
 }
+
+/// Litres in a cubic metre, for the sculpture's volume.
+const LITRES_PER_CUBIC_METRE: f64 = 1000.0;
 
 /// What `sculpt` tells its user (and prints with --json).
 #[derive(Debug, Serialize)]
@@ -80,15 +85,16 @@ pub struct SculptSummary {
 /// Runs `mosculp sculpt`.
 pub fn run(args: &SculptArgs) -> Result<()> {
     let started = Instant::now();
-    let options = sculpt_options(&args.sculpture)?;
+    let options = sculpt_options(&args.sculpture, SculptOptions::default())?;
     let output = args
+        .out
         .output
         .clone()
         .unwrap_or_else(|| PathBuf::from(format!("{}.glb", motion_stem(&args.input))));
     let format = OutputFormat::of(&output)?;
     let inputs: Vec<&Path> = args.input.motion.as_deref().into_iter().collect();
     ensure_not_input(&output, &inputs)?;
-    let bar = spinner("reading motion", args.json);
+    let bar = spinner("reading motion", args.out.json);
     let motion = load_motion(&args.input)?;
     bar.set_message(format!("sculpting {} frames", motion.frame_count()));
     let sculpture =
@@ -96,7 +102,7 @@ pub fn run(args: &SculptArgs) -> Result<()> {
     bar.set_message(format!("writing {}", output.display()));
     write_scene(&sculpture.scene, &motion, format, &output)?;
     bar.set_message("rendering the preview");
-    let preview = write_beside(&output, &inputs, &sculpture.scene, &args.preview);
+    let preview = write_beside(&output, &inputs, &sculpture.scene, &args.out.preview);
     bar.finish_and_clear();
     let mut summary = summarise(
         &motion,
@@ -105,10 +111,10 @@ pub fn run(args: &SculptArgs) -> Result<()> {
         started.elapsed().as_secs_f64(),
     );
     summary.preview = preview;
-    if args.json {
-        println!("{}", serde_json::to_string_pretty(&summary)?);
+    if args.out.json {
+        outln!("{}", serde_json::to_string_pretty(&summary)?)?;
     } else {
-        print_summary(&summary);
+        print_summary(&summary)?;
     }
     Ok(())
 }
@@ -164,7 +170,7 @@ fn write_scene(scene: &Scene, motion: &Motion, format: OutputFormat, output: &Pa
 
 fn summarise(motion: &Motion, sculpture: &Sculpture, output: &Path, seconds: f64) -> SculptSummary {
     let parts = &sculpture.scene.parts;
-    let mut bounds: Option<crate::mesh::Aabb> = None;
+    let mut bounds: Option<mosculp::mesh::Aabb> = None;
     for part in parts {
         if let Some(b) = part.mesh.bounding_box() {
             bounds = Some(match bounds {
@@ -184,10 +190,10 @@ fn summarise(motion: &Motion, sculpture: &Sculpture, output: &Path, seconds: f64
         triangles: parts.iter().map(|p| p.mesh.triangles.len()).sum(),
         volume_l: parts
             .first()
-            .map(|p| p.mesh.signed_volume() * 1000.0)
+            .map(|p| p.mesh.signed_volume() * LITRES_PER_CUBIC_METRE)
             .unwrap_or(0.0),
         size_m: [size.x, size.y, size.z],
-        voxel_mm: sculpture.voxel * 1000.0,
+        voxel_mm: m_to_mm(sculpture.voxel),
         watertight: parts
             .iter()
             .all(|p| p.mesh.is_watertight() && p.mesh.is_edge_manifold()),
@@ -197,27 +203,36 @@ fn summarise(motion: &Motion, sculpture: &Sculpture, output: &Path, seconds: f64
     }
 }
 
-fn print_summary(s: &SculptSummary) {
-    println!(
+fn print_summary(s: &SculptSummary) -> std::io::Result<()> {
+    outln!(
         "Sculpted {} ({} frames at {:.0} fps, {:.2} s; {} poses swept)",
-        s.motion, s.frames, s.frame_rate, s.duration_s, s.poses_swept
-    );
-    println!("  parts:     {}", s.parts.join("; "));
-    println!("  triangles: {}", s.triangles);
-    println!(
+        s.motion,
+        s.frames,
+        s.frame_rate,
+        s.duration_s,
+        s.poses_swept
+    )?;
+    outln!("  parts:     {}", s.parts.join("; "))?;
+    outln!("  triangles: {}", s.triangles)?;
+    outln!(
         "  volume:    {:.2} l    size: {:.2} x {:.2} x {:.2} m    voxel: {:.1} mm",
-        s.volume_l, s.size_m[0], s.size_m[1], s.size_m[2], s.voxel_mm
-    );
-    println!(
+        s.volume_l,
+        s.size_m[0],
+        s.size_m[1],
+        s.size_m[2],
+        s.voxel_mm
+    )?;
+    outln!(
         "  closed:    {}",
         if s.watertight {
             "yes (watertight, edge-manifold)"
         } else {
             "NO"
         }
-    );
-    println!("  wrote:     {} in {:.2} s", s.output.display(), s.seconds);
+    )?;
+    outln!("  wrote:     {} in {:.2} s", s.output.display(), s.seconds)?;
     if let Some(p) = &s.preview {
-        println!("  preview:   {}", p.display());
+        outln!("  preview:   {}", p.display())?;
     }
+    Ok(())
 }

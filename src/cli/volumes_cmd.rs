@@ -6,14 +6,14 @@ use std::time::Instant;
 use anyhow::{bail, Context, Result};
 
 use super::args::VolumesArgs;
+use super::output::outln;
 use super::preview::write_beside;
 use super::progress::spinner;
-use crate::export::{ensure_not_input, write_glb, GlbMetadata};
-use crate::motion::{parse_parts, read_bvh_with, BvhOptions, LengthUnit, Motion};
-use crate::volumes::{
-    compare, motion_volumes, parse_keys, parse_take_ranges, segment_repeats, takes_from_ranges,
-    SegmentOptions, VolumeOptions,
-};
+use mosculp::export::{ensure_not_input, write_glb, GlbMetadata};
+use mosculp::motion::{parse_parts, read_bvh_with, BvhOptions, LengthUnit, Motion};
+use mosculp::pipeline::{takes_of_one_motion, volumes_of_takes, TakeCuts, VolumesRun};
+use mosculp::units::mm_to_m;
+use mosculp::volumes::{parse_keys, parse_take_ranges, VolumeOptions};
 
 /// Reads every file of `paths`.
 fn read_all(paths: &[PathBuf], options: &BvhOptions) -> Result<Vec<Motion>> {
@@ -36,8 +36,8 @@ pub fn run(args: &VolumesArgs) -> Result<()> {
         .transpose()?;
     let bvh = BvhOptions { unit, up: None };
     let mut options = VolumeOptions {
-        voxel: args.voxel / 1000.0,
-        radius: args.radius / 1000.0,
+        voxel: mm_to_m(args.voxel),
+        radius: mm_to_m(args.radius),
         ..VolumeOptions::default()
     };
     if let Some(spec) = &args.parts {
@@ -47,7 +47,7 @@ pub fn run(args: &VolumesArgs) -> Result<()> {
         options.keys = parse_keys(spec).with_context(|| format!("--keys {spec}"))?;
     }
     let first = &args.motions[0];
-    let output = args.output.clone().unwrap_or_else(|| {
+    let output = args.out.output.clone().unwrap_or_else(|| {
         PathBuf::from(format!(
             "{}_volumes.glb",
             first
@@ -73,7 +73,7 @@ pub fn run(args: &VolumesArgs) -> Result<()> {
         .collect();
     ensure_not_input(&output, &inputs)?;
 
-    let bar = spinner("reading takes", args.json);
+    let bar = spinner("reading takes", args.out.json);
     let motions = read_all(&args.motions, &bvh)?;
     let takes = if motions.len() > 1 {
         if args.takes.is_some() || args.segment {
@@ -84,27 +84,21 @@ pub fn run(args: &VolumesArgs) -> Result<()> {
         }
         motions
     } else {
-        let motion = &motions[0];
-        let ranges = match &args.takes {
-            Some(spec) => parse_take_ranges(spec).with_context(|| format!("--takes {spec}"))?,
-            None => segment_repeats(motion, &SegmentOptions::default())
-                .with_context(|| format!("segmenting the repeats of {}", motion.source))?,
+        let cuts = match &args.takes {
+            Some(spec) => TakeCuts::Ranges(
+                parse_take_ranges(spec).with_context(|| format!("--takes {spec}"))?,
+            ),
+            None => TakeCuts::Segmented,
         };
-        takes_from_ranges(motion, &ranges)
-            .with_context(|| format!("cutting takes from {}", motion.source))?
+        takes_of_one_motion(&motions[0], &cuts)?
     };
     bar.set_message(format!("motion volumes of {} takes", takes.len()));
-    let volumes = motion_volumes(&takes, &options).context("motion volumes")?;
-    let mut scene = volumes.scene.clone();
-    let comparison = if args.compare.is_empty() {
-        None
-    } else {
-        bar.set_message("comparing");
-        let others = read_all(&args.compare, &bvh)?;
-        let c = compare(&volumes, &others, &options).context("comparison")?;
-        scene.parts.extend(c.scene.parts.iter().cloned());
-        Some(c)
-    };
+    let compared = read_all(&args.compare, &bvh)?;
+    let VolumesRun {
+        volumes,
+        comparison,
+        scene,
+    } = volumes_of_takes(&takes, &compared, &options)?;
     bar.set_message(format!("writing {}", output.display()));
     write_glb(
         &scene,
@@ -116,10 +110,10 @@ pub fn run(args: &VolumesArgs) -> Result<()> {
         },
     )?;
     bar.set_message("rendering the preview");
-    let preview = write_beside(&output, &inputs, &scene, &args.preview);
+    let preview = write_beside(&output, &inputs, &scene, &args.out.preview);
     bar.finish_and_clear();
     let seconds = started.elapsed().as_secs_f64();
-    if args.json {
+    if args.out.json {
         let json = serde_json::json!({
             "output": output,
             "preview": preview,
@@ -127,21 +121,21 @@ pub fn run(args: &VolumesArgs) -> Result<()> {
             "summary": volumes.summary(),
             "comparison": comparison.as_ref().map(|c| &c.report),
         });
-        println!("{}", serde_json::to_string_pretty(&json)?);
+        outln!("{}", serde_json::to_string_pretty(&json)?)?;
     } else {
-        println!(
+        outln!(
             "Motion volumes of {} takes ({} key timings), {} parts in the scene",
             takes.len(),
             volumes.keyposes.len(),
             scene.parts.len()
-        );
+        )?;
         for (k, choice) in volumes.keyposes.iter().enumerate() {
             let secondary: Vec<String> = choice
                 .secondary
                 .iter()
                 .map(|t| (t + 1).to_string())
                 .collect();
-            println!(
+            outln!(
                 "  key {}: primary take {}, secondary takes {} ({})",
                 k + 1,
                 choice.primary + 1,
@@ -151,14 +145,14 @@ pub fn run(args: &VolumesArgs) -> Result<()> {
                 } else {
                     "greedy with swaps"
                 }
-            );
+            )?;
         }
         if let Some(c) = &comparison {
-            println!("{}", c.report);
+            outln!("{}", c.report)?;
         }
-        println!("wrote {} in {seconds:.2} s", output.display());
+        outln!("wrote {} in {seconds:.2} s", output.display())?;
         if let Some(p) = &preview {
-            println!("preview {}", p.display());
+            outln!("preview {}", p.display())?;
         }
     }
     Ok(())

@@ -2,7 +2,7 @@
 //! starts from an empty directory and reads back what the command wrote).
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::{Command, Output, Stdio};
 
 /// A fresh temporary folder to run `mosculp` in; removed when dropped.
 pub struct TestDir {
@@ -51,6 +51,25 @@ impl TestDir {
     /// A path inside the folder.
     pub fn join(&self, name: &str) -> PathBuf {
         self.dir.path().join(name)
+    }
+
+    /// Runs `mosculp ARGS` with its standard output a pipe whose reader has already gone, as
+    /// `mosculp ... | head -1` is once `head` has its line: every write to it fails.
+    pub fn run_into_closed_pipe(&self, args: &[&str]) -> Run {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_mosculp"))
+            .args(args)
+            .current_dir(self.dir.path())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("mosculp runs");
+        drop(child.stdout.take());
+        let out = child.wait_with_output().expect("mosculp ends");
+        Run {
+            code: out.status.code(),
+            stdout: String::new(),
+            stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+        }
     }
 
     /// Runs `mosculp ARGS` with the folder as its working directory.
