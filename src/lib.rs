@@ -1,13 +1,20 @@
 //! # mosculp: motion in, sculptures, motion volumes and printable solids out
 //!
-//! The library is a pipeline of stages, each a module that imports only the ones before it:
+//! The library is a pipeline of stages, each a module that imports only the ones before it
+//! (`ARCHITECTURE.md` in the repository is the map):
 //!
 //! ```text
+//! units (m <-> mm)
 //! motion (BVH, forward kinematics, body parts)  mesh (triangle meshes, metrics, marching cubes)
 //!        \                                        /
 //!         body (limb capsules) -> sculpt (one motion) / volumes (a set of takes)
 //!                                   -> fab (print preparation) -> export (STL, 3MF, GLB)
+//!                                   -> render (previews)
+//! pipeline: what a run means (motion -> print job, takes -> volumes, previews)
 //! ```
+//!
+//! The `mosculp` command line is a binary of glue over [`pipeline`] (cargo feature `cli`); the
+//! library has no command-line types.
 //!
 //! ## Conventions (stated once, linked from items)
 //! - World geometry is in **metres**, time in **seconds**, angles in **radians**.

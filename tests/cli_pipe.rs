@@ -24,7 +24,7 @@ fn assert_quiet_end(dir: &TestDir, args: &[&str]) {
     );
 }
 
-/// The bundled jump (CMU 01_01, about 540 frames).
+/// The bundled jump (CMU 01_01, 360 frames).
 const JUMP: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/01_01_jump.bvh");
 
 #[test]
@@ -68,7 +68,7 @@ fn every_printing_command_ends_quietly_on_a_closed_pipe() {
             "volumes",
             JUMP,
             "--takes",
-            "0..250,250..500",
+            "0..180,180..360",
             "--no-preview",
             "-o",
             "v.glb",

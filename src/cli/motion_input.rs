@@ -9,6 +9,7 @@ use super::args::MotionArgs;
 use mosculp::motion::{
     default_motion, read_bvh_with, BvhOptions, FrameSpan, LengthUnit, Motion, UpAxis,
 };
+use mosculp::units::is_positive_finite;
 
 /// Reads and trims the motion `args` name.
 pub fn load_motion(args: &MotionArgs) -> Result<Motion> {
@@ -42,7 +43,7 @@ pub fn load_motion(args: &MotionArgs) -> Result<Motion> {
             .with_context(|| format!("--time {spec}"))?;
     }
     if let Some(fps) = args.fps {
-        if !(fps.is_finite() && fps > 0.0) {
+        if !is_positive_finite(fps) {
             bail!("--fps {fps}: must be a positive number of frames per second");
         }
         motion = motion

@@ -13,7 +13,7 @@ use super::output::outln;
 use super::progress::spinner;
 use super::sculpt_cmd::sculpt_options;
 use mosculp::export::{ensure_not_input, read_mesh_file, write_3mf, write_stl, ThreeMfMetadata};
-use mosculp::fab::{check, Base, Orient, PrepareOptions, PrintReport, Profile};
+use mosculp::fab::{check, Base, Orient, PrepareOptions, PrintJob, PrintReport, Profile};
 use mosculp::mesh::{Mesh, Scene};
 use mosculp::pipeline::{prepare_scene, print_preview_scene, sculpt_for_print, PrintOptions};
 use mosculp::units::{is_positive_finite, m_to_mm};
@@ -100,6 +100,95 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
     let started = Instant::now();
     let profile = Profile::load(&args.prepare.profile)?;
     let options = prepare_options(&args.prepare)?;
+    let (output, as_stl) = print_output(args)?;
+    let inputs: Vec<&Path> = args.input.motion.as_deref().into_iter().collect();
+    ensure_not_input(&output, &inputs)?;
+
+    let bar = spinner("reading input", args.out.json);
+    let mut steps = Steps::default();
+    // What sculpting did for the printer, for the report.
+    let mut sculpt_notes = Vec::new();
+    let (scene, source) = match &args.input.motion {
+        Some(path) if is_mesh_file(path) => (read_mesh_file(path)?, path.display().to_string()),
+        _ => {
+            let motion = load_motion(&args.input)?;
+            steps.lap("read");
+            bar.set_message(format!("sculpting {} frames", motion.frame_count()));
+            let print = PrintOptions {
+                sculpture: sculpt_options(&args.sculpture, PrintOptions::default().sculpture)?,
+                prepare: options.clone(),
+                keep_gaps: args.keep_gaps,
+            };
+            let made = sculpt_for_print(&motion, &profile, &print)?;
+            sculpt_notes = made.notes;
+            steps.lap("sculpt");
+            (made.sculpture.scene, motion.source.clone())
+        }
+    };
+    if steps.done.is_empty() {
+        steps.lap("read");
+    }
+    bar.set_message(format!("preparing for {}", profile.name));
+    let mut job = prepare_scene(&scene, &source, &profile, &options)?;
+    job.report.notes.splice(0..0, sculpt_notes);
+    steps.lap("prepare");
+    bar.set_message(if args.out.preview.no_preview {
+        format!("writing {}", output.display())
+    } else {
+        format!("writing {} and its preview", output.display())
+    });
+    let file = PrintFile {
+        output: &output,
+        as_stl,
+        source: &source,
+        printer: &profile.name,
+    };
+    let preview = write_with_preview(&file, &job, &inputs, args, &mut steps.done)?;
+    bar.finish_and_clear();
+    let summary = PrintSummary {
+        input: source.clone(),
+        output: output.clone(),
+        format: if as_stl { "stl" } else { "3mf" },
+        seconds: started.elapsed().as_secs_f64(),
+        preview,
+        step_seconds: steps.done,
+        report: &job.report,
+    };
+    report_print(&summary, args.out.json)?;
+    if !job.report.passes() {
+        eprintln!(
+            "warning: the print does not meet every check of {}; see the report",
+            profile.name
+        );
+    }
+    Ok(())
+}
+
+/// Wall-clock seconds of a command's steps, each lap from the end of the last.
+struct Steps {
+    done: Vec<(&'static str, f64)>,
+    last: Instant,
+}
+
+impl Default for Steps {
+    fn default() -> Self {
+        Steps {
+            done: Vec::new(),
+            last: Instant::now(),
+        }
+    }
+}
+
+impl Steps {
+    /// Ends the step `name` now.
+    fn lap(&mut self, name: &'static str) {
+        self.done.push((name, self.last.elapsed().as_secs_f64()));
+        self.last = Instant::now();
+    }
+}
+
+/// `print`'s output file and whether it is STL (else 3MF).
+fn print_output(args: &PrintArgs) -> Result<(PathBuf, bool)> {
     let extension = if args.stl { "stl" } else { "3mf" };
     let output = args
         .out
@@ -116,132 +205,100 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
         Some("3mf") => args.stl,
         _ => bail!("output {}: use a .3mf or .stl file name", output.display()),
     };
-    let inputs: Vec<&Path> = args.input.motion.as_deref().into_iter().collect();
-    ensure_not_input(&output, &inputs)?;
+    Ok((output, as_stl))
+}
 
-    let bar = spinner("reading input", args.out.json);
-    let mut steps = Vec::new();
-    let mut lap = {
-        let mut last = Instant::now();
-        move |steps: &mut Vec<(&'static str, f64)>, name: &'static str| {
-            steps.push((name, last.elapsed().as_secs_f64()));
-            last = Instant::now();
-        }
-    };
-    // What sculpting did for the printer, for the report.
-    let mut sculpt_notes = Vec::new();
-    let (scene, source) = match &args.input.motion {
-        Some(path) if is_mesh_file(path) => (read_mesh_file(path)?, path.display().to_string()),
-        _ => {
-            let motion = load_motion(&args.input)?;
-            lap(&mut steps, "read");
-            bar.set_message(format!("sculpting {} frames", motion.frame_count()));
-            let print = PrintOptions {
-                sculpture: sculpt_options(&args.sculpture, PrintOptions::default().sculpture)?,
-                prepare: options.clone(),
-                keep_gaps: args.keep_gaps,
-            };
-            let made = sculpt_for_print(&motion, &profile, &print)?;
-            sculpt_notes = made.notes;
-            lap(&mut steps, "sculpt");
-            (made.sculpture.scene, motion.source.clone())
-        }
-    };
-    if steps.is_empty() {
-        lap(&mut steps, "read");
-    }
-    bar.set_message(format!("preparing for {}", profile.name));
-    let mut job = prepare_scene(&scene, &source, &profile, &options)?;
-    job.report.notes.splice(0..0, sculpt_notes);
-    lap(&mut steps, "prepare");
-    bar.set_message(if args.out.preview.no_preview {
-        format!("writing {}", output.display())
-    } else {
-        format!("writing {} and its preview", output.display())
-    });
-    let mesh = job.solid_mm.mesh();
-    let write = || -> Result<()> {
-        if as_stl {
-            write_stl(mesh, &output)?;
+/// The print file to write and what its metadata says.
+struct PrintFile<'a> {
+    output: &'a Path,
+    as_stl: bool,
+    /// The input's name.
+    source: &'a str,
+    printer: &'a str,
+}
+
+impl PrintFile<'_> {
+    fn write(&self, job: &PrintJob) -> Result<()> {
+        let mesh = job.solid_mm.mesh();
+        if self.as_stl {
+            write_stl(mesh, self.output)?;
         } else {
-            let title = Path::new(&source)
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_else(|| source.clone());
+            let title = Path::new(self.source).file_stem().map_or_else(
+                || self.source.to_owned(),
+                |s| s.to_string_lossy().into_owned(),
+            );
             let meta = ThreeMfMetadata {
                 title,
-                source: source.clone(),
-                description: format!("mosculp print for {}", profile.name),
+                source: self.source.to_owned(),
+                description: format!("mosculp print for {}", self.printer),
             };
-            write_3mf(mesh, &output, &meta)?;
+            write_3mf(mesh, self.output, &meta)?;
         }
         Ok(())
-    };
-    // The preview is rendered while the file is written: both are mostly one thread's work.
-    let (written, preview) = std::thread::scope(|scope| {
+    }
+}
+
+/// Writes the print file and, at the same time (both are mostly one thread's work), its
+/// preview; adds both steps' seconds. A preview is removed again when the file could not be
+/// written: no picture of a print that was not written.
+fn write_with_preview(
+    file: &PrintFile,
+    job: &PrintJob,
+    inputs: &[&Path],
+    args: &PrintArgs,
+    steps: &mut Vec<(&'static str, f64)>,
+) -> Result<Option<PathBuf>> {
+    let (written, (preview, preview_seconds)) = std::thread::scope(|scope| {
         let preview = scope.spawn(|| {
             let t = Instant::now();
-            let path = super::preview::write_beside(
-                &output,
-                &inputs,
-                &print_preview_scene(mesh),
-                &args.out.preview,
-            );
+            let scene = print_preview_scene(job.solid_mm.mesh());
+            let path = super::preview::write_beside(file.output, inputs, &scene, &args.out.preview);
             (path, t.elapsed().as_secs_f64())
         });
         let t = Instant::now();
-        let written = write().map(|()| t.elapsed().as_secs_f64());
+        let written = file.write(job).map(|()| t.elapsed().as_secs_f64());
         (written, preview.join().unwrap_or((None, 0.0)))
     });
-    let (preview, preview_seconds) = preview;
-    let write_seconds = match written {
-        Ok(s) => s,
+    match written {
+        Ok(seconds) => steps.push(("write", seconds)),
         Err(e) => {
-            // No picture of a print that was not written.
             if let Some(p) = &preview {
                 let _ = std::fs::remove_file(p);
             }
             return Err(e);
         }
-    };
-    steps.push(("write", write_seconds));
+    }
     if preview.is_some() {
         steps.push(("preview", preview_seconds));
     }
-    bar.finish_and_clear();
-    let seconds = started.elapsed().as_secs_f64();
-    if args.out.json {
-        let summary = PrintSummary {
-            input: source,
-            output: output.clone(),
-            format: if as_stl { "stl" } else { "3mf" },
-            seconds,
-            preview,
-            step_seconds: steps,
-            report: &job.report,
-        };
-        outln!("{}", serde_json::to_string_pretty(&summary)?)?;
-    } else {
-        outln!("{}", job.report)?;
-        let steps: Vec<String> = steps
-            .iter()
-            .map(|(name, s)| format!("{name} {s:.2}"))
-            .collect();
-        outln!(
-            "wrote {} ({}) in {seconds:.2} s ({})",
-            output.display(),
-            if as_stl { "STL" } else { "3MF with colour" },
-            steps.join(", ")
-        )?;
-        if let Some(p) = &preview {
-            outln!("preview {}", p.display())?;
-        }
+    Ok(preview)
+}
+
+/// Prints `print`'s report and what was written, for people or as JSON.
+fn report_print(summary: &PrintSummary, json: bool) -> Result<()> {
+    if json {
+        outln!("{}", serde_json::to_string_pretty(summary)?)?;
+        return Ok(());
     }
-    if !job.report.passes() {
-        eprintln!(
-            "warning: the print does not meet every check of {}; see the report",
-            profile.name
-        );
+    outln!("{}", summary.report)?;
+    let steps: Vec<String> = summary
+        .step_seconds
+        .iter()
+        .map(|(name, s)| format!("{name} {s:.2}"))
+        .collect();
+    outln!(
+        "wrote {} ({}) in {:.2} s ({})",
+        summary.output.display(),
+        if summary.format == "stl" {
+            "STL"
+        } else {
+            "3MF with colour"
+        },
+        summary.seconds,
+        steps.join(", ")
+    )?;
+    if let Some(p) = &summary.preview {
+        outln!("preview {}", p.display())?;
     }
     Ok(())
 }

@@ -94,14 +94,11 @@ pub fn run(args: &VolumesArgs) -> Result<()> {
     };
     bar.set_message(format!("motion volumes of {} takes", takes.len()));
     let compared = read_all(&args.compare, &bvh)?;
-    let VolumesRun {
-        volumes,
-        comparison,
-        scene,
-    } = volumes_of_takes(&takes, &compared, &options)?;
+    let run = volumes_of_takes(&takes, &compared, &options)?;
+    let scene = &run.scene;
     bar.set_message(format!("writing {}", output.display()));
     write_glb(
-        &scene,
+        scene,
         &output,
         &GlbMetadata {
             source: first.display().to_string(),
@@ -110,10 +107,35 @@ pub fn run(args: &VolumesArgs) -> Result<()> {
         },
     )?;
     bar.set_message("rendering the preview");
-    let preview = write_beside(&output, &inputs, &scene, &args.out.preview);
+    let preview = write_beside(&output, &inputs, scene, &args.out.preview);
     bar.finish_and_clear();
     let seconds = started.elapsed().as_secs_f64();
-    if args.out.json {
+    report_volumes(
+        &run,
+        takes.len(),
+        &output,
+        preview.as_deref(),
+        seconds,
+        args.out.json,
+    )?;
+    Ok(())
+}
+
+/// Prints what `volumes` made and wrote, for people or as JSON.
+fn report_volumes(
+    run: &VolumesRun,
+    takes: usize,
+    output: &Path,
+    preview: Option<&Path>,
+    seconds: f64,
+    json: bool,
+) -> Result<()> {
+    let VolumesRun {
+        volumes,
+        comparison,
+        scene,
+    } = run;
+    if json {
         let json = serde_json::json!({
             "output": output,
             "preview": preview,
@@ -122,38 +144,38 @@ pub fn run(args: &VolumesArgs) -> Result<()> {
             "comparison": comparison.as_ref().map(|c| &c.report),
         });
         outln!("{}", serde_json::to_string_pretty(&json)?)?;
-    } else {
+        return Ok(());
+    }
+    outln!(
+        "Motion volumes of {} takes ({} key timings), {} parts in the scene",
+        takes,
+        volumes.keyposes.len(),
+        scene.parts.len()
+    )?;
+    for (k, choice) in volumes.keyposes.iter().enumerate() {
+        let secondary: Vec<String> = choice
+            .secondary
+            .iter()
+            .map(|t| (t + 1).to_string())
+            .collect();
         outln!(
-            "Motion volumes of {} takes ({} key timings), {} parts in the scene",
-            takes.len(),
-            volumes.keyposes.len(),
-            scene.parts.len()
+            "  key {}: primary take {}, secondary takes {} ({})",
+            k + 1,
+            choice.primary + 1,
+            secondary.join(", "),
+            if choice.exact {
+                "exhaustive search"
+            } else {
+                "greedy with swaps"
+            }
         )?;
-        for (k, choice) in volumes.keyposes.iter().enumerate() {
-            let secondary: Vec<String> = choice
-                .secondary
-                .iter()
-                .map(|t| (t + 1).to_string())
-                .collect();
-            outln!(
-                "  key {}: primary take {}, secondary takes {} ({})",
-                k + 1,
-                choice.primary + 1,
-                secondary.join(", "),
-                if choice.exact {
-                    "exhaustive search"
-                } else {
-                    "greedy with swaps"
-                }
-            )?;
-        }
-        if let Some(c) = &comparison {
-            outln!("{}", c.report)?;
-        }
-        outln!("wrote {} in {seconds:.2} s", output.display())?;
-        if let Some(p) = &preview {
-            outln!("preview {}", p.display())?;
-        }
+    }
+    if let Some(c) = comparison {
+        outln!("{}", c.report)?;
+    }
+    outln!("wrote {} in {seconds:.2} s", output.display())?;
+    if let Some(p) = preview {
+        outln!("preview {}", p.display())?;
     }
     Ok(())
 }
