@@ -39,6 +39,20 @@ pub enum MeshError {
         /// Number of vertices.
         vertices: usize,
     },
+    /// A solid's scale to millimetres is not a positive, finite number.
+    #[error("mesh::solid: the scale to millimetres must be positive and finite, not {mm_per_unit}")]
+    InvalidScale {
+        /// The scale given, millimetres per unit of the solid.
+        mm_per_unit: f64,
+    },
+    /// Some triangles repeat a vertex index: they have no area and no orientation.
+    #[error("mesh::solid: {count} degenerate triangles repeat a vertex (first: triangle {first})")]
+    DegenerateTriangles {
+        /// Number of triangles that repeat a vertex.
+        count: usize,
+        /// Index of the first one.
+        first: usize,
+    },
     /// Some edges belong to only one triangle: the surface has holes.
     #[error("mesh::solid: not watertight, {boundary_edges} boundary edges")]
     NotWatertight {

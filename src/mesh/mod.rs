@@ -10,7 +10,8 @@
 //! - `topology`: the shared edge map ([`EdgeTopology`]), Euler characteristic, genus,
 //!   connected components, watertight / manifold / orientation checks;
 //! - `winding`: generalized winding numbers, used to tell cavities from inverted shells;
-//! - `aabb`: [`Aabb`]; `solid`: the checked [`Solid`]; `grid`: [`ScalarGrid`];
+//! - `aabb`: [`Aabb`]; `solid`: the checked [`Solid`] and [`SolidMm`]; `invariants`: the
+//!   one check of a solid's invariants ([`check_solid_invariants`]); `grid`: [`ScalarGrid`];
 //! - `marching_cubes` and `marching_cubes_table`: [`marching_cubes`];
 //! - `smooth`: [`laplacian_smooth`], [`taubin_smooth`];
 //! - `weld`: vertex welding and compaction; `transform`: rigid and affine maps, `append`;
@@ -29,6 +30,7 @@ mod canonical_order;
 mod error;
 mod grid;
 mod grid_closing;
+mod invariants;
 mod marching_cubes;
 mod marching_cubes_table;
 mod metrics;
@@ -44,10 +46,11 @@ mod winding;
 pub use aabb::Aabb;
 pub use error::MeshError;
 pub use grid::ScalarGrid;
+pub use invariants::check_solid_invariants;
 pub use marching_cubes::{marching_cubes, EdgeSample, IsoSurface};
 pub use metrics::MeshReport;
 pub use smooth::{laplacian_smooth, smooth_with, taubin_smooth, SmoothOptions};
-pub use solid::Solid;
+pub use solid::{Solid, SolidMm};
 pub use topology::EdgeTopology;
 pub use winding::winding_number;
 

@@ -1,0 +1,69 @@
+//! The invariants of a mesh that bounds a solid, checked in one place: finite coordinates,
+//! indices in range, one colour per vertex, at least one triangle, no degenerate triangle
+//! (one that repeats a vertex), edge-manifold, closed (watertight) and consistently
+//! oriented.
+//!
+//! [`Solid::new`](super::Solid::new) runs this check (and then asks that the solid be wound
+//! outward); the print pipeline runs it under `debug_assert!` after every stage that changes
+//! a mesh, as the Manifold library checks its own invariants; tests call it directly.
+
+use super::topology::EdgeTopology;
+use super::{Mesh, MeshError};
+
+/// Checks the invariants of a solid mesh (see the module docs) and returns the edge map it
+/// built for them, so a caller that needs more (the outward check) does not build it again.
+///
+/// # Errors
+/// The first failed check, in this order, with counts: [`MeshError::IndexOutOfRange`],
+/// [`MeshError::NonFinite`], [`MeshError::ColorCount`], [`MeshError::Empty`],
+/// [`MeshError::DegenerateTriangles`], [`MeshError::NotEdgeManifold`],
+/// [`MeshError::NotWatertight`], [`MeshError::NotConsistentlyOriented`].
+pub fn check_solid_invariants(mesh: &Mesh) -> Result<EdgeTopology, MeshError> {
+    mesh.validate()?;
+    if mesh.is_empty() {
+        return Err(MeshError::Empty);
+    }
+    let repeats = |&[a, b, c]: &[u32; 3]| a == b || b == c || a == c;
+    if let Some(first) = mesh.triangles.iter().position(repeats) {
+        return Err(MeshError::DegenerateTriangles {
+            count: mesh.triangles[first..].iter().filter(|t| repeats(t)).count(),
+            first,
+        });
+    }
+    let topo = mesh.topology();
+    if topo.non_manifold_edges > 0 {
+        return Err(MeshError::NotEdgeManifold {
+            non_manifold_edges: topo.non_manifold_edges,
+        });
+    }
+    if topo.boundary_edges > 0 {
+        return Err(MeshError::NotWatertight {
+            boundary_edges: topo.boundary_edges,
+        });
+    }
+    if topo.misoriented_edges > 0 {
+        return Err(MeshError::NotConsistentlyOriented {
+            misoriented_edges: topo.misoriented_edges,
+        });
+    }
+    Ok(topo)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::topology::tests::cube;
+    use super::*;
+
+    #[test]
+    fn a_cube_passes_and_a_repeated_vertex_is_named() {
+        let topo = check_solid_invariants(&cube([0.0; 3], 1.0)).unwrap();
+        assert_eq!(topo.boundary_edges, 0);
+        let mut m = cube([0.0; 3], 1.0);
+        m.triangles[4] = [1, 1, 2];
+        m.triangles[7] = [3, 5, 3];
+        assert_eq!(
+            check_solid_invariants(&m).unwrap_err(),
+            MeshError::DegenerateTriangles { count: 2, first: 4 }
+        );
+    }
+}
