@@ -170,7 +170,7 @@ fn print_clip(clip: &Path, profile: &Profile, out: &Path) -> mosculp::fab::Print
         source: clip.display().to_string(),
         description: "bench".into(),
     };
-    write_3mf(job.solid_mm.mesh(), out, &meta).expect("3MF");
+    write_3mf(&job.solid_mm, out, &meta).expect("3MF");
     job
 }
 

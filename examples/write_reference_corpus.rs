@@ -19,7 +19,7 @@ use std::path::{Path, PathBuf};
 
 use mosculp::export::{write_3mf, write_obj, write_stl, ThreeMfMetadata};
 use mosculp::fab::{prepare_with, union_parts, PrepareOptions, Profile};
-use mosculp::mesh::Mesh;
+use mosculp::mesh::{Mesh, Solid, SolidMm};
 use mosculp::motion::{default_motion, read_bvh, FrameSpan, Motion};
 use mosculp::sculpt::{sculpt_with, SculptOptions};
 
@@ -119,7 +119,9 @@ pub fn corpus_meshes() -> Vec<RustMesh> {
         },
     )
     .expect("sculpt with figures");
-    let union = union_parts(&with_figures.scene.parts).expect("union");
+    let union = union_parts(&with_figures.scene.parts)
+        .expect("union")
+        .into_mesh();
     out.push(RustMesh {
         name: "jump_union_with_figures",
         format: Format::Obj,
@@ -154,7 +156,7 @@ pub fn write(m: &RustMesh, dir: &Path) -> PathBuf {
         Format::Obj => write_obj(&m.mesh, &path),
         Format::Stl => write_stl(&m.mesh, &path),
         Format::ThreeMf => write_3mf(
-            &m.mesh,
+            &SolidMm::new(Solid::new(m.mesh.clone()).expect("a solid"), 1.0).expect("in mm"),
             &path,
             &ThreeMfMetadata {
                 title: m.name.to_string(),

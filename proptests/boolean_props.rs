@@ -83,7 +83,8 @@ proptest! {
             Part::new("a", a.clone(), [1.0, 0.0, 0.0, 1.0]),
             Part::new("b", b.clone(), [0.0, 0.0, 1.0, 1.0]),
         ])
-        .map_err(|e| TestCaseError::fail(format!("union_parts: {e}")))?;
+        .map_err(|e| TestCaseError::fail(format!("union_parts: {e}")))?
+        .into_mesh();
         let (ma, mb) = (manifold_of(&a), manifold_of(&b));
         let inter = mesh_of(&ma.intersection(&mb));
         let a_b = mesh_of(&ma.difference(&mb));

@@ -4,7 +4,7 @@
 use mosculp::export::{
     read_3mf, read_glb, read_stl, write_3mf, write_glb, write_stl, GlbMetadata, ThreeMfMetadata,
 };
-use mosculp::mesh::{marching_cubes, Mesh, Part, ScalarGrid, Scene};
+use mosculp::mesh::{marching_cubes, Mesh, Part, ScalarGrid, Scene, Solid, SolidMm};
 use mosculp::motion::{parse_bvh, write_bvh, BvhOptions};
 use nalgebra::Point3;
 use proptest::prelude::*;
@@ -77,7 +77,8 @@ proptest! {
         }
         // 3MF: millimetres, per-vertex sRGB colours (8 bits).
         let threemf = dir.path().join("m.3mf");
-        write_3mf(&mesh, &threemf, &ThreeMfMetadata::default()).unwrap();
+        let solid = SolidMm::new(Solid::new(mesh.clone()).unwrap(), 1.0).unwrap();
+        write_3mf(&solid, &threemf, &ThreeMfMetadata::default()).unwrap();
         let back = read_3mf(&threemf).unwrap();
         prop_assert_eq!((back.positions.len(), back.triangles.len()), (v, t));
         prop_assert!(back.colors.is_some());

@@ -15,7 +15,7 @@ use common::clients::{available, clients_dir, python, run_json};
 use common::shapes::coloured_cube;
 
 use mosculp::export::{write_3mf, write_glb, GlbMetadata, ThreeMfMetadata};
-use mosculp::mesh::{Mesh, Part, Scene};
+use mosculp::mesh::{Mesh, Part, Scene, Solid, SolidMm};
 use nalgebra::Vector3;
 
 /// The unit tetrahedron at a tenth of its size, moved 0.2 along x.
@@ -42,7 +42,8 @@ fn lib3mf_reads_the_coloured_cube_without_warnings() {
         source: "01_01.bvh".into(),
         description: "test cube".into(),
     };
-    write_3mf(&coloured_cube(10.0), &path, &meta).unwrap();
+    let cube = SolidMm::new(Solid::new(coloured_cube(10.0)).unwrap(), 1.0).unwrap();
+    write_3mf(&cube, &path, &meta).unwrap();
     let (code, r) = run_json(
         Command::new(&py)
             .arg(clients_dir().join("check_3mf.py"))

@@ -15,8 +15,13 @@ use mosculp::export::{
     ensure_not_input, read_3mf, read_glb, read_mesh_file, read_obj, read_stl, write_3mf,
     write_atomic, write_glb, write_obj, write_stl, ExportError, GlbMetadata, ThreeMfMetadata,
 };
-use mosculp::mesh::{Mesh, Part, Rgba, Scene};
+use mosculp::mesh::{Mesh, MeshError, Part, Rgba, Scene, Solid, SolidMm};
 use nalgebra::Point3;
+
+/// `m` (millimetres) as the checked solid the 3MF writer takes.
+fn solid_mm(m: &Mesh) -> SolidMm {
+    SolidMm::new(Solid::new(m.clone()).unwrap(), 1.0).unwrap()
+}
 
 /// Triangles as corner positions, for comparisons that do not depend on vertex numbering.
 fn corners(m: &Mesh) -> Vec<[[f64; 3]; 3]> {
@@ -338,7 +343,7 @@ fn threemf_round_trip_keeps_geometry_exactly_and_colours_to_8_bits() {
         source: "01_01.bvh".into(),
         description: "a <test>".into(),
     };
-    write_3mf(&m, &path, &meta).unwrap();
+    write_3mf(&solid_mm(&m), &path, &meta).unwrap();
     let back = read_3mf(&path).unwrap();
     assert_eq!(back.positions, m.positions);
     assert_eq!(back.triangles, m.triangles);
@@ -374,14 +379,15 @@ fn threemf_round_trip_keeps_geometry_exactly_and_colours_to_8_bits() {
 }
 
 #[test]
-fn threemf_refuses_an_open_mesh() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("open.3mf");
+fn threemf_takes_only_a_solid_and_an_open_mesh_is_none() {
+    // The writer takes a `SolidMm`, made only from a checked `Solid`: an open mesh is
+    // refused there, with the count of its open edges, before any file exists.
     let mut m = cuboid(1.0, 1.0, 1.0);
     m.triangles.pop();
-    let e = write_3mf(&m, &path, &ThreeMfMetadata::default()).unwrap_err();
-    assert!(e.to_string().contains("hole"), "{e}");
-    assert!(!path.exists());
+    assert_eq!(
+        Solid::new(m),
+        Err(MeshError::NotWatertight { boundary_edges: 3 })
+    );
 }
 
 #[test]
@@ -471,7 +477,12 @@ fn read_mesh_file_dispatches_and_converts_to_metres() {
     let files = ["c.stl", "c.OBJ", "c.3mf"];
     write_stl(&mm, &dir.path().join(files[0])).unwrap();
     write_obj(&mm, &dir.path().join(files[1])).unwrap();
-    write_3mf(&mm, &dir.path().join(files[2]), &ThreeMfMetadata::default()).unwrap();
+    write_3mf(
+        &solid_mm(&mm),
+        &dir.path().join(files[2]),
+        &ThreeMfMetadata::default(),
+    )
+    .unwrap();
     for f in files {
         let s = read_mesh_file(&dir.path().join(f)).unwrap();
         assert_eq!(s.parts.len(), 1, "{f}");

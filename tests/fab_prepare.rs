@@ -115,7 +115,7 @@ fn union_of_overlapping_boxes_has_the_closed_form_volume() {
         box_mesh([1.0, 0.5, 0.5], [3.0, 1.5, 1.5]),
         box_mesh([-1.0, 0.0, 0.0], [0.5, 2.0, 1.0]),
     ]);
-    let u = union_parts(&parts.parts).unwrap();
+    let u = union_parts(&parts.parts).unwrap().into_mesh();
     assert!(
         (signed_volume(&u) - 11.0).abs() < 1e-9,
         "{}",
@@ -136,7 +136,7 @@ fn union_of_overlapping_spheres_matches_the_lens_formula() {
     let poly = signed_volume(&a);
     let ratio = poly / (4.0 / 3.0 * PI * r * r * r);
     let lens = PI * (4.0 * r + d) * (2.0 * r - d).powi(2) / 12.0 * ratio;
-    let u = union_parts(&scene(vec![a, b]).parts).unwrap();
+    let u = union_parts(&scene(vec![a, b]).parts).unwrap().into_mesh();
     let expected = 2.0 * poly - lens;
     assert!(
         (signed_volume(&u) - expected).abs() / expected < 2e-3,
@@ -154,7 +154,7 @@ fn part_colours_survive_the_union() {
     ]);
     sc.parts[0].color = [1.0, 0.0, 0.0, 1.0];
     sc.parts[1].color = [0.0, 0.0, 1.0, 1.0];
-    let u = union_parts(&sc.parts).unwrap();
+    let u = union_parts(&sc.parts).unwrap().into_mesh();
     let colours = u.colors.as_ref().expect("colours carried");
     assert_eq!(colours.len(), u.positions.len());
     // Vertices of the first box's far corner are red, of the second's far end blue.
@@ -177,7 +177,8 @@ fn disjoint_parts_union_to_separate_components_with_summed_volume() {
         ])
         .parts,
     )
-    .unwrap();
+    .unwrap()
+    .into_mesh();
     assert!((signed_volume(&u) - 3.0).abs() < 1e-12);
     assert_eq!(components(&u), 2);
 }
@@ -244,7 +245,7 @@ fn a_sculpture_of_two_separate_hands_comes_out_as_one_component() {
     let mut meshes = hand(0.0);
     meshes.extend(hand(0.3));
     let sc = scene(meshes);
-    assert_eq!(components(&union_parts(&sc.parts).unwrap()), 2);
+    assert_eq!(components(union_parts(&sc.parts).unwrap().mesh()), 2);
     for profile in ["j750", "prusa_mk4"] {
         let p = Profile::load(profile).unwrap();
         let job = prepare_with(&sc, &p, &PrepareOptions::default()).unwrap();
@@ -478,7 +479,7 @@ fn the_two_hands_of_the_bundled_jump_come_out_as_one_component() {
         }
     }
     let sc = scene(meshes);
-    let before = components(&union_parts(&sc.parts).unwrap());
+    let before = components(union_parts(&sc.parts).unwrap().mesh());
     assert!(before >= 2, "the hands' trails are apart: {before}");
     let j750 = Profile::load("j750").unwrap();
     let job = prepare_with(&sc, &j750, &PrepareOptions::default()).unwrap();

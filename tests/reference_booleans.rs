@@ -100,7 +100,8 @@ fn fab_union_parts_matches_manifold3d() {
             )
         };
         let u = mosculp::fab::union_parts(&[part("a"), part("b")])
-            .unwrap_or_else(|e| panic!("{}: {e}", c.name));
+            .unwrap_or_else(|e| panic!("{}: {e}", c.name))
+            .into_mesh();
         let scale = c.f64("/volume_a") + c.f64("/volume_b");
         assert_close(
             &format!("{}: union_parts volume", c.name),

@@ -13,11 +13,12 @@ use super::progress::spinner;
 use super::sculpt_cmd::sculpt_options;
 use crate::export::{ensure_not_input, read_mesh_file, write_3mf, write_stl, ThreeMfMetadata};
 use crate::fab::{
-    check, min_life_radius, prepare_with, wall_life_length, Base, Orient, PrepareOptions,
+    check_mesh_mm, min_life_radius, prepare_with, wall_life_length, Base, Orient, PrepareOptions,
     PrintReport, Profile,
 };
 use crate::mesh::{Mesh, Scene};
 use crate::sculpt::{sculpt_with, sculpture_bounds};
+use crate::units::MM_PER_M;
 
 /// Extensions read as meshes rather than motions.
 const MESH_EXTENSIONS: [&str; 5] = ["stl", "3mf", "glb", "gltf", "obj"];
@@ -192,7 +193,7 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
                 source: source.clone(),
                 description: format!("mosculp print for {}", profile.name),
             };
-            write_3mf(mesh, &output, &meta)?;
+            write_3mf(&job.solid_mm, &output, &meta)?;
         }
         Ok(())
     };
@@ -269,8 +270,8 @@ pub fn run_check(args: &CheckArgs) -> Result<bool> {
         mesh_mm.append(part);
     }
     // read_mesh_file gives metres; the check works in millimetres.
-    mesh_mm.scale(1000.0);
-    let report = check(&mesh_mm, &profile);
+    mesh_mm.scale(MM_PER_M);
+    let report = check_mesh_mm(&mesh_mm, &profile);
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {

@@ -22,9 +22,9 @@ use quick_xml::writer::Writer;
 use rayon::prelude::*;
 
 use super::srgb::{hex_from_linear, linear_from_hex};
-use super::validate::{check_closed_manifold, check_mesh};
+use super::validate::check_mesh;
 use super::{write_atomic, ExportError, DEFAULT_PART_COLOR, STREAM_LABEL};
-use crate::mesh::{Mesh, Rgba};
+use crate::mesh::{Mesh, Rgba, SolidMm};
 
 const CORE_NS: &str = "http://schemas.microsoft.com/3dmanufacturing/core/2015/02";
 const MATERIAL_NS: &str = "http://schemas.microsoft.com/3dmanufacturing/material/2015/02";
@@ -46,20 +46,20 @@ pub struct ThreeMfMetadata {
     pub description: String,
 }
 
-/// Writes `mesh_mm` (coordinates in **millimetres**, as a print job is) as a 3MF file to
+/// Writes `solid` (a checked solid in **millimetres**, as a print job's is) as a 3MF file to
 /// `path`, atomically: one object of type "model", one build item, vertex colours (if any)
 /// as a colour group in sRGB.
 ///
-/// 3MF requires a model object to be a closed, consistently oriented, edge-manifold surface,
-/// so the mesh is checked and refused otherwise. Colours are quantised to 8-bit sRGB (alpha
-/// kept when below 1); vertices sharing a quantised colour share a group entry.
+/// 3MF requires a model object to be a closed, consistently oriented, edge-manifold surface:
+/// the type says it is one ([`SolidMm`] is made only from a checked [`crate::mesh::Solid`]).
+/// Colours are quantised to 8-bit sRGB (alpha kept when below 1); vertices sharing a
+/// quantised colour share a group entry.
 ///
 /// # Errors
-/// [`ExportError::InvalidInput`] for non-finite coordinates or colours, indices out of range,
-/// or a mesh that is not a closed manifold (naming the first bad edge or triangle);
-/// [`ExportError::Io`] if the file cannot be written.
-pub fn write_3mf(mesh_mm: &Mesh, path: &Path, meta: &ThreeMfMetadata) -> Result<(), ExportError> {
-    let bytes = encode(mesh_mm, meta, path)?;
+/// [`ExportError::InvalidInput`] for non-finite colours; [`ExportError::Io`] if the file
+/// cannot be written.
+pub fn write_3mf(solid: &SolidMm, path: &Path, meta: &ThreeMfMetadata) -> Result<(), ExportError> {
+    let bytes = encode(solid.mesh(), meta, path)?;
     write_atomic(path, |w| w.write_all(&bytes))
 }
 
@@ -68,12 +68,12 @@ pub fn write_3mf(mesh_mm: &Mesh, path: &Path, meta: &ThreeMfMetadata) -> Result<
 /// # Errors
 /// As [`write_3mf`].
 pub fn write_3mf_to(
-    mesh_mm: &Mesh,
+    solid: &SolidMm,
     mut w: impl Write,
     meta: &ThreeMfMetadata,
 ) -> Result<(), ExportError> {
     let label = Path::new(STREAM_LABEL);
-    let bytes = encode(mesh_mm, meta, label)?;
+    let bytes = encode(solid.mesh(), meta, label)?;
     w.write_all(&bytes)
         .and_then(|()| w.flush())
         .map_err(|e| ExportError::io(label, e))
@@ -81,7 +81,6 @@ pub fn write_3mf_to(
 
 fn encode(mesh: &Mesh, meta: &ThreeMfMetadata, path: &Path) -> Result<Vec<u8>, ExportError> {
     check_mesh(mesh, path, "mesh")?;
-    check_closed_manifold(mesh, path)?;
     let internal = |e: std::io::Error| ExportError::Internal {
         path: path.to_path_buf(),
         message: e.to_string(),

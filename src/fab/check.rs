@@ -8,7 +8,7 @@
 use super::self_intersections::{self_intersections, SelfIntersections};
 use super::wall_thickness::{measure_wall_thickness, WallThickness};
 use super::Profile;
-use crate::mesh::Mesh;
+use crate::mesh::{Mesh, MeshReport, SolidMm};
 use serde::Serialize;
 use std::fmt;
 
@@ -101,22 +101,29 @@ impl PrintReport {
     }
 }
 
-/// Checks `mesh_mm` (millimetres, in the tray frame) against `profile`.
+/// Checks `solid` (a checked solid in millimetres, in the tray frame) against `profile`.
 ///
 /// This measures; it changes nothing. Wall thickness is measured by inward ray casts at
 /// every vertex and triangle, and inside triangles longer than the minimum wall
-/// ([`super::measure_wall_thickness`]). Topology is read from the
-/// indices, so a triangle soup (STL as read) should be welded first
-/// ([`Mesh::weld_vertices`]).
-pub fn check(mesh_mm: &Mesh, profile: &Profile) -> PrintReport {
+/// ([`super::measure_wall_thickness`]). The topology checks pass by construction here; to
+/// report on a mesh that may not be a solid at all, use [`check_mesh_mm`].
+pub fn check(solid: &SolidMm, profile: &Profile) -> PrintReport {
+    check_mesh_mm(solid.mesh(), profile)
+}
+
+/// [`check`] of any mesh in millimetres (a file brought to `mosculp check`), solid or not:
+/// an open, non-manifold or inside-out mesh is measured too, and the report says what is
+/// wrong with it (its job is to say so, not to refuse). Topology is read from the indices,
+/// so a triangle soup (STL as read) should be welded first ([`Mesh::weld_vertices`]).
+pub fn check_mesh_mm(mesh_mm: &Mesh, profile: &Profile) -> PrintReport {
     check_with_wall(mesh_mm, profile, || {
         measure_wall_thickness(mesh_mm, profile.min_wall_mm)
     })
 }
 
-/// [`check`] with the wall thickness measured by `measure_wall` (which may reuse earlier
-/// measurements). The self-intersection test, whose tree is built on one thread, runs beside
-/// the other measurements.
+/// [`check_mesh_mm`] with the wall thickness measured by `measure_wall` (which may reuse
+/// earlier measurements). The self-intersection test, whose tree is built on one thread,
+/// runs beside the other measurements.
 pub(crate) fn check_with_wall(
     mesh: &Mesh,
     profile: &Profile,
@@ -136,34 +143,67 @@ pub(crate) fn check_with_wall(
     );
     let size = r.bbox_size.unwrap_or([0.0; 3]);
     let lo = r.bbox_min.unwrap_or([0.0; 3]);
-    let hi = r.bbox_max.unwrap_or([0.0; 3]);
-    let tray = profile.tray_mm;
-    let overhang = (0..3)
-        .map(|k| (hi[k] - tray[k]).max(-lo[k]))
-        .fold(f64::NEG_INFINITY, f64::max);
-    let count = |name, n: usize, unit, detail: String| Check {
+    let mut checks = surface_checks(&r, &si, degenerate);
+    checks.push(tray_check(&r, !mesh.triangles.is_empty(), profile));
+    checks.extend(wall_checks(&wall, profile));
+    checks.push(Check {
+        name: "components",
+        pass: r.components == 1,
+        measured: r.components as f64,
+        limit: Some(1.0),
+        unit: "components",
+        detail: match r.components {
+            1 => "one connected piece".to_string(),
+            n => format!("{n} separate pieces"),
+        },
+    });
+    PrintReport {
+        printer: profile.name.clone(),
+        checks,
+        size_mm: size,
+        min_mm: lo,
+        tray_mm: profile.tray_mm,
+        volume_mm3: r.volume,
+        material_ml: r.volume / MM3_PER_ML,
+        area_mm2: r.area,
+        triangles: r.triangles,
+        vertices: r.vertices,
+        components: r.components,
+        wall,
+        wall_before: None,
+        self_intersections: si,
+        scale: None,
+        notes: Vec::new(),
+        timings: Vec::new(),
+    }
+}
+
+/// Cubic millimetres in a millilitre (a cubic centimetre).
+const MM3_PER_ML: f64 = 1000.0;
+
+/// A check that passes when the count `n` of bad elements is zero.
+fn count_check(name: &'static str, n: usize, unit: &'static str, detail: String) -> Check {
+    Check {
         name,
         pass: n == 0,
         measured: n as f64,
         limit: Some(0.0),
         unit,
         detail,
-    };
-    let min_wall = wall.min_mm.unwrap_or(0.0);
-    let where_thin = wall
-        .thin_at_mm
-        .first()
-        .map(|p| format!(", thinnest at ({:.1}, {:.1}, {:.1})", p[0], p[1], p[2]))
-        .unwrap_or_default();
-    let feature_below = wall.min_mm.is_some_and(|m| m < profile.min_feature_mm);
-    let checks = vec![
-        count(
+    }
+}
+
+/// The checks of the surface itself: watertight, edge_manifold, outward, self_intersections,
+/// degenerate_triangles (`degenerate` of them).
+fn surface_checks(r: &MeshReport, si: &SelfIntersections, degenerate: usize) -> Vec<Check> {
+    vec![
+        count_check(
             "watertight",
             r.boundary_edges,
             "open edges",
             format!("{} edges have one triangle", r.boundary_edges),
         ),
-        count(
+        count_check(
             "edge_manifold",
             r.non_manifold_edges,
             "non-manifold edges",
@@ -183,7 +223,7 @@ pub(crate) fn check_with_wall(
                 r.volume, r.misoriented_edges
             ),
         },
-        count(
+        count_check(
             "self_intersections",
             si.pairs,
             "crossing triangle pairs",
@@ -192,23 +232,48 @@ pub(crate) fn check_with_wall(
                 None => "no triangles cross".into(),
             },
         ),
-        count(
+        count_check(
             "degenerate_triangles",
             degenerate,
             "triangles",
             format!("{degenerate} triangles under {DEGENERATE_AREA_MM2:e} mm^2"),
         ),
-        Check {
-            name: "fits_tray",
-            pass: overhang <= TRAY_TOLERANCE_MM && !mesh.triangles.is_empty(),
-            measured: overhang.max(0.0),
-            limit: Some(0.0),
-            unit: "mm outside the tray",
-            detail: format!(
-                "size {:.1} x {:.1} x {:.1} mm from ({:.1}, {:.1}, {:.1}); tray {} x {} x {} mm",
-                size[0], size[1], size[2], lo[0], lo[1], lo[2], tray[0], tray[1], tray[2]
-            ),
-        },
+    ]
+}
+
+/// The fits_tray check: how far (mm) the bounding box of `r` strays outside the tray; a mesh
+/// with no triangles (`has_triangles` false) fits nothing.
+fn tray_check(r: &MeshReport, has_triangles: bool, profile: &Profile) -> Check {
+    let size = r.bbox_size.unwrap_or([0.0; 3]);
+    let lo = r.bbox_min.unwrap_or([0.0; 3]);
+    let hi = r.bbox_max.unwrap_or([0.0; 3]);
+    let tray = profile.tray_mm;
+    let overhang = (0..3)
+        .map(|k| (hi[k] - tray[k]).max(-lo[k]))
+        .fold(f64::NEG_INFINITY, f64::max);
+    Check {
+        name: "fits_tray",
+        pass: overhang <= TRAY_TOLERANCE_MM && has_triangles,
+        measured: overhang.max(0.0),
+        limit: Some(0.0),
+        unit: "mm outside the tray",
+        detail: format!(
+            "size {:.1} x {:.1} x {:.1} mm from ({:.1}, {:.1}, {:.1}); tray {} x {} x {} mm",
+            size[0], size[1], size[2], lo[0], lo[1], lo[2], tray[0], tray[1], tray[2]
+        ),
+    }
+}
+
+/// The min_wall and min_feature checks of the measured `wall`.
+fn wall_checks(wall: &WallThickness, profile: &Profile) -> [Check; 2] {
+    let min_wall = wall.min_mm.unwrap_or(0.0);
+    let where_thin = wall
+        .thin_at_mm
+        .first()
+        .map(|p| format!(", thinnest at ({:.1}, {:.1}, {:.1})", p[0], p[1], p[2]))
+        .unwrap_or_default();
+    let feature_below = wall.min_mm.is_some_and(|m| m < profile.min_feature_mm);
+    [
         Check {
             name: "min_wall",
             pass: wall.passes() && wall.min_mm.is_some(),
@@ -231,37 +296,7 @@ pub(crate) fn check_with_wall(
                 profile.min_feature_mm
             ),
         },
-        Check {
-            name: "components",
-            pass: r.components == 1,
-            measured: r.components as f64,
-            limit: Some(1.0),
-            unit: "components",
-            detail: match r.components {
-                1 => "one connected piece".to_string(),
-                n => format!("{n} separate pieces"),
-            },
-        },
-    ];
-    PrintReport {
-        printer: profile.name.clone(),
-        checks,
-        size_mm: size,
-        min_mm: lo,
-        tray_mm: tray,
-        volume_mm3: r.volume,
-        material_ml: r.volume / 1000.0,
-        area_mm2: r.area,
-        triangles: r.triangles,
-        vertices: r.vertices,
-        components: r.components,
-        wall,
-        wall_before: None,
-        self_intersections: si,
-        scale: None,
-        notes: Vec::new(),
-        timings: Vec::new(),
-    }
+    ]
 }
 
 impl fmt::Display for PrintReport {
@@ -344,7 +379,9 @@ mod tests {
     #[test]
     fn a_good_box_on_the_tray_passes_every_check_with_its_numbers() {
         let m = box_mesh([10.0, 10.0, 0.0], [30.0, 20.0, 5.0]);
-        let r = check(&m, &j750());
+        let solid = SolidMm::new(crate::mesh::Solid::new(m.clone()).unwrap(), 1.0).unwrap();
+        let r = check(&solid, &j750());
+        assert_eq!(r, check_mesh_mm(&m, &j750()));
         assert!(r.passes(), "{r}");
         assert_eq!(r.size_mm, [20.0, 10.0, 5.0]);
         assert!((r.volume_mm3 - 1000.0).abs() < 1e-9);
@@ -366,7 +403,7 @@ mod tests {
         // One triangle missing: its three edges are open.
         let mut open = box_mesh([0.0; 3], [10.0; 3]);
         open.triangles.pop();
-        let r = check(&open, &p);
+        let r = check_mesh_mm(&open, &p);
         assert!(!r.check("watertight").unwrap().pass);
         assert_eq!(r.check("watertight").unwrap().measured, 3.0);
         // Inside out.
@@ -374,17 +411,17 @@ mod tests {
         for t in &mut inv.triangles {
             t.swap(1, 2);
         }
-        let r = check(&inv, &p);
+        let r = check_mesh_mm(&inv, &p);
         assert!(!r.check("outward").unwrap().pass, "{r}");
         assert!(r.check("watertight").unwrap().pass);
         // Outside the tray, by 10 mm below it.
         let low = box_mesh([0.0, 0.0, -10.0], [10.0, 10.0, 0.0]);
-        let r = check(&low, &p);
+        let r = check_mesh_mm(&low, &p);
         let fit = r.check("fits_tray").unwrap();
         assert!(!fit.pass && (fit.measured - 10.0).abs() < 1e-12, "{fit:?}");
         // Too thin for the wall, not for the feature.
         let thin = box_mesh([0.0; 3], [10.0, 10.0, 0.8]);
-        let r = check(&thin, &p);
+        let r = check_mesh_mm(&thin, &p);
         assert!(!r.check("min_wall").unwrap().pass);
         assert!(r.check("min_feature").unwrap().pass);
         // Two boxes crossing in one mesh: self-intersections and two components.
@@ -394,7 +431,7 @@ mod tests {
         two.positions.extend(b.positions);
         two.triangles
             .extend(b.triangles.iter().map(|t| t.map(|v| v + n)));
-        let r = check(&two, &p);
+        let r = check_mesh_mm(&two, &p);
         assert!(r.check("self_intersections").unwrap().measured > 0.0);
         assert_eq!(r.check("components").unwrap().measured, 2.0);
         assert!(!r.passes());

@@ -46,10 +46,13 @@ mod union_parts;
 mod wall_thickness;
 mod walls_after_change;
 
-pub use check::{check, Check, PrintReport, StageTime, DEGENERATE_AREA_MM2};
+/// Millimetres per metre: scene geometry is in metres, print jobs in millimetres (the one
+/// factor, [`crate::units::MM_PER_M`]).
+pub use crate::units::MM_PER_M;
+pub use check::{check, check_mesh_mm, Check, PrintReport, StageTime, DEGENERATE_AREA_MM2};
 pub use error::PrepareError;
 pub use orient_place::Orient;
-pub use prepare::{prepare, prepare_with, Base, PrepareOptions, PrintJob, MM_PER_M};
+pub use prepare::{prepare, prepare_with, Base, PrepareOptions, PrintJob};
 pub use print_scale::{min_life_radius, wall_life_length};
 pub use profile::{ColourCapability, FileFormat, Profile, ProfileError, Technology};
 pub use self_intersections::{self_intersections, SelfIntersections};

@@ -19,7 +19,8 @@ use super::wall_thickness::{
 };
 use super::walls_after_change::{changed_triangles, Walls};
 use super::{PrepareError, Profile};
-use crate::mesh::{Mesh, Scene, Solid};
+use crate::mesh::{Mesh, Scene, Solid, SolidMm};
+use crate::units::MM_PER_M;
 use manifold_rust::linalg::Vec3;
 use manifold_rust::manifold::Manifold;
 use manifold_rust::types::Error as EngineError;
@@ -27,9 +28,6 @@ use nalgebra::{Matrix3, Point3, Vector3};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
-
-/// Millimetres per metre: scene geometry is in metres, print jobs in millimetres.
-pub use crate::units::MM_PER_M;
 
 /// Walls under `min_wall_mm * (1 + THIN_ALLOWANCE)` are thickened (the check still compares
 /// with `min_wall_mm`): 2 %, the most that the clean-up of tiny boolean triangles was seen to
@@ -105,7 +103,7 @@ impl Default for PrepareOptions {
 pub struct PrintJob {
     /// The solid, in millimetres (closed, outward, edge-manifold; vertex colours carried
     /// from the scene's parts).
-    pub solid_mm: Solid,
+    pub solid_mm: SolidMm,
     /// The checks and measurements.
     pub report: PrintReport,
     /// The printer profile's name.
@@ -505,7 +503,7 @@ pub fn prepare_with(
     report.wall_before = wall_before;
     report.scale = Some(k);
     report.notes.extend(notes);
-    let solid_mm = Solid::new(mesh)?;
+    let solid_mm = SolidMm::new(Solid::new(mesh)?, 1.0)?;
     clock.lap("solid");
     report.timings = clock.times;
     Ok(PrintJob {

@@ -9,6 +9,7 @@
 use super::orient_place::shrink_to_fit;
 use super::prepare::{base_dims, resolve_base, Base, PrepareOptions};
 use super::Profile;
+use crate::units;
 use nalgebra::Vector3;
 
 /// Extra allowance over the target wall for a surface meshed from a sampled distance field
@@ -45,7 +46,7 @@ pub(crate) fn scale_for(
 ) -> Scale {
     if let Some(s) = options.scale {
         return Scale {
-            mm_per_m: s * super::MM_PER_M,
+            mm_per_m: units::m_to_mm(s),
             shrunk: None,
         };
     }

@@ -11,7 +11,7 @@ use super::inner_shells::drop_cavities_and_slivers;
 use super::manifold_io::{import_strict, status_text, to_mesh, to_mesh_glp};
 use super::self_intersections::self_intersections;
 use super::PrepareError;
-use crate::mesh::{Mesh, Part};
+use crate::mesh::{Mesh, Part, Solid};
 use manifold_rust::manifold::Manifold;
 use manifold_rust::properties::Property;
 use manifold_rust::types::{Error as EngineError, WindingRule};
@@ -235,7 +235,7 @@ fn morton(c: &[f64; 3], lo: &[f64; 3], hi: &[f64; 3]) -> u64 {
     key
 }
 
-/// The boolean union of all `parts` into one closed mesh, in the parts' own units, with
+/// The boolean union of all `parts` into one checked [`Solid`], in the parts' own units, with
 /// vertex colours carried from the parts (interpolated where surfaces cross).
 ///
 /// Each part must enclose a solid: one that is not a 2-manifold or intersects itself is
@@ -244,8 +244,9 @@ fn morton(c: &[f64; 3], lo: &[f64; 3], hi: &[f64; 3]) -> u64 {
 ///
 /// # Errors
 /// [`PrepareError::EmptyScene`] for no parts, [`PrepareError::BadPart`] for a part that
-/// encloses no solid, [`PrepareError::Engine`] if the boolean engine fails.
-pub fn union_parts(parts: &[Part]) -> Result<Mesh, PrepareError> {
+/// encloses no solid, [`PrepareError::Engine`] if the boolean engine fails,
+/// [`PrepareError::NotSolid`] if its result is not a solid (a bug of the engine).
+pub fn union_parts(parts: &[Part]) -> Result<Solid, PrepareError> {
     if parts.is_empty() {
         return Err(PrepareError::EmptyScene);
     }
@@ -266,7 +267,7 @@ pub fn union_parts(parts: &[Part]) -> Result<Mesh, PrepareError> {
     // The same parts must give the same mesh, whatever order the parallel booleans chose.
     let mut mesh = to_mesh(&u);
     mesh.sort_canonically();
-    Ok(mesh)
+    Ok(Solid::new(mesh)?)
 }
 
 #[cfg(test)]

@@ -40,7 +40,9 @@ pub enum MeshError {
         vertices: usize,
     },
     /// A solid's scale to millimetres is not a positive, finite number.
-    #[error("mesh::solid: the scale to millimetres must be positive and finite, not {mm_per_unit}")]
+    #[error(
+        "mesh::solid: the scale to millimetres must be positive and finite, not {mm_per_unit}"
+    )]
     InvalidScale {
         /// The scale given, millimetres per unit of the solid.
         mm_per_unit: f64,

@@ -26,7 +26,10 @@ pub fn check_solid_invariants(mesh: &Mesh) -> Result<EdgeTopology, MeshError> {
     let repeats = |&[a, b, c]: &[u32; 3]| a == b || b == c || a == c;
     if let Some(first) = mesh.triangles.iter().position(repeats) {
         return Err(MeshError::DegenerateTriangles {
-            count: mesh.triangles[first..].iter().filter(|t| repeats(t)).count(),
+            count: mesh.triangles[first..]
+                .iter()
+                .filter(|t| repeats(t))
+                .count(),
             first,
         });
     }
