@@ -27,7 +27,8 @@
 //! `union_parts.rs`, `orient_place.rs`, `print_scale.rs`, `wall_thickness.rs`,
 //! `thicken_walls.rs`, `walls_after_change.rs`, `connect_parts.rs`, `tiny_triangles.rs`,
 //! `self_intersections.rs`,
-//! `check.rs` (report), `prepare.rs` (pipeline), `error.rs`.
+//! `check.rs` (report), `prepare.rs` (pipeline), `prepare_options.rs` (its options),
+//! `inner_shells.rs`, `spatial_groups.rs`, `error.rs`.
 
 mod check;
 mod connect_parts;
@@ -36,6 +37,7 @@ mod inner_shells;
 mod manifold_io;
 mod orient_place;
 mod prepare;
+mod prepare_options;
 mod print_scale;
 mod profile;
 mod self_intersections;
@@ -52,7 +54,8 @@ pub use crate::units::MM_PER_M;
 pub use check::{check, check_mesh_mm, Check, PrintReport, StageTime, DEGENERATE_AREA_MM2};
 pub use error::PrepareError;
 pub use orient_place::Orient;
-pub use prepare::{prepare, prepare_with, Base, PrepareOptions, PrintJob};
+pub use prepare::{prepare, prepare_with, PrintJob};
+pub use prepare_options::{Base, PrepareOptions};
 pub use print_scale::{min_life_radius, wall_life_length};
 pub use profile::{ColourCapability, FileFormat, Profile, ProfileError, Technology};
 pub use self_intersections::{self_intersections, SelfIntersections};

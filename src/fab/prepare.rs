@@ -9,7 +9,8 @@ use super::check::{check_with_wall, PrintReport, StageTime, DEGENERATE_AREA_MM2}
 use super::connect_parts::{strut, struts, Component};
 use super::inner_shells::{drop_cavities_and_slivers, fill_cavities};
 use super::manifold_io::{bounds, status_text, to_mesh, transform, with_colour};
-use super::orient_place::{fits, orientation, place, quarter_turn, Orient};
+use super::orient_place::{fits, orientation, place, quarter_turn};
+use super::prepare_options::{base_dims, check_options, resolve_base, Base, PrepareOptions};
 use super::print_scale::{room, scale_for};
 use super::thicken_walls::thicken;
 use super::tiny_triangles::collapse_tiny_triangles;
@@ -19,83 +20,19 @@ use super::wall_thickness::{
 };
 use super::walls_after_change::{changed_triangles, Walls};
 use super::{PrepareError, Profile};
-use crate::mesh::{Mesh, Scene, Solid, SolidMm};
+use crate::mesh::{debug_assert_solid, Mesh, Scene, Solid, SolidMm};
 use crate::units::MM_PER_M;
 use manifold_rust::linalg::Vec3;
 use manifold_rust::manifold::Manifold;
 use manifold_rust::types::Error as EngineError;
 use nalgebra::{Matrix3, Point3, Vector3};
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
 use std::time::Instant;
 
 /// Walls under `min_wall_mm * (1 + THIN_ALLOWANCE)` are thickened (the check still compares
 /// with `min_wall_mm`): 2 %, the most that the clean-up of tiny boolean triangles was seen to
 /// shorten a ray across a wall (0.6 % on CMU 01_01 for the J750).
 pub const THIN_ALLOWANCE: f64 = 0.02;
-
-/// What to put under the sculpture.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Base {
-    /// No base where the printer does not need one (its profile's `needs_flat_base` is
-    /// false), otherwise a [`Base::Plate`] (default). Floating parts are joined by struts
-    /// either way.
-    #[default]
-    Auto,
-    /// No base: floating components are joined to the main body by struts.
-    None,
-    /// A rectangular plate under the footprint; every component gets a post down to it.
-    Plate,
-    /// A round disc under the footprint; every component gets a post down to it.
-    Disc,
-}
-
-/// Options of [`prepare_with`]; [`Default`] gives the documented defaults.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct PrepareOptions {
-    /// Height of the print after orienting, mm. Default `None`. At most one of `height_mm`
-    /// and `scale` may be given.
-    pub height_mm: Option<f64>,
-    /// Print size as a fraction of life size (`0.1` is 1:10; a metre becomes 100 mm).
-    /// Default `None`.
-    pub scale: Option<f64>,
-    /// Longest side of the print when neither `height_mm` nor `scale` is given, mm; reduced
-    /// (with a note) if the tray is smaller. Default 150.
-    pub longest_side_mm: f64,
-    /// Orientation on the tray. Default [`Orient::AsIs`].
-    pub orient: Orient,
-    /// Base under the sculpture. Default [`Base::Auto`].
-    pub base: Base,
-    /// Thicken walls thinner than the profile's `min_wall_mm`. Default `true`.
-    pub thicken_walls: bool,
-    /// Thin walls are grown to `min_wall_mm * wall_margin` (>= 1), so that they stay above
-    /// the minimum after tessellation and printing tolerance. Default 1.1.
-    pub wall_margin: f64,
-    /// Thickening rounds at most (each re-measures the surface its pieces changed and
-    /// dilates what is still thin). Default 5.
-    pub max_thicken_rounds: usize,
-    /// Join floating components (struts, or posts to a base). Default `true`.
-    pub connect_floating: bool,
-    /// Diameter of struts and posts, mm. Default `None`: 1.5 x max(min wall, min feature).
-    pub strut_diameter_mm: Option<f64>,
-}
-
-impl Default for PrepareOptions {
-    fn default() -> Self {
-        PrepareOptions {
-            height_mm: None,
-            scale: None,
-            longest_side_mm: 150.0,
-            orient: Orient::AsIs,
-            base: Base::Auto,
-            thicken_walls: true,
-            wall_margin: 1.1,
-            max_thicken_rounds: 5,
-            connect_floating: true,
-            strut_diameter_mm: None,
-        }
-    }
-}
 
 /// A solid ready to print, in **millimetres**, placed in the tray frame (origin at a tray
 /// corner, `min z = 0`, centred in x and y), with its checks.
@@ -138,42 +75,6 @@ fn engine_ok(m: &Manifold, stage: &'static str) -> Result<(), PrepareError> {
     }
 }
 
-fn check_options(o: &PrepareOptions) -> Result<(), PrepareError> {
-    let positive = |option: &'static str, v: f64| {
-        if v.is_finite() && v > 0.0 {
-            Ok(())
-        } else {
-            Err(PrepareError::InvalidOption {
-                option,
-                reason: format!("must be positive, got {v}"),
-            })
-        }
-    };
-    if o.height_mm.is_some() && o.scale.is_some() {
-        return Err(PrepareError::InvalidOption {
-            option: "height_mm",
-            reason: "and `scale` cannot both be given".into(),
-        });
-    }
-    if let Some(h) = o.height_mm {
-        positive("height_mm", h)?;
-    }
-    if let Some(s) = o.scale {
-        positive("scale", s)?;
-    }
-    positive("longest_side_mm", o.longest_side_mm)?;
-    if !(o.wall_margin.is_finite() && o.wall_margin >= 1.0) {
-        return Err(PrepareError::InvalidOption {
-            option: "wall_margin",
-            reason: format!("must be at least 1, got {}", o.wall_margin),
-        });
-    }
-    if let Some(d) = o.strut_diameter_mm {
-        positive("strut_diameter_mm", d)?;
-    }
-    Ok(())
-}
-
 /// Wall-clock time per step, for the report.
 struct Clock {
     last: Instant,
@@ -199,23 +100,6 @@ impl Clock {
     }
 }
 
-/// The base actually used.
-pub(crate) fn resolve_base(base: Base, profile: &Profile) -> Base {
-    match base {
-        Base::Auto if profile.needs_flat_base => Base::Plate,
-        Base::Auto => Base::None,
-        b => b,
-    }
-}
-
-/// Plate thickness and margin around the footprint, mm.
-pub(crate) fn base_dims(profile: &Profile) -> (f64, f64) {
-    (
-        (2.0 * profile.min_wall_mm).max(2.0),
-        (2.0 * profile.min_wall_mm).max(3.0),
-    )
-}
-
 /// Prepares `scene` (metres) for `profile`: one closed solid in mm on the tray, with walls at
 /// least the printer's minimum, floating parts joined, and a report of every check.
 ///
@@ -237,6 +121,52 @@ pub fn prepare_with(
     let mut notes = Vec::new();
     let mut clock = Clock::start();
     // 1. Import at life size in mm and unite.
+    let life = unite(scene, &mut notes, &mut clock)?;
+    // 2. Orient; 3. scale.
+    let (mut solid, k) = orient_and_scale(&life, profile, options, &mut notes)?;
+    clock.lap("orient_scale");
+    // 4. Thicken thin walls.
+    let (wall_before, measured) = if options.thicken_walls {
+        let (before, walls) =
+            thicken_thin_walls(&mut solid, profile, options, &mut notes, &mut clock)?;
+        (Some(before), Some(walls))
+    } else {
+        (None, None)
+    };
+    // 5. Join floating components.
+    let strut_d = strut_diameter(profile, options);
+    let added = connect_floating(&mut solid, profile, options, strut_d, &mut notes)?;
+    clock.lap("connect");
+    // 6. Place on the tray.
+    let placed = place_on_tray(&solid, profile, &mut notes)?;
+    clock.lap("place");
+    // The walls are measured during the check (its step time includes them).
+    let mesh = &placed.mesh;
+    let mut report = check_with_wall(mesh, profile, || {
+        walls_on_tray(measured, &solid, &placed, &added, strut_d, profile)
+    });
+    clock.lap("check");
+    report.wall_before = wall_before;
+    report.scale = Some(k);
+    report.notes.extend(notes);
+    let solid_mm = SolidMm::new(Solid::new(placed.mesh)?, 1.0)?;
+    clock.lap("solid");
+    report.timings = clock.times;
+    Ok(PrintJob {
+        solid_mm,
+        report,
+        profile_name: profile.name.clone(),
+    })
+}
+
+/// Step 1: imports every part at life size in mm (noting its repairs), unites them, and
+/// fills the cavities they enclose (made solid before anything measures walls or counts
+/// pieces, see `inner_shells`). Laps "import" and "union".
+fn unite(
+    scene: &Scene,
+    notes: &mut Vec<String>,
+    clock: &mut Clock,
+) -> Result<Manifold, PrepareError> {
     let imported = scene
         .parts
         .par_iter()
@@ -254,7 +184,6 @@ pub fn prepare_with(
     clock.lap("import");
     let life = union_all(imported.into_iter().map(|i| i.solid).collect());
     engine_ok(&life, "union")?;
-    // Made solid before anything measures walls or counts pieces (see `inner_shells`).
     let life = if cavity_free {
         life
     } else {
@@ -268,22 +197,32 @@ pub fn prepare_with(
             if cavities == 1 { "y" } else { "ies" }
         ));
     }
-    let Some((lo, hi)) = bounds(&life) else {
+    if bounds(&life).is_none() {
+        return Err(PrepareError::EmptyScene);
+    }
+    clock.lap("union");
+    Ok(life)
+}
+
+/// Steps 2 and 3: orients the life-size solid (mm) and scales it to the print's size, turned
+/// a quarter about z where that makes it fit. Room is kept for the base and for thickening.
+/// Returns the solid and `k`, print size over life size.
+fn orient_and_scale(
+    life: &Manifold,
+    profile: &Profile,
+    options: &PrepareOptions,
+    notes: &mut Vec<String>,
+) -> Result<(Manifold, f64), PrepareError> {
+    let Some((lo, hi)) = bounds(life) else {
         return Err(PrepareError::EmptyScene);
     };
-    clock.lap("union");
-    // 2. Orient.
     let band = 0.002 * (hi - lo).norm();
-    let rot = orientation(&life, options.orient, band).into_inner();
-    let turned = transform(&life, &rot, &Vector3::zeros());
+    let rot = orientation(life, options.orient, band).into_inner();
+    let turned = transform(life, &rot, &Vector3::zeros());
     let Some((tlo, thi)) = bounds(&turned) else {
         return Err(PrepareError::EmptyScene);
     };
     let life_size = thi - tlo;
-    // 3. Scale. Room is kept for the base and for thickening.
-    let base = resolve_base(options.base, profile);
-    let (plate_t, plate_margin) = base_dims(profile);
-    let target_wall = profile.min_wall_mm * options.wall_margin;
     let tray = profile.tray();
     let room = room(profile, options);
     let scale = scale_for(&(life_size / MM_PER_M), profile, options);
@@ -311,83 +250,107 @@ pub fn prepare_with(
         linear = quarter_turn() * linear;
         notes.push("turned a quarter about z to fit the tray".into());
     }
-    let mut solid = transform(&life, &linear, &Vector3::zeros());
+    let solid = transform(life, &linear, &Vector3::zeros());
     engine_ok(&solid, "scaling")?;
-    clock.lap("orient_scale");
-    // 4. Thicken thin walls. Adding material only lengthens the inward rays of the surface
-    // that stays, so after a round only the surface near its pieces is measured again.
-    let mut wall_before: Option<WallThickness> = None;
-    // The wall samples of the solid as it is now, while they are still valid for it.
-    let mut measured: Option<Walls> = None;
-    if options.thicken_walls {
-        let mut mesh = cleaned_mesh(&solid, profile);
-        let first_map = thickness_map(&mesh, profile.min_wall_mm);
-        // The map of the last round, near its pieces.
-        let mut latest: Option<ThicknessMap> = None;
-        wall_before = Some(summarise(&first_map, profile.min_wall_mm));
-        // Walls only just over the minimum are grown too: the clean-up after the booleans
-        // turns facets near the tiny triangles it collapses, which moves a ray's exit by a
-        // fraction of a percent.
-        let thin_below = profile.min_wall_mm * (1.0 + THIN_ALLOWANCE);
-        let mut summary = summarise(&first_map, thin_below);
-        measured = Some(Walls {
-            samples: first_map.samples().copied().collect(),
-        });
-        clock.lap("walls");
-        // Every region any round changed, and the widest margin a round measured around its
-        // regions again.
-        let mut changed = Vec::new();
-        let mut changed_margin = 0.0;
-        for round in 0..options.max_thicken_rounds {
-            if summary.passes() {
-                break;
+    Ok((solid, k))
+}
+
+/// Step 4: thickens the walls of `solid` thinner than the profile's minimum, in rounds.
+/// Adding material only lengthens the inward rays of the surface that stays, so after a
+/// round only the surface near its pieces is measured again. Returns the walls as first
+/// measured and the wall samples of the solid as it is now. Laps "walls" and "thicken".
+fn thicken_thin_walls(
+    solid: &mut Manifold,
+    profile: &Profile,
+    options: &PrepareOptions,
+    notes: &mut Vec<String>,
+    clock: &mut Clock,
+) -> Result<(WallThickness, Walls), PrepareError> {
+    let target_wall = profile.min_wall_mm * options.wall_margin;
+    let mut mesh = cleaned_mesh(solid, profile);
+    let first_map = thickness_map(&mesh, profile.min_wall_mm);
+    // The map of the last round, near its pieces.
+    let mut latest: Option<ThicknessMap> = None;
+    let wall_before = summarise(&first_map, profile.min_wall_mm);
+    // Walls only just over the minimum are grown too: the clean-up after the booleans
+    // turns facets near the tiny triangles it collapses, which moves a ray's exit by a
+    // fraction of a percent.
+    let thin_below = profile.min_wall_mm * (1.0 + THIN_ALLOWANCE);
+    let mut summary = summarise(&first_map, thin_below);
+    let measured = Walls {
+        samples: first_map.samples().copied().collect(),
+    };
+    clock.lap("walls");
+    // Every region any round changed, and the widest margin a round measured around its
+    // regions again.
+    let mut changed = Vec::new();
+    let mut changed_margin = 0.0;
+    for round in 0..options.max_thicken_rounds {
+        if summary.passes() {
+            break;
+        }
+        // What is still thin after a round is mostly where its pieces only just met the
+        // surface, so pieces grow past the target (1.5x from the first round: the full CMU
+        // 01_01 clip for the J750 takes 2 rounds, against 4 at 1x), and later rounds by
+        // more, so that they swallow those spots.
+        let grown = target_wall * (1.5 + 0.5 * round as f64);
+        let map = latest.as_ref().unwrap_or(&first_map);
+        let Some(t) = thicken(solid, &mesh, map, thin_below, grown) else {
+            break;
+        };
+        engine_ok(&t.solid, "thickening")?;
+        // Pieces that meet around a pocket of air enclose it: made solid before the
+        // walls are measured again or pieces are counted.
+        let (filled, pockets) = fill_cavities(t.solid);
+        notes.push(format!(
+            "round {}: thickened {} samples under {thin_below:.2} mm (thinnest {:.3} mm) with {} pieces to {:.2} mm{}",
+            round + 1,
+            summary.below,
+            summary.min_mm.unwrap_or(0.0),
+            t.pieces,
+            grown,
+            if pockets > 0 {
+                format!(", filled {pockets} enclosed pocket{}", plural(pockets))
+            } else {
+                String::new()
             }
-            // What is still thin after a round is mostly where its pieces only just met the
-            // surface, so pieces grow past the target (1.5x from the first round: the full CMU
-            // 01_01 clip for the J750 takes 2 rounds, against 4 at 1x), and later rounds by
-            // more, so that they swallow those spots.
-            let grown = target_wall * (1.5 + 0.5 * round as f64);
-            let map = latest.as_ref().unwrap_or(&first_map);
-            let Some(t) = thicken(&solid, &mesh, map, thin_below, grown) else {
-                break;
-            };
-            engine_ok(&t.solid, "thickening")?;
-            // Pieces that meet around a pocket of air enclose it: made solid before the
-            // walls are measured again or pieces are counted.
-            let (filled, pockets) = fill_cavities(t.solid);
-            notes.push(format!(
-                "round {}: thickened {} samples under {thin_below:.2} mm (thinnest {:.3} mm) with {} pieces to {:.2} mm{}",
-                round + 1,
-                summary.below,
-                summary.min_mm.unwrap_or(0.0),
-                t.pieces,
-                grown,
-                if pockets > 0 {
-                    format!(", filled {pockets} enclosed pocket{}", plural(pockets))
-                } else {
-                    String::new()
-                }
-            ));
-            solid = filled;
-            mesh = cleaned_mesh(&solid, profile);
-            let map = thickness_map_near(&mesh, &t.regions, 2.0 * grown, profile.min_wall_mm);
-            summary = summarise(&map, thin_below);
-            latest = Some(map);
-            changed.extend(t.regions);
-            changed_margin = 2.0 * grown;
-            clock.lap("thicken");
-        }
-        if !changed.is_empty() {
-            measured = measured
-                .map(|w| w.after_change(&mesh, &changed, changed_margin, profile.min_wall_mm));
-            clock.lap("walls");
-        }
+        ));
+        *solid = filled;
+        mesh = cleaned_mesh(solid, profile);
+        let map = thickness_map_near(&mesh, &t.regions, 2.0 * grown, profile.min_wall_mm);
+        summary = summarise(&map, thin_below);
+        latest = Some(map);
+        changed.extend(t.regions);
+        changed_margin = 2.0 * grown;
+        clock.lap("thicken");
     }
-    // 5. Join floating components.
-    let strut_d = options
+    if changed.is_empty() {
+        return Ok((wall_before, measured));
+    }
+    let measured = measured.after_change(&mesh, &changed, changed_margin, profile.min_wall_mm);
+    clock.lap("walls");
+    Ok((wall_before, measured))
+}
+
+/// Diameter of struts and posts, mm: the option, or 1.5 x max(min wall, min feature).
+fn strut_diameter(profile: &Profile, options: &PrepareOptions) -> f64 {
+    options
         .strut_diameter_mm
-        .unwrap_or(1.5 * profile.min_wall_mm.max(profile.min_feature_mm));
-    // Where struts or a base added material to the solid that `measured` describes (mm).
+        .unwrap_or(1.5 * profile.min_wall_mm.max(profile.min_feature_mm))
+}
+
+/// Step 5: joins the floating components of `solid`, with a base and posts (where the base
+/// asks for one) or with struts `strut_d` mm thick. Returns the boxes (mm) where material
+/// was added to the solid that the wall samples describe.
+fn connect_floating(
+    solid: &mut Manifold,
+    profile: &Profile,
+    options: &PrepareOptions,
+    strut_d: f64,
+    notes: &mut Vec<String>,
+) -> Result<Vec<BoxMm>, PrepareError> {
+    let base = resolve_base(options.base, profile);
+    let (plate_t, plate_margin) = base_dims(profile);
     let mut added: Vec<BoxMm> = Vec::new();
     let mut parts = solid.decompose();
     if parts.len() > 1 {
@@ -397,16 +360,16 @@ pub fn prepare_with(
         Base::Plate | Base::Disc => {
             let comps: Vec<Component> = parts.into_par_iter().map(Component::new).collect();
             let (with_base, posts, boxes) = add_base(
-                &solid,
+                solid,
                 &comps,
                 base,
                 (plate_t, plate_margin),
                 strut_d,
                 options.connect_floating,
             );
-            solid = with_base;
+            *solid = with_base;
             added = boxes;
-            engine_ok(&solid, "base")?;
+            engine_ok(solid, "base")?;
             notes.push(format!(
                 "added a {} base {plate_t:.1} mm thick{}",
                 if base == Base::Plate { "plate" } else { "disc" },
@@ -423,8 +386,8 @@ pub fn prepare_with(
             let (bars, links) = struts(&comps, strut_d);
             let longest = links.iter().map(|l| l.gap).fold(0.0, f64::max);
             added = boxes_of(&bars);
-            solid = union_into(&solid, bars);
-            engine_ok(&solid, "struts")?;
+            *solid = union_into(solid, bars);
+            engine_ok(solid, "struts")?;
             notes.push(format!(
                 "joined {} floating component{} with {} strut{} {strut_d:.2} mm thick (longest gap {longest:.1} mm)",
                 n - 1,
@@ -435,16 +398,34 @@ pub fn prepare_with(
         }
         _ => {}
     }
-    clock.lap("connect");
-    // 6. Place on the tray.
-    let (placed, _) = place(&solid, &Matrix3::identity(), &tray);
+    Ok(added)
+}
+
+/// The solid placed on the tray (step 6).
+struct Placed {
+    /// The engine's solid, placed.
+    solid: Manifold,
+    /// Its mesh as the engine gives it.
+    engine_mesh: Mesh,
+    /// The mesh to print: cavities and slivers dropped, tiny triangles collapsed.
+    mesh: Mesh,
+}
+
+/// Step 6: places `solid` on the tray and cleans up its mesh: drops enclosed cavities and
+/// slivers (under 5% of a cube of the printer's minimum feature) and collapses the tiny
+/// triangles the booleans leave (they would become zero-area facets in a float STL).
+fn place_on_tray(
+    solid: &Manifold,
+    profile: &Profile,
+    notes: &mut Vec<String>,
+) -> Result<Placed, PrepareError> {
+    let (placed, _) = place(solid, &Matrix3::identity(), &profile.tray());
     engine_ok(&placed, "placement")?;
-    let placed_mesh = to_mesh(&placed);
-    // Slivers: under 5% of a cube of the printer's minimum feature.
+    let engine_mesh = to_mesh(&placed);
+    debug_assert_solid(&engine_mesh, "placement");
     let (mut mesh, cavities, slivers) =
-        drop_cavities_and_slivers(placed_mesh.clone(), 0.05 * profile.min_feature_mm.powi(3));
-    // Tiny triangles (a few ten-thousandths of a mm across) that the booleans leave where
-    // surfaces cross near a vertex would become zero-area facets in a float STL.
+        drop_cavities_and_slivers(engine_mesh.clone(), 0.05 * profile.min_feature_mm.powi(3));
+    debug_assert_solid(&mesh, "dropping cavities and slivers");
     let tiny = clean_up(&mut mesh, profile);
     // The engine's parallel booleans emit vertices and triangles in an order that varies
     // from run to run; the same print must be the same file. The clean-up sorted the mesh
@@ -468,49 +449,49 @@ pub fn prepare_with(
             plural(slivers)
         ));
     }
-    clock.lap("place");
-    // The walls measured before (or after thickening) still hold, moved with the solid,
-    // except near what struts, a base or the clean-up changed (struts and bases only add
-    // material, like thickening: see `walls_after_change`). They are measured during the
-    // check (its step time includes them).
-    let measure_wall = || {
-        let walls_after = match (measured, bounds(&solid), bounds(&placed)) {
-            (Some(w), Some((a, _)), Some((b, _))) => {
-                let shift = b - a;
-                let mut changed = changed_triangles(&placed_mesh, &mesh);
-                changed.extend(added.iter().map(|(lo, hi)| (lo + shift, hi + shift)));
-                // A wall's width around the clean-up's changes; around struts and posts,
-                // where the new surface meets the old, two of their diameters.
-                let margin = if added.is_empty() {
-                    profile.min_wall_mm
-                } else {
-                    profile.min_wall_mm.max(2.0 * strut_d)
-                };
-                w.shifted(&shift)
-                    .after_change(&mesh, &changed, margin, profile.min_wall_mm)
-            }
-            _ => Walls {
-                samples: thickness_map(&mesh, profile.min_wall_mm)
-                    .samples()
-                    .copied()
-                    .collect(),
-            },
-        };
-        summarise_samples(walls_after.samples.iter(), profile.min_wall_mm)
-    };
-    let mut report = check_with_wall(&mesh, profile, measure_wall);
-    clock.lap("check");
-    report.wall_before = wall_before;
-    report.scale = Some(k);
-    report.notes.extend(notes);
-    let solid_mm = SolidMm::new(Solid::new(mesh)?, 1.0)?;
-    clock.lap("solid");
-    report.timings = clock.times;
-    Ok(PrintJob {
-        solid_mm,
-        report,
-        profile_name: profile.name.clone(),
+    Ok(Placed {
+        solid: placed,
+        engine_mesh,
+        mesh,
     })
+}
+
+/// The wall thickness of the placed mesh. The walls `measured` before (or after thickening)
+/// on `before` still hold, moved with the solid, except near what struts, a base (`added`)
+/// or the clean-up changed (struts and bases only add material, like thickening: see
+/// `walls_after_change`); without earlier samples every wall is measured.
+fn walls_on_tray(
+    measured: Option<Walls>,
+    before: &Manifold,
+    placed: &Placed,
+    added: &[BoxMm],
+    strut_d: f64,
+    profile: &Profile,
+) -> WallThickness {
+    let mesh = &placed.mesh;
+    let walls_after = match (measured, bounds(before), bounds(&placed.solid)) {
+        (Some(w), Some((a, _)), Some((b, _))) => {
+            let shift = b - a;
+            let mut changed = changed_triangles(&placed.engine_mesh, mesh);
+            changed.extend(added.iter().map(|(lo, hi)| (lo + shift, hi + shift)));
+            // A wall's width around the clean-up's changes; around struts and posts,
+            // where the new surface meets the old, two of their diameters.
+            let margin = if added.is_empty() {
+                profile.min_wall_mm
+            } else {
+                profile.min_wall_mm.max(2.0 * strut_d)
+            };
+            w.shifted(&shift)
+                .after_change(mesh, &changed, margin, profile.min_wall_mm)
+        }
+        _ => Walls {
+            samples: thickness_map(mesh, profile.min_wall_mm)
+                .samples()
+                .copied()
+                .collect(),
+        },
+    };
+    summarise_samples(walls_after.samples.iter(), profile.min_wall_mm)
 }
 
 /// Collapses the tiny triangles that booleans leave where surfaces cross near a vertex (they
@@ -535,6 +516,7 @@ fn clean_up(mesh: &mut Mesh, profile: &Profile) -> usize {
             break;
         }
     }
+    debug_assert_solid(mesh, "the clean-up of tiny triangles");
     total
 }
 
@@ -546,6 +528,7 @@ const CLEAN_UP_PASSES: usize = 4;
 /// exits by up to a few percent of a wall, so walls are measured after it.
 fn cleaned_mesh(solid: &Manifold, profile: &Profile) -> Mesh {
     let mut mesh = to_mesh(solid);
+    debug_assert_solid(&mesh, "a boolean");
     clean_up(&mut mesh, profile);
     mesh
 }
@@ -646,4 +629,47 @@ type BoxMm = (Point3<f64>, Point3<f64>);
 /// The bounding boxes of `solids`.
 fn boxes_of(solids: &[Manifold]) -> Vec<BoxMm> {
     solids.iter().filter_map(bounds).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::test_shapes::box_mesh;
+    use crate::mesh::{check_solid_invariants, Part};
+
+    fn part(name: &str, mesh: Mesh) -> Part {
+        Part {
+            name: name.into(),
+            mesh,
+            color: [0.2, 0.4, 0.6, 1.0],
+        }
+    }
+
+    /// Every stage runs its invariant check here (the crate's unit tests turn them on): a
+    /// thin plate to thicken, a floating cube to join and overlapping parts to unite.
+    #[test]
+    fn every_stage_keeps_a_solid_and_the_job_is_one() {
+        let scene = Scene {
+            parts: vec![
+                part("block", box_mesh([0.0; 3], [0.04, 0.04, 0.04])),
+                part("plate", box_mesh([0.03, 0.0, 0.0], [0.1, 0.04, 0.0004])),
+                part("float", box_mesh([0.0, 0.0, 0.07], [0.02, 0.02, 0.09])),
+            ],
+        };
+        let j750 = Profile::builtin("j750").unwrap();
+        for base in [Base::None, Base::Plate] {
+            let options = PrepareOptions {
+                height_mm: Some(30.0),
+                base,
+                ..PrepareOptions::default()
+            };
+            let job = prepare_with(&scene, &j750, &options).unwrap();
+            check_solid_invariants(job.solid_mm.mesh()).unwrap();
+            assert!(
+                job.report.notes.iter().any(|n| n.contains("thickened")),
+                "{}",
+                job.report
+            );
+        }
+    }
 }

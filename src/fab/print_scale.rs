@@ -7,7 +7,7 @@
 //! little or nothing to thicken.
 
 use super::orient_place::shrink_to_fit;
-use super::prepare::{base_dims, resolve_base, Base, PrepareOptions};
+use super::prepare_options::{base_dims, resolve_base, Base, PrepareOptions};
 use super::Profile;
 use crate::units;
 use nalgebra::Vector3;

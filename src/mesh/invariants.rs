@@ -4,8 +4,9 @@
 //! oriented.
 //!
 //! [`Solid::new`](super::Solid::new) runs this check (and then asks that the solid be wound
-//! outward); the print pipeline runs it under `debug_assert!` after every stage that changes
-//! a mesh, as the Manifold library checks its own invariants; tests call it directly.
+//! outward); the print pipeline runs it in debug builds (and the crate's unit tests) after
+//! every stage that changes a mesh ([`debug_assert_solid`]), as the Manifold library checks
+//! its own invariants; tests call it directly.
 
 use super::topology::EdgeTopology;
 use super::{Mesh, MeshError};
@@ -50,6 +51,18 @@ pub fn check_solid_invariants(mesh: &Mesh) -> Result<EdgeTopology, MeshError> {
         });
     }
     Ok(topo)
+}
+
+/// Panics, in debug builds and in the crate's own unit tests, when `mesh` (what `stage` just
+/// made) breaks an invariant of [`check_solid_invariants`]; does nothing in a release build.
+/// A stage that changes a solid's mesh calls it after its work, so a bug is caught at the
+/// stage that made it rather than at the writer.
+pub(crate) fn debug_assert_solid(mesh: &Mesh, stage: &str) {
+    if cfg!(any(debug_assertions, test)) {
+        if let Err(e) = check_solid_invariants(mesh) {
+            panic!("the mesh after {stage} is not a solid: {e}");
+        }
+    }
 }
 
 #[cfg(test)]

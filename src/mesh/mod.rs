@@ -47,6 +47,7 @@ pub use aabb::Aabb;
 pub use error::MeshError;
 pub use grid::ScalarGrid;
 pub use invariants::check_solid_invariants;
+pub(crate) use invariants::debug_assert_solid;
 pub use marching_cubes::{marching_cubes, EdgeSample, IsoSurface};
 pub use metrics::MeshReport;
 pub use smooth::{laplacian_smooth, smooth_with, taubin_smooth, SmoothOptions};
