@@ -39,7 +39,7 @@ pub fn write_beside_mm(
         return None;
     }
     let mut mesh = mesh_mm.clone();
-    mesh.scale(0.001);
+    mesh.scale(crate::units::mm_to_m(1.0));
     let scene = Scene {
         parts: vec![Part {
             name: "print".to_owned(),

@@ -37,7 +37,7 @@ pub fn parse_length_mm(text: &str) -> Result<f64> {
     } else if let Some(n) = t.strip_suffix("cm") {
         (n, 10.0)
     } else if let Some(n) = t.strip_suffix('m') {
-        (n, 1000.0)
+        (n, MM_PER_M)
     } else if let Some(n) = t.strip_suffix("in") {
         (n, 25.4)
     } else {

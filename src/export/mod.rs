@@ -18,7 +18,7 @@
 //!
 //! Colours are linear RGBA inside the library; 3MF and OBJ store sRGB, glTF stores linear.
 //!
-//! This module imports only [`crate::mesh`].
+//! This module imports only [`crate::mesh`] (and [`crate::units`], below it).
 
 mod atomic;
 mod glb;
@@ -30,7 +30,8 @@ mod validate;
 
 use std::path::{Path, PathBuf};
 
-use crate::mesh::{Mesh, Part, Rgba, Scene};
+use crate::mesh::{Part, Rgba, Scene};
+use crate::units;
 
 pub use atomic::{ensure_not_input, write_atomic};
 pub use glb::{read_glb, write_glb, write_glb_to, GlbMetadata};
@@ -163,7 +164,7 @@ pub struct ReadOptions {
 impl Default for ReadOptions {
     fn default() -> Self {
         Self {
-            unitless_unit_m: 0.001,
+            unitless_unit_m: units::mm_to_m(1.0),
         }
     }
 }
@@ -189,7 +190,7 @@ pub fn read_mesh_file(path: &Path) -> Result<Scene, ExportError> {
 /// As [`read_mesh_file`]; also [`ExportError::InvalidInput`] when
 /// `options.unitless_unit_m` is not a finite positive number.
 pub fn read_mesh_file_with(path: &Path, options: &ReadOptions) -> Result<Scene, ExportError> {
-    if !(options.unitless_unit_m.is_finite() && options.unitless_unit_m > 0.0) {
+    if !units::is_positive_finite(options.unitless_unit_m) {
         return Err(ExportError::invalid(
             path,
             format!(
@@ -203,17 +204,18 @@ pub fn read_mesh_file_with(path: &Path, options: &ReadOptions) -> Result<Scene, 
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase)
         .unwrap_or_default();
-    let (mesh, scale) = match ext.as_str() {
+    let (mut mesh, scale) = match ext.as_str() {
         "glb" | "gltf" => return read_glb(path),
         "stl" => (read_stl(path)?, options.unitless_unit_m),
         "obj" => (read_obj(path)?, options.unitless_unit_m),
-        "3mf" => (read_3mf(path)?, 0.001),
+        "3mf" => (read_3mf(path)?, units::mm_to_m(1.0)),
         _ => {
             return Err(ExportError::UnsupportedFormat {
                 path: path.to_path_buf(),
             })
         }
     };
+    mesh.scale(scale);
     let name = path
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
@@ -221,16 +223,8 @@ pub fn read_mesh_file_with(path: &Path, options: &ReadOptions) -> Result<Scene, 
     Ok(Scene {
         parts: vec![Part {
             name,
-            mesh: scaled(mesh, scale),
+            mesh,
             color: DEFAULT_PART_COLOR,
         }],
     })
-}
-
-/// `mesh` with every position multiplied by `s`.
-fn scaled(mut mesh: Mesh, s: f64) -> Mesh {
-    for p in &mut mesh.positions {
-        p.coords *= s;
-    }
-    mesh
 }

@@ -13,7 +13,7 @@ use std::path::Path;
 
 use nalgebra::Point3;
 
-use super::validate::check_mesh;
+use super::validate::{check_f32_range, check_mesh};
 use super::{write_atomic, ExportError, STREAM_LABEL};
 use crate::mesh::Mesh;
 
@@ -51,16 +51,7 @@ pub fn write_stl_to(mesh: &Mesh, w: impl Write) -> Result<(), ExportError> {
 
 fn check_stl(mesh: &Mesh, path: &Path) -> Result<(), ExportError> {
     check_mesh(mesh, path, "mesh")?;
-    if let Some(i) = mesh
-        .positions
-        .iter()
-        .position(|p| p.coords.iter().any(|c| c.abs() > f64::from(f32::MAX)))
-    {
-        return Err(ExportError::invalid(
-            path,
-            format!("vertex {i} lies beyond the f32 range"),
-        ));
-    }
+    check_f32_range(mesh, path, "mesh")?;
     if u32::try_from(mesh.triangles.len()).is_err() {
         return Err(ExportError::invalid(path, "more than 2^32 - 1 triangles"));
     }

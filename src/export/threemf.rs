@@ -25,6 +25,7 @@ use super::srgb::{hex_from_linear, linear_from_hex};
 use super::validate::check_mesh;
 use super::{write_atomic, ExportError, DEFAULT_PART_COLOR, STREAM_LABEL};
 use crate::mesh::{Mesh, Rgba, SolidMm};
+use crate::units::MM_PER_M;
 
 const CORE_NS: &str = "http://schemas.microsoft.com/3dmanufacturing/core/2015/02";
 const MATERIAL_NS: &str = "http://schemas.microsoft.com/3dmanufacturing/material/2015/02";
@@ -516,12 +517,13 @@ fn parse_model(text: &str, label: &Path) -> Result<Model, ExportError> {
                 ) {
                     (true, _, b"model") => {
                         model.scale = match attrs.get("unit").unwrap_or("millimeter") {
+                            // A thousandth of a millimetre (not the metre factor).
                             "micron" => 0.001,
                             "millimeter" => 1.0,
                             "centimeter" => 10.0,
                             "inch" => 25.4,
                             "foot" => 304.8,
-                            "meter" => 1000.0,
+                            "meter" => MM_PER_M,
                             u => return Err(err(format!("unknown unit {u:?}"))),
                         };
                     }

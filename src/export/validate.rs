@@ -25,6 +25,22 @@ pub(crate) fn check_mesh(mesh: &Mesh, path: &Path, what: &str) -> Result<(), Exp
     Ok(())
 }
 
+/// Checks that every coordinate of `mesh` fits an `f32`, for the formats that store single
+/// precision (binary STL, glTF).
+pub(crate) fn check_f32_range(mesh: &Mesh, path: &Path, what: &str) -> Result<(), ExportError> {
+    match mesh
+        .positions
+        .iter()
+        .position(|p| p.coords.iter().any(|c| c.abs() > f64::from(f32::MAX)))
+    {
+        Some(i) => Err(ExportError::invalid(
+            path,
+            format!("{what}: vertex {i} lies beyond the f32 range"),
+        )),
+        None => Ok(()),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -57,5 +73,12 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("non-finite colour"));
+        let mut far = tetra();
+        far.positions[3].z = 1e300;
+        check_f32_range(&tetra(), p, "mesh").unwrap();
+        assert!(check_f32_range(&far, p, "mesh")
+            .unwrap_err()
+            .to_string()
+            .contains("mesh: vertex 3 lies beyond the f32 range"));
     }
 }

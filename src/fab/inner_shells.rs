@@ -7,7 +7,7 @@
 //! Both are removed on the engine's solid ([`fill_cavities`]) or on an indexed mesh
 //! ([`drop_cavities_and_slivers`], which costs a fraction of the engine's decomposition).
 
-use super::union_parts::signed_volume;
+use super::manifold_io::signed_volume;
 use crate::mesh::Mesh;
 use manifold_rust::manifold::Manifold;
 use rayon::prelude::*;

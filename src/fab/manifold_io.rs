@@ -9,6 +9,7 @@
 use crate::mesh::{Mesh, Rgba};
 use manifold_rust::linalg::{Mat3x4, Vec3};
 use manifold_rust::manifold::Manifold;
+use manifold_rust::properties::Property;
 use manifold_rust::types::{Error as EngineError, MeshGLP};
 use nalgebra::{Matrix3, Point3, Vector3};
 
@@ -162,6 +163,11 @@ pub(crate) fn bounds(m: &Manifold) -> Option<(Point3<f64>, Point3<f64>)> {
     }
     let b = m.bounding_box();
     Some((point(b.min), point(b.max)))
+}
+
+/// The engine's signed volume (its `volume()` is the absolute value).
+pub(crate) fn signed_volume(m: &Manifold) -> f64 {
+    m.as_impl().get_property(Property::Volume)
 }
 
 #[cfg(test)]

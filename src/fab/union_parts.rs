@@ -8,12 +8,11 @@
 //! growing solid.
 
 use super::inner_shells::drop_cavities_and_slivers;
-use super::manifold_io::{import_strict, status_text, to_mesh, to_mesh_glp};
+use super::manifold_io::{import_strict, signed_volume, status_text, to_mesh, to_mesh_glp};
 use super::self_intersections::self_intersections;
 use super::PrepareError;
-use crate::mesh::{Mesh, Part, Solid};
+use crate::mesh::{Aabb, Mesh, Part, Solid};
 use manifold_rust::manifold::Manifold;
-use manifold_rust::properties::Property;
 use manifold_rust::types::{Error as EngineError, WindingRule};
 use nalgebra::Point3;
 
@@ -104,15 +103,8 @@ pub(crate) fn import_part(part: &Part, scale: f64) -> Result<Imported, PrepareEr
                 status_text(soup.status())
             )));
         }
-        let rebuilt = soup.rebuild_solid(WindingRule::Nonzero);
-        if rebuilt.status() != EngineError::NoError || rebuilt.is_empty() {
-            return Err(bad(format!(
-                "is not a 2-manifold and could not be rebuilt ({})",
-                status_text(rebuilt.status())
-            )));
-        }
+        solid = rebuild(&soup, WindingRule::Nonzero, "is not a 2-manifold").map_err(bad)?;
         repairs.push("rebuilt a non-manifold surface from its winding numbers".into());
-        solid = rebuilt;
     }
     if signed_volume(&solid) < 0.0 {
         let flipped = Mesh {
@@ -138,15 +130,8 @@ pub(crate) fn import_part(part: &Part, scale: f64) -> Result<Imported, PrepareEr
         self_intersections(&to_mesh(&solid))
     };
     if crossing.pairs > 0 {
-        let rebuilt = solid.rebuild_solid(WindingRule::Positive);
-        if rebuilt.status() != EngineError::NoError || rebuilt.is_empty() {
-            return Err(bad(format!(
-                "intersects itself and could not be rebuilt ({})",
-                status_text(rebuilt.status())
-            )));
-        }
+        solid = rebuild(&solid, WindingRule::Positive, "intersects itself").map_err(bad)?;
         repairs.push("resolved self-intersections from the winding numbers".into());
-        solid = rebuilt;
     }
     if solid.is_empty() {
         return Err(bad("encloses no volume".into()));
@@ -158,35 +143,40 @@ pub(crate) fn import_part(part: &Part, scale: f64) -> Result<Imported, PrepareEr
     })
 }
 
-/// The engine's signed volume (its `volume()` is the absolute value).
-pub(crate) fn signed_volume(m: &Manifold) -> f64 {
-    m.as_impl().get_property(Property::Volume)
+/// `solid` rebuilt from its winding numbers under `rule`, or why not (for
+/// [`PrepareError::BadPart`]): `what` is wrong with the part, and the engine's status.
+fn rebuild(solid: &Manifold, rule: WindingRule, what: &str) -> Result<Manifold, String> {
+    let rebuilt = solid.rebuild_solid(rule);
+    if rebuilt.status() != EngineError::NoError || rebuilt.is_empty() {
+        return Err(format!(
+            "{what} and could not be rebuilt ({})",
+            status_text(rebuilt.status())
+        ));
+    }
+    Ok(rebuilt)
 }
 
 /// The union of `solids`, reduced as a balanced binary tree in parallel after a Morton sort of
 /// their bounding-box centres. Empty input gives an empty solid.
 pub(crate) fn union_all(mut solids: Vec<Manifold>) -> Manifold {
     if solids.len() > 2 {
-        let centres: Vec<[f64; 3]> = solids
+        let centres: Vec<Point3<f64>> = solids
             .iter()
             .map(|m| {
                 let b = m.bounding_box();
-                [
+                Point3::new(
                     0.5 * (b.min.x + b.max.x),
                     0.5 * (b.min.y + b.max.y),
                     0.5 * (b.min.z + b.max.z),
-                ]
+                )
             })
             .collect();
-        let mut lo = [f64::INFINITY; 3];
-        let mut hi = [f64::NEG_INFINITY; 3];
-        for c in &centres {
-            for k in 0..3 {
-                lo[k] = lo[k].min(c[k]);
-                hi[k] = hi[k].max(c[k]);
-            }
-        }
-        let keys: Vec<u64> = centres.iter().map(|c| morton(c, &lo, &hi)).collect();
+        let span = Aabb::from_points(&centres).unwrap_or(Aabb::new(centres[0], centres[0]));
+        let (lo, hi) = (span.min.coords.into(), span.max.coords.into());
+        let keys: Vec<u64> = centres
+            .iter()
+            .map(|c| morton(&c.coords.into(), &lo, &hi))
+            .collect();
         let mut order: Vec<usize> = (0..solids.len()).collect();
         order.sort_by_key(|&i| (keys[i], i));
         let mut taken: Vec<Option<Manifold>> = solids.into_iter().map(Some).collect();
