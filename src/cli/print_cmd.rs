@@ -13,7 +13,7 @@ use super::output::outln;
 use super::progress::spinner;
 use super::sculpt_cmd::sculpt_options;
 use mosculp::export::{ensure_not_input, read_mesh_file, write_3mf, write_stl, ThreeMfMetadata};
-use mosculp::fab::{check, Base, Orient, PrepareOptions, PrintJob, PrintReport, Profile};
+use mosculp::fab::{check_mesh_mm, Base, Orient, PrepareOptions, PrintJob, PrintReport, Profile};
 use mosculp::mesh::{Mesh, Scene};
 use mosculp::pipeline::{prepare_scene, print_preview_scene, sculpt_for_print, PrintOptions};
 use mosculp::units::{is_positive_finite, m_to_mm};
@@ -232,7 +232,7 @@ impl PrintFile<'_> {
                 source: self.source.to_owned(),
                 description: format!("mosculp print for {}", self.printer),
             };
-            write_3mf(mesh, self.output, &meta)?;
+            write_3mf(&job.solid_mm, self.output, &meta)?;
         }
         Ok(())
     }
@@ -313,7 +313,7 @@ pub fn run_check(args: &CheckArgs) -> Result<bool> {
     }
     // read_mesh_file gives metres; the check works in millimetres.
     mesh_mm.scale(m_to_mm(1.0));
-    let report = check(&mesh_mm, &profile);
+    let report = check_mesh_mm(&mesh_mm, &profile);
     if args.json {
         outln!("{}", serde_json::to_string_pretty(&report)?)?;
     } else {
