@@ -44,6 +44,7 @@ fn spheres200() -> Scene {
             name: format!("sphere {i}"),
             mesh: shapes::uv_sphere(c.into(), 1.0, 16, 32),
             color: [i as f32 / 200.0, 0.5, 0.5, 1.0],
+            role: Default::default(),
         });
         let z: f64 = 2.0 * rnd() - 1.0;
         let ph = 2.0 * PI * rnd();
@@ -157,7 +158,7 @@ fn print_clip(clip: &Path, profile: &Profile, out: &Path) -> mosculp::fab::Print
     let motion = mosculp::motion::read_bvh(clip).expect("BVH");
     let options = PrepareOptions::default();
     let mut sculpting = SculptOptions {
-        smoothing: 0,
+        smoothing: mosculp::mesh::Smoothing::None,
         ..SculptOptions::default()
     };
     let (lo, hi) = sculpture_bounds(&motion, &sculpting).expect("bounds");

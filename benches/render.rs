@@ -58,6 +58,7 @@ fn bench(c: &mut Criterion) {
             name: "knot".into(),
             mesh,
             color: [0.8, 0.8, 0.8, 1.0],
+            role: Default::default(),
         }],
     };
     let renderer = match Renderer::shared() {

@@ -65,7 +65,7 @@ proptest! {
         prop_assert!((back.signed_volume() - mesh.signed_volume()).abs() < 1e-5 * mesh.signed_volume().abs().max(1e-3));
         // GLB: indexed, coloured, one part.
         let glb = dir.path().join("m.glb");
-        let scene = Scene { parts: vec![Part { name: "blob".into(), mesh: mesh.clone(), color: [1.0; 4] }] };
+        let scene = Scene { parts: vec![Part { name: "blob".into(), mesh: mesh.clone(), color: [1.0; 4], role: Default::default(), }] };
         write_glb(&scene, &glb, &GlbMetadata::default()).unwrap();
         let back = read_glb(&glb).unwrap();
         let m = &back.parts[0].mesh;

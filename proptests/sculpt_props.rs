@@ -24,7 +24,7 @@ proptest! {
         // Radii at least 2.6 cm: every limb axis point then lies more than the sampling step
         // (one voxel, 2 cm) minus marching cubes' chord error (< 0.3 cm here) inside.
         let voxel = 0.02;
-        let options = SculptOptions { parts: parts.clone(), voxel: Some(voxel), smoothing: 0, body: BodyOptions { radius_scale: 2.2, ..BodyOptions::default() }, ..SculptOptions::default() };
+        let options = SculptOptions { parts: parts.clone(), voxel: Some(voxel), smoothing: mosculp::mesh::Smoothing::None, body: BodyOptions { radius_scale: 2.2, ..BodyOptions::default() }, ..SculptOptions::default() };
         let sculpture = sculpt_with(&motion, &options).expect("sculpts");
         let mesh = &sculpture.scene.parts[0].mesh;
         let topology = mesh.topology();

@@ -104,16 +104,19 @@ fn gltf_validator_finds_no_errors_and_no_warnings() {
                 name: "cube".into(),
                 mesh: coloured_cube(0.1),
                 color: [0.2, 0.4, 0.6, 1.0],
+                role: Default::default(),
             },
             Part {
                 name: "empty".into(),
                 mesh: Mesh::default(),
                 color: [1.0; 4],
+                role: Default::default(),
             },
             Part {
                 name: "tetra".into(),
                 mesh: small_tetra(),
                 color: [0.9, 0.5, 0.1, 0.5],
+                role: Default::default(),
             },
         ],
     };

@@ -117,16 +117,19 @@ fn scene() -> Scene {
                 name: "left hand".into(),
                 mesh: coloured_cube(0.1),
                 color: [0.2, 0.4, 0.6, 1.0],
+                role: Default::default(),
             },
             Part {
                 name: "nothing".into(),
                 mesh: Mesh::default(),
                 color: [1.0; 4],
+                role: Default::default(),
             },
             Part {
                 name: "ghost".into(),
                 mesh: tetra(),
                 color: [0.9, 0.5, 0.1, 0.5],
+                role: Default::default(),
             },
         ],
     }
@@ -183,6 +186,7 @@ fn glb_json_follows_the_spec_and_the_axis_convention() {
             name: "box".into(),
             mesh: coloured_cube(1.0),
             color: [1.0; 4],
+            role: Default::default(),
         }],
     };
     let mut box_scene = s.clone();
@@ -231,6 +235,7 @@ fn glb_refuses_an_empty_scene() {
             name: "x".into(),
             mesh: Mesh::default(),
             color: [1.0; 4],
+            role: Default::default(),
         }],
     };
     let e = write_glb(&s, &path, &GlbMetadata::default()).unwrap_err();

@@ -21,6 +21,7 @@ fn part(name: &str, mesh: Mesh) -> Part {
         name: name.into(),
         mesh,
         color: [0.7, 0.3, 0.2, 1.0],
+        role: Default::default(),
     }
 }
 

@@ -83,11 +83,13 @@ fn test_scene(color: [f32; 4]) -> Scene {
                 name: "ball".into(),
                 mesh: sphere(Point3::new(-0.45, 0.0, 0.35), 0.35, 40),
                 color,
+                role: Default::default(),
             },
             Part {
                 name: "ring".into(),
                 mesh: torus(Point3::new(0.5, 0.0, 0.42), 0.3, 0.12, 64),
                 color,
+                role: Default::default(),
             },
         ],
     }

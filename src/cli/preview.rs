@@ -45,6 +45,7 @@ pub fn write_beside_mm(
             name: "print".to_owned(),
             mesh,
             color: crate::export::DEFAULT_PART_COLOR,
+            role: Default::default(),
         }],
     };
     write_beside(output, inputs, &scene, args)

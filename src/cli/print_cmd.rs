@@ -16,7 +16,7 @@ use crate::fab::{
     check, min_life_radius, prepare_with, wall_life_length, Base, Orient, PrepareOptions,
     PrintReport, Profile,
 };
-use crate::mesh::{Mesh, Scene};
+use crate::mesh::{Mesh, Scene, Smoothing};
 use crate::sculpt::{sculpt_with, sculpture_bounds};
 
 /// Extensions read as meshes rather than motions.
@@ -141,7 +141,7 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
             // so its marching-cubes surface is already accurate to the voxel, while smoothing
             // can fold the two sides of a narrow gap through each other, which then costs a
             // slow winding-number repair and leaves slivers to thicken.
-            sculpting.smoothing = args.sculpture.smooth.unwrap_or(0);
+            sculpting.smoothing = Smoothing::taubin(args.sculpture.smooth.unwrap_or(0));
             // No limb thinner than the printer's wall at the print's scale, and no gap or
             // neck narrower than two walls: prepare then has little to thicken.
             let (lo, hi) = sculpture_bounds(&motion, &sculpting)

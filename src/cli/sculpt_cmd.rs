@@ -12,7 +12,7 @@ use super::preview::write_beside;
 use super::progress::spinner;
 use crate::body::BodyOptions;
 use crate::export::{ensure_not_input, write_glb, write_stl, GlbMetadata};
-use crate::mesh::{Mesh, Scene};
+use crate::mesh::{Mesh, Scene, Smoothing};
 use crate::motion::{parse_parts, Motion};
 use crate::sculpt::{sculpt_with, ColorMode, SculptOptions, Sculpture, Style};
 
@@ -38,7 +38,7 @@ pub fn sculpt_options(args: &SculptureArgs) -> Result<SculptOptions> {
             ..BodyOptions::default()
         },
         ribbon_thickness: mm(args.thickness),
-        smoothing: args.smooth.unwrap_or(defaults.smoothing),
+        smoothing: args.smooth.map_or(defaults.smoothing, Smoothing::taubin),
         ..defaults
     })
 }

@@ -16,7 +16,7 @@ use nalgebra::{Matrix3, Matrix4, Point3, Vector3};
 
 use super::validate::check_mesh;
 use super::{write_atomic, ExportError, STREAM_LABEL};
-use crate::mesh::{Mesh, Part, Rgba, Scene};
+use crate::mesh::{Mesh, Part, PartRole, Rgba, Scene};
 
 /// Descriptive metadata stored in a GLB file (in the extras of its scene, under `"mosculp"`).
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -49,7 +49,9 @@ fn from_gltf(v: Vector3<f64>) -> Vector3<f64> {
 /// the part's colour, or white when the mesh has vertex colours so `COLOR_0` shows true (the
 /// part colour is then kept in the material's extras as `"partColor"`); blending when any
 /// alpha is below 1. Buffer views are 4-byte aligned. `asset.generator` is
-/// `"mosculp <version>"`; `meta` goes in the scene's extras.
+/// `"mosculp <version>"`; `meta` goes in the scene's extras, and each part's
+/// [`PartRole`], when known, in its node's extras (`{"mosculp": {"role": ...}}`; see
+/// [`crate::mesh::PartKind`] for the form), read back by [`read_glb_with_metadata`].
 ///
 /// # Errors
 /// [`ExportError::InvalidInput`] if no part has triangles, or a part has non-finite
@@ -144,10 +146,8 @@ fn raw_json(value: &serde_json::Value, path: &Path) -> Result<json::Extras, Expo
         })
 }
 
-fn encode(scene: &Scene, meta: &GlbMetadata, path: &Path) -> Result<Vec<u8>, ExportError> {
-    use json::accessor::{ComponentType, Type};
-    use json::buffer::Target;
-
+/// The parts `encode` writes (those with triangles), each checked.
+fn writable_parts<'a>(scene: &'a Scene, path: &Path) -> Result<Vec<&'a Part>, ExportError> {
     let parts: Vec<&Part> = scene
         .parts
         .iter()
@@ -179,25 +179,25 @@ fn encode(scene: &Scene, meta: &GlbMetadata, path: &Path) -> Result<Vec<u8>, Exp
             ));
         }
     }
+    Ok(parts)
+}
 
-    let mut b = Builder {
-        root: json::Root::default(),
-        bin: Vec::new(),
-    };
-    b.root.asset = json::Asset {
-        copyright: None,
-        extensions: None,
-        extras: None,
-        generator: Some(format!("mosculp {}", env!("CARGO_PKG_VERSION"))),
-        min_version: None,
-        version: "2.0".to_owned(),
-    };
-    let clamp = |c: Rgba| c.map(|x| x.clamp(0.0, 1.0));
-    let mut nodes = Vec::with_capacity(parts.len());
-    for part in parts {
-        let mesh = &part.mesh;
+/// A colour clamped to `[0, 1]` per channel.
+fn clamp(c: Rgba) -> Rgba {
+    c.map(|x| x.clamp(0.0, 1.0))
+}
+
+impl Builder {
+    /// The vertex attributes of `mesh` (positions, normals, colours when it has them).
+    fn attributes(
+        &mut self,
+        mesh: &Mesh,
+        name: &str,
+    ) -> BTreeMap<json::validation::Checked<json::mesh::Semantic>, json::Index<json::Accessor>>
+    {
+        use json::accessor::{ComponentType, Type};
+        use json::buffer::Target;
         let n = mesh.positions.len();
-
         let positions: Vec<[f32; 3]> = mesh.positions.iter().map(|p| to_gltf(p.coords)).collect();
         let mut min = [f32::INFINITY; 3];
         let mut max = [f32::NEG_INFINITY; 3];
@@ -207,14 +207,14 @@ fn encode(scene: &Scene, meta: &GlbMetadata, path: &Path) -> Result<Vec<u8>, Exp
                 max[k] = max[k].max(p[k]);
             }
         }
-        let pos = b.accessor(
+        let pos = self.accessor(
             &f32_bytes(positions.iter().flatten().copied()),
             n,
             ComponentType::F32,
             Type::Vec3,
             Target::ArrayBuffer,
             Some((serde_json::json!(min), serde_json::json!(max))),
-            format!("{} positions", part.name),
+            format!("{name} positions"),
         );
 
         // Vertices on no triangle of nonzero area have no normal; glTF wants unit vectors, so
@@ -226,57 +226,52 @@ fn encode(scene: &Scene, meta: &GlbMetadata, path: &Path) -> Result<Vec<u8>, Exp
                 to_gltf(v)
             }
         });
-        let nor = b.accessor(
+        let nor = self.accessor(
             &f32_bytes(normals.flatten()),
             n,
             ComponentType::F32,
             Type::Vec3,
             Target::ArrayBuffer,
             None,
-            format!("{} normals", part.name),
+            format!("{name} normals"),
         );
 
         let mut attributes = BTreeMap::new();
         attributes.insert(Valid(json::mesh::Semantic::Positions), pos);
         attributes.insert(Valid(json::mesh::Semantic::Normals), nor);
-        let mut translucent = part.color[3] < 1.0;
         if let Some(colors) = &mesh.colors {
-            translucent = colors.iter().any(|c| c[3] < 1.0);
-            let col = b.accessor(
+            let col = self.accessor(
                 &f32_bytes(colors.iter().flat_map(|c| clamp(*c))),
                 n,
                 ComponentType::F32,
                 Type::Vec4,
                 Target::ArrayBuffer,
                 None,
-                format!("{} colours", part.name),
+                format!("{name} colours"),
             );
             attributes.insert(Valid(json::mesh::Semantic::Colors(0)), col);
         }
+        attributes
+    }
 
-        let indices: Vec<u8> = mesh
-            .triangles
-            .iter()
-            .flatten()
-            .flat_map(|i| i.to_le_bytes())
-            .collect();
-        let idx = b.accessor(
-            &indices,
-            mesh.triangles.len() * 3,
-            ComponentType::U32,
-            Type::Scalar,
-            Target::ElementArrayBuffer,
-            None,
-            format!("{} indices", part.name),
-        );
-
-        let (base, extras) = if mesh.colors.is_some() {
+    /// The material of `part`: its colour, or white with the colour in the extras when the
+    /// mesh has vertex colours; blending when any alpha is below 1.
+    fn material(
+        &mut self,
+        part: &Part,
+        path: &Path,
+    ) -> Result<json::Index<json::Material>, ExportError> {
+        let translucent = match &part.mesh.colors {
+            Some(colors) => colors.iter().any(|c| c[3] < 1.0),
+            None => part.color[3] < 1.0,
+        };
+        let (base, extras) = if part.mesh.colors.is_some() {
             let extras = serde_json::json!({ "partColor": clamp(part.color) });
             ([1.0, 1.0, 1.0, 1.0], raw_json(&extras, path)?)
         } else {
             (clamp(part.color), None)
         };
-        let material = b.root.push(json::Material {
+        Ok(self.root.push(json::Material {
             name: Some(part.name.clone()),
             alpha_mode: Valid(if translucent {
                 json::material::AlphaMode::Blend
@@ -291,9 +286,37 @@ fn encode(scene: &Scene, meta: &GlbMetadata, path: &Path) -> Result<Vec<u8>, Exp
             },
             extras,
             ..Default::default()
-        });
+        }))
+    }
 
-        let gl_mesh = b.root.push(json::Mesh {
+    /// Mesh, material and node of one part; the node's extras hold the part's role
+    /// (`{"mosculp": {"role": ...}}`) when it is known.
+    fn part_node(
+        &mut self,
+        part: &Part,
+        path: &Path,
+    ) -> Result<json::Index<json::Node>, ExportError> {
+        use json::accessor::{ComponentType, Type};
+        use json::buffer::Target;
+        let mesh = &part.mesh;
+        let attributes = self.attributes(mesh, &part.name);
+        let indices: Vec<u8> = mesh
+            .triangles
+            .iter()
+            .flatten()
+            .flat_map(|i| i.to_le_bytes())
+            .collect();
+        let idx = self.accessor(
+            &indices,
+            mesh.triangles.len() * 3,
+            ComponentType::U32,
+            Type::Scalar,
+            Target::ElementArrayBuffer,
+            None,
+            format!("{} indices", part.name),
+        );
+        let material = self.material(part, path)?;
+        let gl_mesh = self.root.push(json::Mesh {
             extensions: None,
             extras: None,
             name: Some(part.name.clone()),
@@ -308,12 +331,41 @@ fn encode(scene: &Scene, meta: &GlbMetadata, path: &Path) -> Result<Vec<u8>, Exp
             }],
             weights: None,
         });
-        nodes.push(b.root.push(json::Node {
+        let extras = if part.role.is_known() {
+            raw_json(
+                &serde_json::json!({ "mosculp": { "role": part.role } }),
+                path,
+            )?
+        } else {
+            None
+        };
+        Ok(self.root.push(json::Node {
             mesh: Some(gl_mesh),
             name: Some(part.name.clone()),
+            extras,
             ..Default::default()
-        }));
+        }))
     }
+}
+
+fn encode(scene: &Scene, meta: &GlbMetadata, path: &Path) -> Result<Vec<u8>, ExportError> {
+    let parts = writable_parts(scene, path)?;
+    let mut b = Builder {
+        root: json::Root::default(),
+        bin: Vec::new(),
+    };
+    b.root.asset = json::Asset {
+        copyright: None,
+        extensions: None,
+        extras: None,
+        generator: Some(format!("mosculp {}", env!("CARGO_PKG_VERSION"))),
+        min_version: None,
+        version: "2.0".to_owned(),
+    };
+    let nodes = parts
+        .into_iter()
+        .map(|part| b.part_node(part, path))
+        .collect::<Result<Vec<_>, _>>()?;
 
     let extras = serde_json::json!({
         "mosculp": { "title": meta.title, "source": meta.source, "description": meta.description }
@@ -372,6 +424,19 @@ fn encode(scene: &Scene, meta: &GlbMetadata, path: &Path) -> Result<Vec<u8>, Exp
 /// valid glTF, a buffer is missing, a primitive is not a triangle list (naming the mesh and
 /// primitive), lacks `POSITION`, has data outside its buffer, or has indices out of range.
 pub fn read_glb(path: &Path) -> Result<Scene, ExportError> {
+    read_glb_with_metadata(path).map(|(scene, _)| scene)
+}
+
+/// [`read_glb`], also returning the file's [`GlbMetadata`], read in the same pass: from the
+/// `"mosculp"` extras of the scene this writer keeps, the title falling back to the glTF
+/// scene's name (so other writers' files have a title too); empty where there is none. Each
+/// part's [`PartRole`] comes from its node's `"mosculp"` extras; a node without one (a file
+/// from before roles, or from another program), or with a role this version does not know,
+/// gives [`PartRole::default`].
+///
+/// # Errors
+/// As [`read_glb`].
+pub fn read_glb_with_metadata(path: &Path) -> Result<(Scene, GlbMetadata), ExportError> {
     let bytes = std::fs::read(path).map_err(|e| ExportError::io(path, e))?;
     let gltf::Gltf { document, blob } = gltf::Gltf::from_slice(&bytes)
         .map_err(|e| ExportError::malformed(path, "document", e.to_string()))?;
@@ -382,10 +447,14 @@ pub fn read_glb(path: &Path) -> Result<Scene, ExportError> {
     let buffers = gltf::import_buffers(&document, Some(base), blob)
         .map_err(|e| ExportError::malformed(path, "buffers", e.to_string()))?;
 
-    let roots: Vec<gltf::Node> = match document
+    let default_scene = document
         .default_scene()
-        .or_else(|| document.scenes().next())
-    {
+        .or_else(|| document.scenes().next());
+    let meta = default_scene
+        .as_ref()
+        .map(scene_metadata)
+        .unwrap_or_default();
+    let roots: Vec<gltf::Node> = match default_scene {
         Some(s) => s.nodes().collect(),
         None => {
             let children: std::collections::HashSet<usize> = document
@@ -427,7 +496,39 @@ pub fn read_glb(path: &Path) -> Result<Scene, ExportError> {
             stack.push((c, world, depth + 1));
         }
     }
-    Ok(Scene { parts })
+    Ok((Scene { parts }, meta))
+}
+
+/// The `"mosculp"` object of some extras, if there is one.
+fn mosculp_extras(extras: &json::Extras) -> Option<serde_json::Value> {
+    let v: serde_json::Value = serde_json::from_str(extras.as_ref()?.get()).ok()?;
+    v.get("mosculp").cloned()
+}
+
+/// Title, source and description of a scene (see [`read_glb_with_metadata`]).
+fn scene_metadata(scene: &gltf::Scene) -> GlbMetadata {
+    let ours = mosculp_extras(scene.extras());
+    let text = |key: &str| {
+        ours.as_ref()
+            .and_then(|m| m.get(key)?.as_str().map(str::to_owned))
+            .unwrap_or_default()
+    };
+    let mut title = text("title");
+    if title.is_empty() {
+        title = scene.name().unwrap_or_default().to_owned();
+    }
+    GlbMetadata {
+        title,
+        source: text("source"),
+        description: text("description"),
+    }
+}
+
+/// The role this writer keeps in a node's extras, or the default.
+fn node_role(node: &gltf::Node) -> PartRole {
+    mosculp_extras(node.extras())
+        .and_then(|m| serde_json::from_value(m.get("role")?.clone()).ok())
+        .unwrap_or_default()
 }
 
 fn read_node_mesh(
@@ -555,6 +656,7 @@ fn read_node_mesh(
         name,
         mesh: out,
         color,
+        role: node_role(node),
     }))
 }
 
@@ -575,5 +677,52 @@ mod tests {
         assert_eq!(to_gltf(Vector3::y()), [0.0, 0.0, -1.0]);
         let v = Vector3::new(1.5, -2.0, 3.25);
         assert_eq!(from_gltf(Vector3::from(to_gltf(v).map(f64::from))), v);
+    }
+
+    #[test]
+    fn roles_and_title_read_back() {
+        use crate::mesh::{PartKind, PartSet};
+        let tri = |z: f64| {
+            Mesh::new(
+                vec![
+                    Point3::new(0.0, 0.0, z),
+                    Point3::new(1.0, 0.0, z),
+                    Point3::new(0.0, 1.0, z),
+                ],
+                vec![[0, 1, 2]],
+            )
+        };
+        let keypose = PartRole::compared(PartKind::Keypose {
+            key: 1,
+            primary: false,
+            take: 4,
+        });
+        let figure = PartRole::new(PartKind::Figure {
+            index: 0,
+            frame: 12,
+            time_s: 0.1,
+        });
+        let scene = Scene {
+            parts: vec![
+                Part::new("a", tri(0.0), [1.0; 4]).with_role(keypose.clone()),
+                Part::new("b", tri(1.0), [1.0; 4]).with_role(figure.clone()),
+                Part::new("c", tri(2.0), [1.0; 4]),
+            ],
+        };
+        let meta = GlbMetadata {
+            title: "jumps".into(),
+            source: "01_01.bvh".into(),
+            description: "test".into(),
+        };
+        let dir = std::env::temp_dir().join(format!("mosculp-glb-roles-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("roles.glb");
+        write_glb(&scene, &path, &meta).unwrap();
+        let (back, back_meta) = read_glb_with_metadata(&path).unwrap();
+        std::fs::remove_dir_all(&dir).ok();
+        assert_eq!(back_meta, meta);
+        let roles: Vec<&PartRole> = back.parts.iter().map(|p| &p.role).collect();
+        assert_eq!(roles, [&keypose, &figure, &PartRole::default()]);
+        assert_eq!(back.parts[0].role.set, PartSet::Compared);
     }
 }

@@ -33,7 +33,7 @@ use std::path::{Path, PathBuf};
 use crate::mesh::{Mesh, Part, Rgba, Scene};
 
 pub use atomic::{ensure_not_input, write_atomic};
-pub use glb::{read_glb, write_glb, write_glb_to, GlbMetadata};
+pub use glb::{read_glb, read_glb_with_metadata, write_glb, write_glb_to, GlbMetadata};
 pub use obj::{read_obj, write_obj, write_obj_to};
 pub use stl::{read_stl, write_stl, write_stl_to};
 pub use threemf::{read_3mf, write_3mf, write_3mf_to, ThreeMfMetadata};
@@ -223,6 +223,7 @@ pub fn read_mesh_file_with(path: &Path, options: &ReadOptions) -> Result<Scene, 
             name,
             mesh: scaled(mesh, scale),
             color: DEFAULT_PART_COLOR,
+            role: Default::default(),
         }],
     })
 }

@@ -279,6 +279,7 @@ mod tests {
             name: "p".into(),
             mesh,
             color: [1.0, 0.0, 0.0, 1.0],
+            role: Default::default(),
         }
     }
 

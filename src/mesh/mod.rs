@@ -12,8 +12,9 @@
 //! - `winding`: generalized winding numbers, used to tell cavities from inverted shells;
 //! - `aabb`: [`Aabb`]; `solid`: the checked [`Solid`]; `grid`: [`ScalarGrid`];
 //! - `marching_cubes` and `marching_cubes_table`: [`marching_cubes`];
-//! - `smooth`: [`laplacian_smooth`], [`taubin_smooth`];
+//! - `smooth`: [`Smoothing`], [`laplacian_smooth`], [`taubin_smooth`];
 //! - `weld`: vertex welding and compaction; `transform`: rigid and affine maps, `append`;
+//! - `part_role`: what a scene's [`Part`] shows ([`PartRole`], [`PartKind`], [`PartSet`]);
 //! - `error`: [`MeshError`].
 //!
 //! Invariant of a well-formed [`Mesh`]: every triangle index is `< positions.len()`, and
@@ -32,6 +33,7 @@ mod grid_closing;
 mod marching_cubes;
 mod marching_cubes_table;
 mod metrics;
+mod part_role;
 mod smooth;
 mod solid;
 #[cfg(test)]
@@ -46,7 +48,8 @@ pub use error::MeshError;
 pub use grid::ScalarGrid;
 pub use marching_cubes::{marching_cubes, EdgeSample, IsoSurface};
 pub use metrics::MeshReport;
-pub use smooth::{laplacian_smooth, smooth_with, taubin_smooth, SmoothOptions};
+pub use part_role::{PartKind, PartRole, PartSet};
+pub use smooth::{laplacian_smooth, taubin_smooth, Smoothing};
 pub use solid::Solid;
 pub use topology::EdgeTopology;
 pub use winding::winding_number;
@@ -155,16 +158,24 @@ pub struct Part {
     pub mesh: Mesh,
     /// The part's base colour, used where the mesh has no vertex colours, and as its material.
     pub color: Rgba,
+    /// What the part shows, for readers that group and key parts (never parsed from `name`).
+    pub role: PartRole,
 }
 
 impl Part {
-    /// A part from its name, mesh and base colour.
+    /// A part from its name, mesh and base colour, of unknown role ([`PartKind::Other`]).
     pub fn new(name: impl Into<String>, mesh: Mesh, color: Rgba) -> Self {
         Part {
             name: name.into(),
             mesh,
             color,
+            role: PartRole::default(),
         }
+    }
+
+    /// The same part with `role`.
+    pub fn with_role(self, role: PartRole) -> Self {
+        Part { role, ..self }
     }
 }
 

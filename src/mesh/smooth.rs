@@ -13,23 +13,61 @@ use super::Mesh;
 use nalgebra::Point3;
 use rayon::prelude::*;
 
-/// Parameters of [`taubin_smooth`] (used by [`smooth_with`]).
+/// Smoothing of a meshed surface, one type for every stage that smooths (sculptures,
+/// motion volumes). Smoothing moves vertices only; connectivity never changes.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SmoothOptions {
-    /// Number of iterations, each a shrinking and an inflating step. Default 10.
-    pub iterations: usize,
-    /// Shrinking step factor, in `(0, 1)`. Default 0.5.
-    pub lambda: f64,
-    /// Inflating step factor, negative with `|mu| > lambda`. Default -0.53.
-    pub mu: f64,
+pub enum Smoothing {
+    /// No smoothing: the marching-cubes surface.
+    None,
+    /// Laplacian (umbrella) smoothing ([`laplacian_smooth`]); shrinks a little every
+    /// iteration, most where a solid is thin.
+    Laplacian {
+        /// Number of iterations.
+        iterations: usize,
+        /// Step factor in `(0, 1)`.
+        lambda: f64,
+    },
+    /// Taubin's lambda/mu smoothing ([`taubin_smooth`]), which does not shrink.
+    Taubin {
+        /// Number of iterations (each a shrinking and an inflating step).
+        iterations: usize,
+        /// Shrinking factor in `(0, 1)`.
+        lambda: f64,
+        /// Inflating factor, negative with `|mu| > lambda`.
+        mu: f64,
+    },
 }
 
-impl Default for SmoothOptions {
+impl Default for Smoothing {
+    /// Taubin, 10 iterations, `lambda` 0.5, `mu` -0.53.
     fn default() -> Self {
-        SmoothOptions {
-            iterations: 10,
+        Smoothing::taubin(10)
+    }
+}
+
+impl Smoothing {
+    /// Taubin smoothing of `iterations` passes at `lambda` 0.5, `mu` -0.53 (the `--smooth`
+    /// passes of the command line; 0 passes leave the surface as it is).
+    pub fn taubin(iterations: usize) -> Self {
+        Smoothing::Taubin {
+            iterations,
             lambda: 0.5,
             mu: -0.53,
+        }
+    }
+
+    /// Smooths `mesh` in place.
+    pub fn apply(&self, mesh: &mut Mesh) {
+        match *self {
+            Smoothing::None => {}
+            Smoothing::Laplacian { iterations, lambda } => {
+                laplacian_smooth(mesh, iterations, lambda)
+            }
+            Smoothing::Taubin {
+                iterations,
+                lambda,
+                mu,
+            } => taubin_smooth(mesh, iterations, lambda, mu),
         }
     }
 }
@@ -109,11 +147,6 @@ pub fn laplacian_smooth(mesh: &mut Mesh, iterations: usize, lambda: f64) {
 /// `mu < -lambda`, which removes noise without the shrinking of [`laplacian_smooth`].
 pub fn taubin_smooth(mesh: &mut Mesh, iterations: usize, lambda: f64, mu: f64) {
     run(mesh, iterations, &[lambda, mu]);
-}
-
-/// [`taubin_smooth`] with the parameters of `options`.
-pub fn smooth_with(mesh: &mut Mesh, options: &SmoothOptions) {
-    taubin_smooth(mesh, options.iterations, options.lambda, options.mu);
 }
 
 #[cfg(test)]
@@ -205,9 +238,13 @@ mod tests {
             spread(&noisy)
         );
         let mut d = m0.clone();
-        smooth_with(&mut d, &SmoothOptions::default());
+        Smoothing::default().apply(&mut d);
         let mut e = m0.clone();
         taubin_smooth(&mut e, 10, 0.5, -0.53);
         assert_eq!(d, e);
+        let mut n = m0.clone();
+        Smoothing::taubin(0).apply(&mut n);
+        Smoothing::None.apply(&mut n);
+        assert_eq!(n, m0);
     }
 }

@@ -143,6 +143,7 @@ mod tests {
                 name: "t".into(),
                 mesh,
                 color: [0.2, 0.4, 0.6, 1.0],
+                role: Default::default(),
             }],
         }
     }
@@ -191,6 +192,7 @@ mod tests {
             name: name.into(),
             mesh,
             color: [1.0; 4],
+            role: Default::default(),
         };
         let s = Scene {
             parts: vec![

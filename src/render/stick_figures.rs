@@ -87,6 +87,7 @@ pub fn stick_figures(figures: &[Vec<Segment>], options: &StickFigureOptions) -> 
                 name: format!("figure {k}"),
                 mesh,
                 color,
+                role: Default::default(),
             }
         })
         .collect();

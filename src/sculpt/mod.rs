@@ -25,7 +25,7 @@ pub use primitive::{closest_point_on_triangle, PreparedCone, Primitive, ThickTri
 pub use time_samples::{sample_poses, TimeSample};
 
 use crate::body::{back_contour, view_direction, BodyModel};
-use crate::mesh::{taubin_smooth, Mesh, Part, Scene};
+use crate::mesh::{Mesh, Part, PartKind, PartRole, Scene, Smoothing};
 use crate::motion::{BodyPart, Motion, MotionError};
 
 /// Largest grid a sculpture may sample (about 2.4 GB of labelled samples).
@@ -155,11 +155,12 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
         ColorMode::Part => part_color(body.limbs[part as usize].bone.part as usize),
     };
     let mut scene = Scene::default();
-    let sculpture = labelled_mesh(&field, &colour_of, options.smoothing);
+    let sculpture = labelled_mesh(&field, &colour_of, &options.smoothing);
     scene.parts.push(Part {
         name: format!("sculpture ({})", parts_label(&options.parts)),
         mesh: sculpture,
         color: NEUTRAL,
+        role: PartRole::new(PartKind::Sculpture),
     });
 
     for (k, frame) in figure_frames(motion.frame_count(), options.figures)
@@ -180,12 +181,17 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
         let mut figure_field = new_field(&flo, &fhi, voxel, options.closing_radius)?;
         figure_field.add(&cones);
         close(&mut figure_field, options.closing_radius);
-        let mesh = labelled_mesh(&figure_field, &colour_of, options.smoothing);
+        let mesh = labelled_mesh(&figure_field, &colour_of, &options.smoothing);
         let color = time_color(relative(time));
         scene.parts.push(Part {
             name: format!("figure {} (frame {frame}, {time:.2} s)", k + 1),
             mesh,
             color,
+            role: PartRole::new(PartKind::Figure {
+                index: k,
+                frame,
+                time_s: time,
+            }),
         });
     }
     Ok(Sculpture {
@@ -318,7 +324,7 @@ fn close(field: &mut LabelledField, radius: Option<f64>) {
 fn labelled_mesh(
     field: &LabelledField,
     colour_of: &dyn Fn(f32, u16) -> crate::mesh::Rgba,
-    smoothing: usize,
+    smoothing: &Smoothing,
 ) -> Mesh {
     let (surface, times, parts) = field.mesh();
     let mut mesh = surface.mesh;
@@ -329,9 +335,7 @@ fn labelled_mesh(
             .map(|(&t, &p)| colour_of(t, p))
             .collect(),
     );
-    if smoothing > 0 {
-        taubin_smooth(&mut mesh, smoothing, 0.5, -0.53);
-    }
+    smoothing.apply(&mut mesh);
     mesh
 }
 

@@ -1,6 +1,7 @@
 //! What a sculpture is made of and how finely: the options of [`super::sculpt_with`].
 
 use crate::body::BodyOptions;
+use crate::mesh::Smoothing;
 use crate::motion::BodyPart;
 
 /// How the motion becomes a solid.
@@ -46,9 +47,9 @@ pub struct SculptOptions {
     pub body: BodyOptions,
     /// Ribbon shell thickness, metres. Default `None`: three voxels.
     pub ribbon_thickness: Option<f64>,
-    /// Taubin smoothing passes on the meshed surface (removes voxel facets, keeps volume).
-    /// Default 6.
-    pub smoothing: usize,
+    /// Smoothing of the meshed surface (removes voxel facets). Default Taubin, 6 passes
+    /// ([`Smoothing::taubin`]).
+    pub smoothing: Smoothing,
     /// Smallest limb radius, metres: limbs thinner than this (hands and feet, tapered ends)
     /// are widened to it, so that the sculpture has no part thinner than twice it. A print
     /// sets it from the printer's minimum wall at the print's scale. Default `None`: radii
@@ -72,7 +73,7 @@ impl Default for SculptOptions {
             color: ColorMode::Time,
             body: BodyOptions::default(),
             ribbon_thickness: None,
-            smoothing: 6,
+            smoothing: Smoothing::taubin(6),
             min_radius: None,
             closing_radius: None,
         }

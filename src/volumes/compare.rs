@@ -21,7 +21,7 @@ use nalgebra::Point3;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::mesh::{Mesh, Part, Scene};
+use crate::mesh::{Mesh, Part, PartKind, PartRole, Scene};
 use crate::motion::Motion;
 
 use super::capsule_field::segment_distance;
@@ -288,7 +288,11 @@ pub fn compare(
                 let line = &set.tracks[ti].points[p];
                 let mut mesh = tube(line, options.tube_radius, options.tube_voxel, &name)?;
                 colour_by_deviation(&mut mesh, line, &distances[p][ti], radius, options);
-                Ok(Part::new(name, mesh, colours::part_color(parts[p], 1, 1.0)))
+                let role = PartRole::compared(PartKind::Tube {
+                    part: parts[p].slug().to_owned(),
+                    take: ti,
+                });
+                Ok(Part::new(name, mesh, colours::part_color(parts[p], 1, 1.0)).with_role(role))
             })
             .collect::<Result<_, VolumeError>>()?;
         scene.parts.extend(tubes);
@@ -301,8 +305,15 @@ pub fn compare(
             .map(|(k, c)| {
                 let name = format!("compared key {} primary take {}", k + 1, c.primary + 1);
                 let t = &set.tracks[c.primary];
-                stick_figure(t, t.keys[k], &opts, &name)
-                    .map(|m| Part::new(name, m, colours::pose_color(1, true)))
+                stick_figure(t, t.keys[k], &opts, &name).map(|m| {
+                    Part::new(name, m, colours::pose_color(1, true)).with_role(PartRole::compared(
+                        PartKind::Keypose {
+                            key: k,
+                            primary: true,
+                            take: c.primary,
+                        },
+                    ))
+                })
             })
             .collect::<Result<_, _>>()?;
         scene.parts.extend(figures);

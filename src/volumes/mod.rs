@@ -64,9 +64,10 @@ use nalgebra::Point3;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::mesh::{laplacian_smooth, marching_cubes, taubin_smooth, Mesh, Part, Scene};
+use crate::mesh::{marching_cubes, Mesh, Part, PartKind, PartRole, Scene};
 use crate::motion::{BodyPart, Motion};
 
+pub use crate::mesh::Smoothing;
 pub use capsule_field::{capsule_field, capsule_solid, Capsule, MAX_GRID_SAMPLES};
 pub use compare::{
     compare, Comparison, ComparisonReport, Deviation, PartDeviation, REPORT_THRESHOLD,
@@ -102,58 +103,6 @@ pub const SMOOTHED_TOLERANCE: f64 = 0.1;
 /// Laplacian smoothing shrinks, most where a volume is thin (one take alone, one voxel in
 /// radius); on CMU 01_01 samples end up outside by up to 0.52 voxel (2.6 cm at 5 cm voxels).
 pub const LAPLACIAN_TOLERANCE: f64 = 0.6;
-
-/// Smoothing of the spatial volumes after marching cubes.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Smoothing {
-    /// No smoothing: the marching-cubes surface.
-    None,
-    /// Laplacian (umbrella) smoothing, as in the paper; shrinks a little every iteration, so
-    /// thin volumes lose their samples (see [`LAPLACIAN_TOLERANCE`]).
-    Laplacian {
-        /// Number of iterations.
-        iterations: usize,
-        /// Step factor in `(0, 1)`.
-        lambda: f64,
-    },
-    /// Taubin's lambda/mu smoothing, which does not shrink.
-    Taubin {
-        /// Number of iterations (each a shrinking and an inflating step).
-        iterations: usize,
-        /// Shrinking factor in `(0, 1)`.
-        lambda: f64,
-        /// Inflating factor, negative with `|mu| > lambda`.
-        mu: f64,
-    },
-}
-
-impl Default for Smoothing {
-    /// Taubin, 10 iterations, `lambda` 0.5, `mu` -0.53.
-    fn default() -> Self {
-        Smoothing::Taubin {
-            iterations: 10,
-            lambda: 0.5,
-            mu: -0.53,
-        }
-    }
-}
-
-impl Smoothing {
-    /// Smooths `mesh` in place.
-    pub fn apply(&self, mesh: &mut Mesh) {
-        match *self {
-            Smoothing::None => {}
-            Smoothing::Laplacian { iterations, lambda } => {
-                laplacian_smooth(mesh, iterations, lambda)
-            }
-            Smoothing::Taubin {
-                iterations,
-                lambda,
-                mu,
-            } => taubin_smooth(mesh, iterations, lambda, mu),
-        }
-    }
-}
 
 /// Which kinds of geometry [`motion_volumes`] builds (the structured results are always
 /// computed). All on by default.
@@ -628,11 +577,16 @@ pub fn motion_volumes(
     let mut scene = Scene::default();
     if out.volumes {
         for v in &volumes {
-            scene.parts.push(Part::new(
-                format!("volume {}", part_label(v.part)),
-                v.mesh.clone(),
-                colours::part_color(v.part, 0, 0.45),
-            ));
+            scene.parts.push(
+                Part::new(
+                    format!("volume {}", part_label(v.part)),
+                    v.mesh.clone(),
+                    colours::part_color(v.part, 0, 0.45),
+                )
+                .with_role(PartRole::new(PartKind::Volume {
+                    part: v.part.slug().to_owned(),
+                })),
+            );
         }
     }
     if out.keyposes {
@@ -654,8 +608,13 @@ pub fn motion_volumes(
                     take + 1
                 );
                 let t = &set.tracks[take];
+                let role = PartRole::new(PartKind::Keypose {
+                    key: k,
+                    primary,
+                    take,
+                });
                 stick_figure(t, t.keys[k], options, &name)
-                    .map(|m| Part::new(name, m, colours::pose_color(0, primary)))
+                    .map(|m| Part::new(name, m, colours::pose_color(0, primary)).with_role(role))
             })
             .collect::<Result<_, _>>()?;
         scene.parts.extend(figures);
@@ -671,7 +630,14 @@ pub fn motion_volumes(
                     options.tube_voxel,
                     &name,
                 )
-                .map(|m| Part::new(name, m, colours::part_color(v.part, 0, 1.0)))
+                .map(|m| {
+                    Part::new(name, m, colours::part_color(v.part, 0, 1.0)).with_role(
+                        PartRole::new(PartKind::Tube {
+                            part: v.part.slug().to_owned(),
+                            take: v.centre_take,
+                        }),
+                    )
+                })
             })
             .collect::<Result<_, _>>()?;
         scene.parts.extend(tubes);
@@ -682,11 +648,16 @@ pub fn motion_volumes(
             for h in &v.hulls {
                 m.append(&h.arrow);
             }
-            scene.parts.push(Part::new(
-                format!("arrows {}", part_label(v.part)),
-                m,
-                colours::part_color(v.part, 0, 1.0),
-            ));
+            scene.parts.push(
+                Part::new(
+                    format!("arrows {}", part_label(v.part)),
+                    m,
+                    colours::part_color(v.part, 0, 1.0),
+                )
+                .with_role(PartRole::new(PartKind::Arrows {
+                    part: v.part.slug().to_owned(),
+                })),
+            );
         }
     }
     if out.hulls {
@@ -695,11 +666,16 @@ pub fn motion_volumes(
             for h in &v.hulls {
                 m.append(&h.mesh);
             }
-            scene.parts.push(Part::new(
-                format!("orientation volumes {}", part_label(v.part)),
-                m,
-                colours::part_color(v.part, 0, 0.6),
-            ));
+            scene.parts.push(
+                Part::new(
+                    format!("orientation volumes {}", part_label(v.part)),
+                    m,
+                    colours::part_color(v.part, 0, 0.6),
+                )
+                .with_role(PartRole::new(PartKind::OrientationVolumes {
+                    part: v.part.slug().to_owned(),
+                })),
+            );
         }
     }
     Ok(MotionVolumes {
