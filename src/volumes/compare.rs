@@ -25,10 +25,13 @@ use crate::mesh::{Mesh, Part, PartKind, PartRole, Scene};
 use crate::motion::Motion;
 
 use super::capsule_field::segment_distance;
-use super::{
-    choose_keyposes, colours, part_label, place_set, stick_figure, tube, MotionVolumes,
-    VolumeError, VolumeOptions,
-};
+use super::colours;
+use super::error::VolumeError;
+use super::options::VolumeOptions;
+use super::placed_set::{choose_keyposes, place_set};
+use super::results::MotionVolumes;
+use super::scene_parts::part_label;
+use super::solids::{stick_figure, tube};
 
 /// Below this many metres outside, [`ComparisonReport`]'s `Display` calls a part inside:
 /// 0.005 m.

@@ -14,7 +14,7 @@ use nalgebra::Point3;
 
 use crate::motion::{BodyPart, Motion};
 
-use super::part_track::part_points;
+use super::part_rig::part_points;
 use super::takes::moving_average;
 use super::VolumeError;
 

@@ -17,7 +17,7 @@ use std::ops::Range;
 
 use crate::motion::{BodyPart, Motion};
 
-use super::part_track::part_points;
+use super::part_rig::part_points;
 use super::VolumeError;
 
 /// Cuts takes out of one motion by frame ranges (half-open, frames of `motion`). Each take

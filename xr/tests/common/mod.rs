@@ -11,7 +11,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use mosculp::mesh::{Mesh, Part, Scene};
+use mosculp::mesh::{Mesh, Part, PartKind, PartRole, Scene};
 use nalgebra::Point3;
 
 /// Name of the Khronos validation layer.
@@ -237,30 +237,42 @@ pub fn cuboid(lo: [f64; 3], hi: [f64; 3]) -> Mesh {
     Mesh::new((0..8).map(p).collect(), triangles)
 }
 
-/// A small comparison scene named like `mosculp volumes` names its parts.
+/// A small comparison scene named like `mosculp volumes` names its parts, with the roles it
+/// gives them.
 pub fn volumes_scene() -> Scene {
+    let keypose = |key: usize| PartKind::Keypose {
+        key,
+        primary: true,
+        take: 0,
+    };
     Scene {
         parts: vec![
             Part::new(
                 "volume right hand",
                 cuboid([0.0, 0.0, 0.0], [0.6, 0.4, 1.0]),
                 [0.9, 0.3, 0.2, 0.45],
-            ),
+            )
+            .with_role(PartRole::new(PartKind::Volume {
+                part: "right-hand".into(),
+            })),
             Part::new(
                 "key 1 primary take 1",
                 cuboid([0.1, 0.1, 0.0], [0.2, 0.2, 1.6]),
                 [0.2, 0.4, 0.9, 1.0],
-            ),
+            )
+            .with_role(PartRole::new(keypose(0))),
             Part::new(
                 "key 2 primary take 1",
                 cuboid([0.4, 0.1, 0.0], [0.5, 0.2, 1.6]),
                 [0.2, 0.4, 0.9, 1.0],
-            ),
+            )
+            .with_role(PartRole::new(keypose(1))),
             Part::new(
                 "compared key 1 primary take 1",
                 cuboid([0.12, 0.25, 0.0], [0.22, 0.35, 1.5]),
                 [0.9, 0.8, 0.2, 1.0],
-            ),
+            )
+            .with_role(PartRole::compared(keypose(0))),
         ],
     }
 }
