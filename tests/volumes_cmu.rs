@@ -161,13 +161,7 @@ fn laplacian_smoothing_keeps_samples_inside() {
             iterations: 10,
             lambda: 0.5,
         },
-        outputs: Outputs {
-            volumes: true,
-            keyposes: false,
-            tubes: false,
-            arrows: false,
-            hulls: false,
-        },
+        outputs: Outputs::volumes_only(),
         ..VolumeOptions::default()
     };
     let v = motion_volumes(takes, &o).unwrap();

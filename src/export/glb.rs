@@ -531,6 +531,47 @@ fn node_role(node: &gltf::Node) -> PartRole {
         .unwrap_or_default()
 }
 
+/// The part colour this writer keeps in a material's extras (`"partColor"`), if any.
+fn material_part_color(material: &gltf::Material) -> Option<Rgba> {
+    let raw = material.extras().as_ref()?;
+    let v: serde_json::Value = serde_json::from_str(raw.get()).ok()?;
+    let c: Vec<f32> = serde_json::from_value(v.get("partColor")?.clone()).ok()?;
+    (c.len() == 4).then(|| [c[0], c[1], c[2], c[3]])
+}
+
+/// The vertex colours of a primitive of `n` vertices: `COLOR_0` times the material's `base`
+/// colour when it `has_attribute` (then also `true`), else `base` for every vertex.
+///
+/// # Errors
+/// The message when `COLOR_0` has the wrong count, lies outside its buffer or has an
+/// unsupported type.
+fn primitive_colors<'a, 's, F>(
+    reader: &gltf::mesh::Reader<'a, 's, F>,
+    has_attribute: bool,
+    base: Rgba,
+    n: usize,
+) -> Result<(Vec<Rgba>, bool), String>
+where
+    F: Clone + Fn(gltf::Buffer<'a>) -> Option<&'s [u8]>,
+{
+    match (has_attribute, reader.read_colors(0)) {
+        (false, _) => Ok((vec![base; n], false)),
+        (true, Some(c)) => {
+            let c: Vec<Rgba> = c
+                .into_rgba_f32()
+                .map(|c| [0, 1, 2, 3].map(|k| c[k] * base[k]))
+                .collect();
+            if c.len() != n {
+                return Err(format!("COLOR_0 has {} entries for {n} vertices", c.len()));
+            }
+            Ok((c, true))
+        }
+        (true, None) => {
+            Err("COLOR_0 data lies outside its buffer or has an unsupported type".into())
+        }
+    }
+}
+
 fn read_node_mesh(
     node: &gltf::Node,
     mesh: &gltf::Mesh,
@@ -588,36 +629,12 @@ fn read_node_mesh(
         let base = material.pbr_metallic_roughness().base_color_factor();
         bases.push(base);
         if part_color_extra.is_none() {
-            part_color_extra = material.extras().as_ref().and_then(|raw| {
-                let v: serde_json::Value = serde_json::from_str(raw.get()).ok()?;
-                let c: Vec<f32> = serde_json::from_value(v.get("partColor")?.clone()).ok()?;
-                (c.len() == 4).then(|| [c[0], c[1], c[2], c[3]])
-            });
+            part_color_extra = material_part_color(&material);
         }
-        let prim_colors: Vec<Rgba> =
-            match (prim.get(&gltf::Semantic::Colors(0)), reader.read_colors(0)) {
-                (None, _) => vec![base; n],
-                (Some(_), Some(c)) => {
-                    any_color_attr = true;
-                    let c: Vec<Rgba> = c
-                        .into_rgba_f32()
-                        .map(|c| [0, 1, 2, 3].map(|k| c[k] * base[k]))
-                        .collect();
-                    if c.len() != n {
-                        return Err(bad(format!(
-                            "COLOR_0 has {} entries for {n} vertices",
-                            c.len()
-                        )));
-                    }
-                    c
-                }
-                (Some(_), None) => {
-                    return Err(bad(
-                        "COLOR_0 data lies outside its buffer or has an unsupported type".into(),
-                    ))
-                }
-            };
-
+        let has_colors = prim.get(&gltf::Semantic::Colors(0)).is_some();
+        let (prim_colors, coloured) =
+            primitive_colors(&reader, has_colors, base, n).map_err(bad)?;
+        any_color_attr |= coloured;
         let offset = out.positions.len() as u32;
         for p in positions {
             // Node matrices are affine (the spec forbids projective ones).

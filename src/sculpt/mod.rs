@@ -27,6 +27,7 @@ pub use time_samples::{sample_poses, TimeSample};
 use crate::body::{back_contour, view_direction, BodyModel};
 use crate::mesh::{Mesh, Part, PartKind, PartRole, Scene, Smoothing};
 use crate::motion::{BodyPart, Motion, MotionError};
+use crate::units::{is_positive_finite, m_to_mm};
 
 /// Largest grid a sculpture may sample (about 2.4 GB of labelled samples).
 pub const MAX_GRID_SAMPLES: usize = 200_000_000;
@@ -248,7 +249,7 @@ fn validate(options: &SculptOptions) -> Result<(), SculptError> {
         return Err(SculptError::NoParts);
     }
     let positive = |name: &'static str, v: Option<f64>| match v {
-        Some(v) if !(v.is_finite() && v > 0.0) => Err(SculptError::BadOption {
+        Some(v) if !is_positive_finite(v) => Err(SculptError::BadOption {
             name,
             message: format!("must be a positive length, got {v}"),
         }),
@@ -300,7 +301,7 @@ fn new_field(
         .unwrap_or(usize::MAX);
     if samples > MAX_GRID_SAMPLES {
         return Err(SculptError::GridTooLarge {
-            voxel_mm: voxel * 1000.0,
+            voxel_mm: m_to_mm(voxel),
             samples,
             limit: MAX_GRID_SAMPLES,
         });

@@ -188,15 +188,16 @@ pub fn closest_point_on_triangle(
 ) -> Point3<f64> {
     let ab = b - a;
     let ac = c - a;
-    let ap = p - a;
-    let d1 = ab.dot(&ap);
-    let d2 = ac.dot(&ap);
+    // Projections of the vector from a corner to `p` on the two edges from `a`.
+    let dots = |corner: &Point3<f64>| {
+        let v = p - corner;
+        (ab.dot(&v), ac.dot(&v))
+    };
+    let (d1, d2) = dots(a);
     if d1 <= 0.0 && d2 <= 0.0 {
         return *a;
     }
-    let bp = p - b;
-    let d3 = ab.dot(&bp);
-    let d4 = ac.dot(&bp);
+    let (d3, d4) = dots(b);
     if d3 >= 0.0 && d4 <= d3 {
         return *b;
     }
@@ -205,9 +206,7 @@ pub fn closest_point_on_triangle(
         let v = d1 / (d1 - d3);
         return a + ab * v;
     }
-    let cp = p - c;
-    let d5 = ab.dot(&cp);
-    let d6 = ac.dot(&cp);
+    let (d5, d6) = dots(c);
     if d6 >= 0.0 && d5 <= d6 {
         return *c;
     }

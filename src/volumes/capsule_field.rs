@@ -17,6 +17,7 @@ use nalgebra::{Point3, Vector3};
 use rayon::prelude::*;
 
 use crate::mesh::{marching_cubes, Aabb, Mesh, ScalarGrid};
+use crate::units::is_positive_finite;
 
 use super::VolumeError;
 
@@ -126,17 +127,14 @@ pub fn capsule_field(
     spacing: f64,
     what: &str,
 ) -> Result<ScalarGrid, VolumeError> {
-    if !(spacing.is_finite() && spacing > 0.0) {
+    if !is_positive_finite(spacing) {
         return Err(VolumeError::BadOption {
             name: "voxel",
             value: spacing.to_string(),
             message: "a voxel size above 0 m is needed".into(),
         });
     }
-    if let Some(c) = capsules
-        .iter()
-        .find(|c| !(c.radius.is_finite() && c.radius > 0.0))
-    {
+    if let Some(c) = capsules.iter().find(|c| !is_positive_finite(c.radius)) {
         return Err(VolumeError::BadOption {
             name: "radius",
             value: c.radius.to_string(),

@@ -23,6 +23,7 @@ use serde::Serialize;
 
 use crate::mesh::{Mesh, Part, PartKind, PartRole, Scene};
 use crate::motion::Motion;
+use crate::units::m_to_mm;
 
 use super::capsule_field::segment_distance;
 use super::colours;
@@ -125,7 +126,7 @@ pub struct ComparisonReport {
 /// Formats metres as whole centimetres (or millimetres below 1 cm).
 fn length(m: f64) -> String {
     if m < 0.01 {
-        format!("{:.0} mm", m * 1000.0)
+        format!("{:.0} mm", m_to_mm(m))
     } else {
         format!("{:.0} cm", m * 100.0)
     }

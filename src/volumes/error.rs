@@ -127,3 +127,24 @@ pub enum VolumeError {
         message: String,
     },
 }
+
+/// Checks that every `(name, value)` is finite and at least 0; `need` says what is needed
+/// (`"a finite number >= 0 is needed"`).
+///
+/// # Errors
+/// [`VolumeError::BadOption`] naming the first bad one.
+pub(crate) fn check_non_negative(
+    fields: &[(&'static str, f64)],
+    need: &str,
+) -> Result<(), VolumeError> {
+    for &(name, v) in fields {
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(VolumeError::BadOption {
+                name,
+                value: v.to_string(),
+                message: need.into(),
+            });
+        }
+    }
+    Ok(())
+}

@@ -14,9 +14,9 @@ use nalgebra::Point3;
 
 use crate::motion::{BodyPart, Motion};
 
+use super::error::{check_non_negative, VolumeError};
 use super::part_rig::part_points;
 use super::takes::moving_average;
-use super::VolumeError;
 
 /// The signal a key detector follows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -114,18 +114,13 @@ pub(crate) fn detect_keys_in(
             message: "at least one key is needed".into(),
         });
     }
-    for (name, v) in [
-        ("min_gap", options.min_gap),
-        ("smoothing", options.smoothing),
-    ] {
-        if !(v.is_finite() && v >= 0.0) {
-            return Err(VolumeError::BadOption {
-                name,
-                value: v.to_string(),
-                message: "a finite number of seconds >= 0 is needed".into(),
-            });
-        }
-    }
+    check_non_negative(
+        &[
+            ("min_gap", options.min_gap),
+            ("smoothing", options.smoothing),
+        ],
+        "a finite number of seconds >= 0 is needed",
+    )?;
     let n = points.len();
     let raw: Vec<f64> = match options.signal {
         Signal::Height => points.iter().map(|p| p.z).collect(),

@@ -17,8 +17,8 @@ use std::ops::Range;
 
 use crate::motion::{BodyPart, Motion};
 
+use super::error::{check_non_negative, VolumeError};
 use super::part_rig::part_points;
-use super::VolumeError;
 
 /// Cuts takes out of one motion by frame ranges (half-open, frames of `motion`). Each take
 /// keeps the skeleton, rate, unit and axes; its source is `"<source>[start..end]"`.
@@ -134,20 +134,15 @@ pub fn segment_repeats(
     motion: &Motion,
     options: &SegmentOptions,
 ) -> Result<Vec<Range<usize>>, VolumeError> {
-    for (name, v) in [
-        ("min_rise", options.min_rise),
-        ("min_period", options.min_period),
-        ("max_half", options.max_half),
-        ("smoothing", options.smoothing),
-    ] {
-        if !(v.is_finite() && v >= 0.0) {
-            return Err(VolumeError::BadOption {
-                name,
-                value: v.to_string(),
-                message: "a finite number >= 0 is needed".into(),
-            });
-        }
-    }
+    check_non_negative(
+        &[
+            ("min_rise", options.min_rise),
+            ("min_period", options.min_period),
+            ("max_half", options.max_half),
+            ("smoothing", options.smoothing),
+        ],
+        "a finite number >= 0 is needed",
+    )?;
     let n = motion.frame_count();
     if n < 3 {
         return Ok(Vec::new());
