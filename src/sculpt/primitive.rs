@@ -193,6 +193,11 @@ pub fn closest_point_on_triangle(
         let v = p - corner;
         (ab.dot(&v), ac.dot(&v))
     };
+    // The point at `n / (n - m)` along the edge from `start` by `dir`, when `p` lies in that
+    // edge's region (`area <= 0`, `n >= 0`, `m <= 0`).
+    let on_edge = |area: f64, n: f64, m: f64, start: &Point3<f64>, dir: Vector3<f64>| {
+        (area <= 0.0 && n >= 0.0 && m <= 0.0).then(|| start + dir * (n / (n - m)))
+    };
     let (d1, d2) = dots(a);
     if d1 <= 0.0 && d2 <= 0.0 {
         return *a;
@@ -202,23 +207,20 @@ pub fn closest_point_on_triangle(
         return *b;
     }
     let vc = d1 * d4 - d3 * d2;
-    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
-        let v = d1 / (d1 - d3);
-        return a + ab * v;
+    if let Some(q) = on_edge(vc, d1, d3, a, ab) {
+        return q;
     }
     let (d5, d6) = dots(c);
     if d6 >= 0.0 && d5 <= d6 {
         return *c;
     }
     let vb = d5 * d2 - d1 * d6;
-    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
-        let w = d2 / (d2 - d6);
-        return a + ac * w;
+    if let Some(q) = on_edge(vb, d2, d6, a, ac) {
+        return q;
     }
     let va = d3 * d6 - d5 * d4;
-    if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
-        let w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-        return b + (c - b) * w;
+    if let Some(q) = on_edge(va, d4 - d3, d6 - d5, b, c - b) {
+        return q;
     }
     let denom = 1.0 / (va + vb + vc);
     let v = vb * denom;

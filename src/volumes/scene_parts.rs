@@ -28,6 +28,16 @@ fn slug(part: BodyPart) -> String {
     part.slug().to_owned()
 }
 
+/// Whether a set of orientational meshes is wanted, its name, which mesh of each sample,
+/// its alpha and its kind of part (see [`hull_set`]).
+type HullSet = (
+    bool,
+    &'static str,
+    fn(&OrientationHull) -> &Mesh,
+    f32,
+    fn(String) -> PartKind,
+);
+
 /// The scene: volumes, then keyposes (key by key, primary first), tubes, arrow sets and
 /// hull sets, each kind as [`VolumeOptions::outputs`] asks.
 ///
@@ -59,27 +69,29 @@ pub(crate) fn volume_scene(
     if out.tubes {
         scene.parts.extend(tube_parts(volumes, options)?);
     }
-    if out.arrows {
-        scene.parts.extend(volumes.iter().map(|v| {
-            hull_set(
-                v,
-                "arrows",
-                |h| &h.arrow,
-                1.0,
-                |part| PartKind::Arrows { part },
-            )
-        }));
-    }
-    if out.hulls {
-        scene.parts.extend(volumes.iter().map(|v| {
-            hull_set(
-                v,
-                "orientation volumes",
-                |h| &h.mesh,
-                0.6,
-                |part| PartKind::OrientationVolumes { part },
-            )
-        }));
+    let hull_sets: [HullSet; 2] = [
+        (
+            out.arrows,
+            "arrows",
+            |h| &h.arrow,
+            1.0,
+            |part| PartKind::Arrows { part },
+        ),
+        (
+            out.hulls,
+            "orientation volumes",
+            |h| &h.mesh,
+            0.6,
+            |part| PartKind::OrientationVolumes { part },
+        ),
+    ];
+    for (wanted, what, mesh_of, alpha, kind) in hull_sets {
+        if wanted {
+            let sets = volumes
+                .iter()
+                .map(|v| hull_set(v, what, mesh_of, alpha, kind));
+            scene.parts.extend(sets);
+        }
     }
     Ok(scene)
 }
@@ -144,9 +156,9 @@ fn tube_parts(volumes: &[PartVolume], options: &VolumeOptions) -> Result<Vec<Par
 fn hull_set(
     v: &PartVolume,
     what: &str,
-    mesh_of: impl Fn(&OrientationHull) -> &Mesh,
+    mesh_of: fn(&OrientationHull) -> &Mesh,
     alpha: f32,
-    kind: impl Fn(String) -> PartKind,
+    kind: fn(String) -> PartKind,
 ) -> Part {
     let mut m = Mesh::default();
     for h in &v.hulls {
