@@ -38,11 +38,11 @@ fn spheres200() -> Scene {
     let mut c = Point3::origin();
     let mut parts = Vec::new();
     for i in 0..200 {
-        parts.push(Part {
-            name: format!("sphere {i}"),
-            mesh: shapes::uv_sphere(c.into(), 1.0, 16, 32),
-            color: [i as f32 / 200.0, 0.5, 0.5, 1.0],
-        });
+        parts.push(Part::new(
+            format!("sphere {i}"),
+            shapes::uv_sphere(c.into(), 1.0, 16, 32),
+            [i as f32 / 200.0, 0.5, 0.5, 1.0],
+        ));
         let z: f64 = 2.0 * rnd() - 1.0;
         let ph = 2.0 * PI * rnd();
         let s = (1.0 - z * z).sqrt();

@@ -13,7 +13,7 @@ use super::preview::write_beside;
 use super::progress::spinner;
 use mosculp::body::BodyOptions;
 use mosculp::export::{ensure_not_input, write_glb, write_stl, GlbMetadata};
-use mosculp::mesh::{Mesh, Scene};
+use mosculp::mesh::{Mesh, Scene, Smoothing};
 use mosculp::motion::{parse_parts, Motion};
 use mosculp::sculpt::{sculpt_with, ColorMode, SculptOptions, Sculpture, Style};
 use mosculp::units::{m_to_mm, mm_to_m};
@@ -40,7 +40,7 @@ pub fn sculpt_options(args: &SculptureArgs, defaults: SculptOptions) -> Result<S
             ..BodyOptions::default()
         },
         ribbon_thickness: mm(args.thickness),
-        smoothing: args.smooth.unwrap_or(defaults.smoothing),
+        smoothing: args.smooth.map_or(defaults.smoothing, Smoothing::taubin),
         ..defaults
     })
 }

@@ -638,11 +638,7 @@ mod tests {
     use crate::mesh::{check_solid_invariants, Part};
 
     fn part(name: &str, mesh: Mesh) -> Part {
-        Part {
-            name: name.into(),
-            mesh,
-            color: [0.2, 0.4, 0.6, 1.0],
-        }
+        Part::new(name, mesh, [0.2, 0.4, 0.6, 1.0])
     }
 
     /// Every stage runs its invariant check here (the crate's unit tests turn them on): a

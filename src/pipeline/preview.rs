@@ -37,11 +37,7 @@ pub fn print_preview_scene(mesh_mm: &Mesh) -> Scene {
     let mut mesh = mesh_mm.clone();
     mesh.scale(1.0 / MM_PER_M);
     Scene {
-        parts: vec![Part {
-            name: "print".to_owned(),
-            mesh,
-            color: DEFAULT_PART_COLOR,
-        }],
+        parts: vec![Part::new("print", mesh, DEFAULT_PART_COLOR)],
     }
 }
 

@@ -11,7 +11,7 @@
 use crate::fab::{
     min_life_radius, prepare_with, wall_life_length, PrepareOptions, PrintJob, Profile,
 };
-use crate::mesh::Scene;
+use crate::mesh::{Scene, Smoothing};
 use crate::motion::Motion;
 use crate::sculpt::{sculpt_with, sculpture_bounds, SculptOptions, Sculpture};
 
@@ -20,7 +20,7 @@ use super::PipelineError;
 /// How a motion is made into a print job.
 #[derive(Clone, Debug)]
 pub struct PrintOptions {
-    /// The sculpture. Default: [`SculptOptions::default`] but unsmoothed (smoothing 0; see the
+    /// The sculpture. Default: [`SculptOptions::default`] but unsmoothed ([`Smoothing::None`]; see the
     /// module doc). Its `min_radius` is raised to the printer's and its `closing_radius` set
     /// by [`sculpt_for_print`].
     pub sculpture: SculptOptions,
@@ -35,7 +35,7 @@ impl Default for PrintOptions {
     fn default() -> Self {
         PrintOptions {
             sculpture: SculptOptions {
-                smoothing: 0,
+                smoothing: Smoothing::None,
                 ..SculptOptions::default()
             },
             prepare: PrepareOptions::default(),

@@ -25,8 +25,9 @@ pub use primitive::{closest_point_on_triangle, PreparedCone, Primitive, ThickTri
 pub use time_samples::{sample_poses, TimeSample};
 
 use crate::body::{back_contour, view_direction, BodyModel};
-use crate::mesh::{taubin_smooth, Mesh, Part, Scene};
+use crate::mesh::{Mesh, Part, PartKind, PartRole, Scene, Smoothing};
 use crate::motion::{BodyPart, Motion, MotionError};
+use crate::units::{is_positive_finite, m_to_mm};
 
 /// Largest grid a sculpture may sample (about 2.4 GB of labelled samples).
 pub const MAX_GRID_SAMPLES: usize = 200_000_000;
@@ -155,11 +156,12 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
         ColorMode::Part => part_color(body.limbs[part as usize].bone.part as usize),
     };
     let mut scene = Scene::default();
-    let sculpture = labelled_mesh(&field, &colour_of, options.smoothing);
+    let sculpture = labelled_mesh(&field, &colour_of, &options.smoothing);
     scene.parts.push(Part {
         name: format!("sculpture ({})", parts_label(&options.parts)),
         mesh: sculpture,
         color: NEUTRAL,
+        role: PartRole::new(PartKind::Sculpture),
     });
 
     for (k, frame) in figure_frames(motion.frame_count(), options.figures)
@@ -180,12 +182,17 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
         let mut figure_field = new_field(&flo, &fhi, voxel, options.closing_radius)?;
         figure_field.add(&cones);
         close(&mut figure_field, options.closing_radius);
-        let mesh = labelled_mesh(&figure_field, &colour_of, options.smoothing);
+        let mesh = labelled_mesh(&figure_field, &colour_of, &options.smoothing);
         let color = time_color(relative(time));
         scene.parts.push(Part {
             name: format!("figure {} (frame {frame}, {time:.2} s)", k + 1),
             mesh,
             color,
+            role: PartRole::new(PartKind::Figure {
+                index: k,
+                frame,
+                time_s: time,
+            }),
         });
     }
     Ok(Sculpture {
@@ -242,7 +249,7 @@ fn validate(options: &SculptOptions) -> Result<(), SculptError> {
         return Err(SculptError::NoParts);
     }
     let positive = |name: &'static str, v: Option<f64>| match v {
-        Some(v) if !(v.is_finite() && v > 0.0) => Err(SculptError::BadOption {
+        Some(v) if !is_positive_finite(v) => Err(SculptError::BadOption {
             name,
             message: format!("must be a positive length, got {v}"),
         }),
@@ -294,7 +301,7 @@ fn new_field(
         .unwrap_or(usize::MAX);
     if samples > MAX_GRID_SAMPLES {
         return Err(SculptError::GridTooLarge {
-            voxel_mm: voxel * 1000.0,
+            voxel_mm: m_to_mm(voxel),
             samples,
             limit: MAX_GRID_SAMPLES,
         });
@@ -318,7 +325,7 @@ fn close(field: &mut LabelledField, radius: Option<f64>) {
 fn labelled_mesh(
     field: &LabelledField,
     colour_of: &dyn Fn(f32, u16) -> crate::mesh::Rgba,
-    smoothing: usize,
+    smoothing: &Smoothing,
 ) -> Mesh {
     let (surface, times, parts) = field.mesh();
     let mut mesh = surface.mesh;
@@ -329,9 +336,7 @@ fn labelled_mesh(
             .map(|(&t, &p)| colour_of(t, p))
             .collect(),
     );
-    if smoothing > 0 {
-        taubin_smooth(&mut mesh, smoothing, 0.5, -0.53);
-    }
+    smoothing.apply(&mut mesh);
     mesh
 }
 

@@ -188,38 +188,39 @@ pub fn closest_point_on_triangle(
 ) -> Point3<f64> {
     let ab = b - a;
     let ac = c - a;
-    let ap = p - a;
-    let d1 = ab.dot(&ap);
-    let d2 = ac.dot(&ap);
+    // Projections of the vector from a corner to `p` on the two edges from `a`.
+    let dots = |corner: &Point3<f64>| {
+        let v = p - corner;
+        (ab.dot(&v), ac.dot(&v))
+    };
+    // The point at `n / (n - m)` along the edge from `start` by `dir`, when `p` lies in that
+    // edge's region (`area <= 0`, `n >= 0`, `m <= 0`).
+    let on_edge = |area: f64, n: f64, m: f64, start: &Point3<f64>, dir: Vector3<f64>| {
+        (area <= 0.0 && n >= 0.0 && m <= 0.0).then(|| start + dir * (n / (n - m)))
+    };
+    let (d1, d2) = dots(a);
     if d1 <= 0.0 && d2 <= 0.0 {
         return *a;
     }
-    let bp = p - b;
-    let d3 = ab.dot(&bp);
-    let d4 = ac.dot(&bp);
+    let (d3, d4) = dots(b);
     if d3 >= 0.0 && d4 <= d3 {
         return *b;
     }
     let vc = d1 * d4 - d3 * d2;
-    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
-        let v = d1 / (d1 - d3);
-        return a + ab * v;
+    if let Some(q) = on_edge(vc, d1, d3, a, ab) {
+        return q;
     }
-    let cp = p - c;
-    let d5 = ab.dot(&cp);
-    let d6 = ac.dot(&cp);
+    let (d5, d6) = dots(c);
     if d6 >= 0.0 && d5 <= d6 {
         return *c;
     }
     let vb = d5 * d2 - d1 * d6;
-    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
-        let w = d2 / (d2 - d6);
-        return a + ac * w;
+    if let Some(q) = on_edge(vb, d2, d6, a, ac) {
+        return q;
     }
     let va = d3 * d6 - d5 * d4;
-    if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
-        let w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-        return b + (c - b) * w;
+    if let Some(q) = on_edge(va, d4 - d3, d6 - d5, b, c - b) {
+        return q;
     }
     let denom = 1.0 / (va + vb + vc);
     let v = vb * denom;

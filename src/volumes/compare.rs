@@ -21,14 +21,18 @@ use nalgebra::Point3;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::mesh::{Mesh, Part, Scene};
+use crate::mesh::{Mesh, Part, PartKind, PartRole, Scene};
 use crate::motion::Motion;
+use crate::units::m_to_mm;
 
 use super::capsule_field::segment_distance;
-use super::{
-    choose_keyposes, colours, part_label, place_set, stick_figure, tube, MotionVolumes,
-    VolumeError, VolumeOptions,
-};
+use super::colours;
+use super::error::VolumeError;
+use super::options::VolumeOptions;
+use super::placed_set::{choose_keyposes, place_set};
+use super::results::MotionVolumes;
+use super::scene_parts::part_label;
+use super::solids::{stick_figure, tube};
 
 /// Below this many metres outside, [`ComparisonReport`]'s `Display` calls a part inside:
 /// 0.005 m.
@@ -122,7 +126,7 @@ pub struct ComparisonReport {
 /// Formats metres as whole centimetres (or millimetres below 1 cm).
 fn length(m: f64) -> String {
     if m < 0.01 {
-        format!("{:.0} mm", m * 1000.0)
+        format!("{:.0} mm", m_to_mm(m))
     } else {
         format!("{:.0} cm", m * 100.0)
     }
@@ -288,7 +292,11 @@ pub fn compare(
                 let line = &set.tracks[ti].points[p];
                 let mut mesh = tube(line, options.tube_radius, options.tube_voxel, &name)?;
                 colour_by_deviation(&mut mesh, line, &distances[p][ti], radius, options);
-                Ok(Part::new(name, mesh, colours::part_color(parts[p], 1, 1.0)))
+                let role = PartRole::compared(PartKind::Tube {
+                    part: parts[p].slug().to_owned(),
+                    take: ti,
+                });
+                Ok(Part::new(name, mesh, colours::part_color(parts[p], 1, 1.0)).with_role(role))
             })
             .collect::<Result<_, VolumeError>>()?;
         scene.parts.extend(tubes);
@@ -301,8 +309,15 @@ pub fn compare(
             .map(|(k, c)| {
                 let name = format!("compared key {} primary take {}", k + 1, c.primary + 1);
                 let t = &set.tracks[c.primary];
-                stick_figure(t, t.keys[k], &opts, &name)
-                    .map(|m| Part::new(name, m, colours::pose_color(1, true)))
+                stick_figure(t, t.keys[k], &opts, &name).map(|m| {
+                    Part::new(name, m, colours::pose_color(1, true)).with_role(PartRole::compared(
+                        PartKind::Keypose {
+                            key: k,
+                            primary: true,
+                            take: c.primary,
+                        },
+                    ))
+                })
             })
             .collect::<Result<_, _>>()?;
         scene.parts.extend(figures);
