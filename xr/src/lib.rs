@@ -17,6 +17,7 @@
 //!   off-axis projection of each eye's own field of view and the panel as a billboard;
 //! - [`session`]: the OpenXR instance, actions and suggested bindings (Khronos simple
 //!   controller, Oculus Touch, Valve Index), the session state machine and frame loop;
+//! - [`error`]: [`XrError`], what can go wrong, shared by the session and the Vulkan side;
 //! - [`vulkan`]: `XR_KHR_vulkan_enable2`: wgpu on the Vulkan device the runtime asks for,
 //!   swapchain images as wgpu textures.
 //!
@@ -25,6 +26,7 @@
 #![warn(missing_docs)]
 
 pub mod convert;
+pub mod error;
 pub mod eyes;
 pub mod interaction;
 pub mod panel;

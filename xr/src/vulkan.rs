@@ -11,7 +11,7 @@ use mosculp::render::{Renderer, RgbaImage};
 use openxr as xr;
 use wgpu::hal;
 
-use crate::session::XrError;
+use crate::error::XrError;
 
 fn failed(what: &str, detail: impl std::fmt::Display) -> XrError {
     XrError::Vulkan(format!("{what}: {detail}"))
