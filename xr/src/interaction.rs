@@ -403,6 +403,13 @@ mod tests {
         }
     }
 
+    /// A tabletop viewer of [`scene`], its starting model transform and no input.
+    fn tabletop() -> (Viewer, Similarity3<f64>, FrameInput) {
+        let v = Viewer::new(&scene(), ScaleMode::TABLETOP);
+        let m0 = v.model;
+        (v, m0, FrameInput::default())
+    }
+
     fn close(a: &Similarity3<f64>, b: &Similarity3<f64>) -> bool {
         (a.to_homogeneous() - b.to_homogeneous()).abs().max() < 1e-9
     }
@@ -422,10 +429,7 @@ mod tests {
 
     #[test]
     fn one_hand_grab_moves_the_sculpture_with_the_hand() {
-        let s = scene();
-        let mut v = Viewer::new(&s, ScaleMode::TABLETOP);
-        let m0 = v.model;
-        let mut input = FrameInput::default();
+        let (mut v, m0, mut input) = tabletop();
         input.hands[1] = hand(0.2, 0.5, 1.0, 0.0, false);
         v.update(&input);
         assert!(close(&v.model, &m0), "no grab, no motion");
@@ -455,10 +459,7 @@ mod tests {
 
     #[test]
     fn two_hands_scale_about_their_midpoint() {
-        let s = scene();
-        let mut v = Viewer::new(&s, ScaleMode::TABLETOP);
-        let m0 = v.model;
-        let mut input = FrameInput::default();
+        let (mut v, m0, mut input) = tabletop();
         input.hands[0] = hand(-0.1, 0.6, 1.0, 0.0, true);
         input.hands[1] = hand(0.1, 0.6, 1.0, 0.0, true);
         v.update(&input);

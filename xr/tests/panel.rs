@@ -11,15 +11,10 @@ use mosculp::render::RgbaImage;
 use mosculp_xr::eyes::{eye_camera, EyeView};
 use nalgebra::{Isometry3, Matrix4, Point3, Similarity3, Translation3, UnitQuaternion, Vector3};
 
-/// Head looking 40 degrees down at the table; the left controller held low on the left,
-/// in view; eyes drawn at frames 10 and 20 (and perhaps 0).
-const POSES: &str = "\
-profile /interaction_profiles/oculus/touch_controller
-frames 30
-at 0 /user/head 0 1.6 0  -0.34202014 0 0 0.93969262
-at 0 /user/hand/right/input/grip/pose 0.2 1.0 -0.4  0 0 0 1
-at 0 /user/hand/left/input/grip/pose -0.2 1.0 -0.4  0 0 0 1
-";
+/// The script's frames: head looking 40 degrees down at the table, the left controller
+/// held low on the left, in view ([`common::script`]); eyes drawn at frames 10 and 20 (and
+/// perhaps 0).
+const FRAMES: u32 = 30;
 
 /// Pressing and releasing left Y before frame 10 hides the panel.
 const HIDE: &str = "\
@@ -113,9 +108,9 @@ fn text_pixels(image: &RgbaImage, (x0, y0, x1, y1): (u32, u32, u32, u32)) -> usi
 fn panel_text_shows_in_the_headset_and_the_panel_button_hides_it() {
     let Some(h) = common::harness() else { return };
     let shown_dir = tempfile::tempdir().unwrap();
-    let (shown, shown_eye) = run(&h, shown_dir.path(), POSES);
+    let (shown, shown_eye) = run(&h, shown_dir.path(), &common::script(FRAMES, ""));
     let hidden_dir = tempfile::tempdir().unwrap();
-    let (hidden, hidden_eye) = run(&h, hidden_dir.path(), &format!("{POSES}{HIDE}"));
+    let (hidden, hidden_eye) = run(&h, hidden_dir.path(), &common::script(FRAMES, HIDE));
 
     // Shown: the panel's lines were drawn, its picture made once (the lines never changed).
     assert_eq!(shown["panel_pictures"], 1, "{shown}");

@@ -15,12 +15,8 @@ use nalgebra::{Isometry3, Matrix4, Similarity3, Translation3, UnitQuaternion, Ve
 /// away (no effect); A at 120 hides the selected group (volumes); thumbstick right at 150
 /// steps to key 1; both hands grab at frame 170 and move apart from 40 cm to 60 cm by 180
 /// (scale 1.5 about their midpoint), letting go at 190.
-const SCRIPT: &str = "\
-profile /interaction_profiles/oculus/touch_controller
-frames 300
-at 0 /user/head 0 1.6 0  -0.34202014 0 0 0.93969262
-at 0 /user/hand/right/input/grip/pose 0.2 1.0 -0.4  0 0 0 1
-at 0 /user/hand/left/input/grip/pose -0.2 1.0 -0.4  0 0 0 1
+/// (The start, frame 0, is [`common::script`]'s.)
+const INPUT: &str = "\
 at 50 /user/hand/right/input/squeeze/value 1
 at 60 /user/hand/right/input/grip/pose 0.3 1.1 -0.4  0 0.38268343 0 0.92387953
 at 80 /user/hand/right/input/squeeze/value 0
@@ -61,15 +57,25 @@ fn scripted_vulkan_session_draws_into_swapchains() {
 fn scripted_session(graphics: &str) {
     let Some(h) = common::harness() else { return };
     let dir = tempfile::tempdir().unwrap();
-    let glb = dir.path().join("volumes.glb");
+    let s = run_scripted(&h, dir.path(), graphics);
+    check_states(&s, graphics);
+    let got = check_model(&s);
+    check_toggles(&s);
+    check_eyes(&s, dir.path(), got);
+}
+
+/// Runs the viewer on [`INPUT`] in `dir`; the layer must have been loaded and said
+/// nothing; returns the summary.
+fn run_scripted(h: &common::Harness, dir: &std::path::Path, graphics: &str) -> serde_json::Value {
+    let glb = dir.join("volumes.glb");
     let meta = GlbMetadata {
         title: "test volumes".into(),
         ..Default::default()
     };
     write_glb(&common::volumes_scene(), &glb, &meta).unwrap();
     let out = h.run(
-        dir.path(),
-        SCRIPT,
+        dir,
+        &common::script(300, INPUT),
         &[
             "volumes.glb",
             "--render-every",
@@ -92,9 +98,11 @@ fn scripted_session(graphics: &str) {
         out.stderr
     );
     out.assert_no_validation_errors();
-    let s = out.summary.expect("summary written");
+    out.summary.expect("summary written")
+}
 
-    // Session states, in order, ending through STOPPING.
+/// Session states, in order, ending through STOPPING; frames, graphics and profile.
+fn check_states(s: &serde_json::Value, graphics: &str) {
     assert_eq!(
         strings(&s["states"]),
         [
@@ -117,7 +125,10 @@ fn scripted_session(graphics: &str) {
         s["profile"],
         "/interaction_profiles/oculus/touch_controller"
     );
+}
 
+/// The model transform at the end: the grab, then the two-hand scale; returns it.
+fn check_model(s: &serde_json::Value) -> Matrix4<f64> {
     // The grab: M = H1 * H0^-1 * M0 in Z-up stage coordinates, where OpenXR (x, y, z) is
     // (x, -z, y) here and 45 degrees about OpenXR's +Y is 45 degrees about +Z.
     let m0 = matrix(&s["initial_model"]);
@@ -139,8 +150,11 @@ fn scripted_session(graphics: &str) {
         "final model\n{got}\nexpected\n{expected}"
     );
     assert!((got - m0).abs().max() > 0.05, "the grab moved nothing");
+    got
+}
 
-    // Toggling hid the volumes; the thumbstick stepped to key 1.
+/// Toggling hid the volumes; the thumbstick stepped to key 1; the panel says so.
+fn check_toggles(s: &serde_json::Value) {
     let events = strings(&s["events"]);
     for e in [
         "grab right",
@@ -165,14 +179,16 @@ fn scripted_session(graphics: &str) {
     let panel = strings(&s["panel"]);
     assert_eq!(panel[0], "test volumes");
     assert!(panel.contains(&"> volumes: hidden".to_owned()), "{panel:?}");
+}
 
-    // Eyes were drawn through mosculp::render; the last left eye matches an offscreen
-    // render of the same view, and the two eyes differ (stereo).
+/// Eyes were drawn through mosculp::render; the last left eye matches an offscreen render
+/// of the same view (model `got`), and the two eyes differ (stereo).
+fn check_eyes(s: &serde_json::Value, dir: &std::path::Path, got: Matrix4<f64>) {
     assert_eq!(s["rendered_frames"], 2);
-    let left = image::open(dir.path().join("eyes/last-left.png"))
+    let left = image::open(dir.join("eyes/last-left.png"))
         .unwrap()
         .to_rgba8();
-    let right = image::open(dir.path().join("eyes/last-right.png"))
+    let right = image::open(dir.join("eyes/last-right.png"))
         .unwrap()
         .to_rgba8();
     assert_ne!(left, right);
@@ -241,58 +257,60 @@ fn runs_without_the_layer_too() {
     assert_eq!(s["ended_cleanly"], true);
 }
 
+/// Runs the viewer on [`common::volumes_scene`], written to `dir`, in the environment
+/// `setup` gives it.
+fn run_on_scene(
+    dir: &std::path::Path,
+    setup: impl FnOnce(&mut std::process::Command),
+) -> std::process::Output {
+    let glb = dir.join("s.glb");
+    write_glb(&common::volumes_scene(), &glb, &GlbMetadata::default()).unwrap();
+    let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_mosculp-xr"));
+    cmd.arg(&glb);
+    setup(&mut cmd);
+    cmd.output().unwrap()
+}
+
 #[test]
 fn no_runtime_says_which_variable_and_runtimes() {
     if !common::loader_present() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
-    let glb = dir.path().join("s.glb");
-    write_glb(&common::volumes_scene(), &glb, &GlbMetadata::default()).unwrap();
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_mosculp-xr"))
-        .arg(&glb)
-        .env("XR_RUNTIME_JSON", dir.path().join("missing.json"))
-        .env("XDG_CONFIG_DIRS", dir.path())
-        .env("XDG_CONFIG_HOME", dir.path())
-        .env_remove("XR_ENABLE_API_LAYERS")
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(3), "{err}");
-    for word in [
-        "no OpenXR runtime",
-        "XR_RUNTIME_JSON",
-        "Monado",
-        "SteamVR",
-        "Meta",
-    ] {
-        assert!(err.contains(word), "{word:?} missing from {err}");
-    }
-    assert!(!err.contains("panicked"), "{err}");
+    let out = run_on_scene(dir.path(), |cmd| {
+        cmd.env("XR_RUNTIME_JSON", dir.path().join("missing.json"))
+            .env("XDG_CONFIG_DIRS", dir.path())
+            .env("XDG_CONFIG_HOME", dir.path())
+            .env_remove("XR_ENABLE_API_LAYERS");
+    });
+    common::assert_clear_error(
+        &out,
+        &[
+            "no OpenXR runtime",
+            "XR_RUNTIME_JSON",
+            "Monado",
+            "SteamVR",
+            "Meta",
+        ],
+    );
 }
 
 #[test]
 fn no_loader_says_what_to_install() {
     let dir = tempfile::tempdir().unwrap();
-    let glb = dir.path().join("s.glb");
-    write_glb(&common::volumes_scene(), &glb, &GlbMetadata::default()).unwrap();
     let missing = dir.path().join("libopenxr_loader.so.1");
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_mosculp-xr"))
-        .arg(&glb)
-        .env("MOSCULP_XR_LOADER", &missing)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(3), "{err}");
-    for word in [
-        "OpenXR loader",
-        missing.to_str().unwrap(),
-        "libopenxr-loader1",
-        "MOSCULP_XR_LOADER",
-    ] {
-        assert!(err.contains(word), "{word:?} missing from {err}");
-    }
-    assert!(!err.contains("panicked"), "{err}");
+    let out = run_on_scene(dir.path(), |cmd| {
+        cmd.env("MOSCULP_XR_LOADER", &missing);
+    });
+    common::assert_clear_error(
+        &out,
+        &[
+            "OpenXR loader",
+            missing.to_str().unwrap(),
+            "libopenxr-loader1",
+            "MOSCULP_XR_LOADER",
+        ],
+    );
 }
 
 #[test]

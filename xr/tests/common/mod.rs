@@ -11,7 +11,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use mosculp::mesh::{Mesh, Part, Scene};
+use mosculp::mesh::{Mesh, Part, Rgba, Scene};
 use nalgebra::Point3;
 
 /// Name of the Khronos validation layer.
@@ -237,32 +237,70 @@ pub fn cuboid(lo: [f64; 3], hi: [f64; 3]) -> Mesh {
     Mesh::new((0..8).map(p).collect(), triangles)
 }
 
+/// A part that is a box: name, lowest and highest corner (metres), colour.
+type PartBox = (&'static str, [f64; 3], [f64; 3], Rgba);
+
 /// A small comparison scene named like `mosculp volumes` names its parts.
 pub fn volumes_scene() -> Scene {
+    const KEY: Rgba = [0.2, 0.4, 0.9, 1.0];
+    const COMPARED: Rgba = [0.9, 0.8, 0.2, 1.0];
+    // name, lowest corner, highest corner, colour
+    let parts: [PartBox; 4] = [
+        (
+            "volume right hand",
+            [0.0, 0.0, 0.0],
+            [0.6, 0.4, 1.0],
+            [0.9, 0.3, 0.2, 0.45],
+        ),
+        (
+            "key 1 primary take 1",
+            [0.1, 0.1, 0.0],
+            [0.2, 0.2, 1.6],
+            KEY,
+        ),
+        (
+            "key 2 primary take 1",
+            [0.4, 0.1, 0.0],
+            [0.5, 0.2, 1.6],
+            KEY,
+        ),
+        (
+            "compared key 1 primary take 1",
+            [0.12, 0.25, 0.0],
+            [0.22, 0.35, 1.5],
+            COMPARED,
+        ),
+    ];
     Scene {
-        parts: vec![
-            Part::new(
-                "volume right hand",
-                cuboid([0.0, 0.0, 0.0], [0.6, 0.4, 1.0]),
-                [0.9, 0.3, 0.2, 0.45],
-            ),
-            Part::new(
-                "key 1 primary take 1",
-                cuboid([0.1, 0.1, 0.0], [0.2, 0.2, 1.6]),
-                [0.2, 0.4, 0.9, 1.0],
-            ),
-            Part::new(
-                "key 2 primary take 1",
-                cuboid([0.4, 0.1, 0.0], [0.5, 0.2, 1.6]),
-                [0.2, 0.4, 0.9, 1.0],
-            ),
-            Part::new(
-                "compared key 1 primary take 1",
-                cuboid([0.12, 0.25, 0.0], [0.22, 0.35, 1.5]),
-                [0.9, 0.8, 0.2, 1.0],
-            ),
-        ],
+        parts: parts
+            .into_iter()
+            .map(|(name, lo, hi, colour)| Part::new(name, cuboid(lo, hi), colour))
+            .collect(),
     }
+}
+
+/// A test-runtime script: Oculus Touch controllers, `frames` frames, the head looking 40
+/// degrees down at the table and both hands held in front of it at frame 0, then `lines`.
+pub fn script(frames: u32, lines: &str) -> String {
+    format!(
+        "profile /interaction_profiles/oculus/touch_controller\n\
+         frames {frames}\n\
+         at 0 /user/head 0 1.6 0  -0.34202014 0 0 0.93969262\n\
+         at 0 /user/hand/right/input/grip/pose 0.2 1.0 -0.4  0 0 0 1\n\
+         at 0 /user/hand/left/input/grip/pose -0.2 1.0 -0.4  0 0 0 1\n\
+         {lines}"
+    )
+}
+
+/// Asserts that a viewer run failed with exit code 3 and a message naming every one of
+/// `words`, without a panic.
+pub fn assert_clear_error(out: &std::process::Output, words: &[&str]) {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{err}");
+    for word in words {
+        assert!(err.contains(word), "{word:?} missing from {err}");
+    }
+    assert!(!err.contains("panicked"), "{err}");
 }
 
 /// The largest difference of one channel between two pictures of the same size.
