@@ -25,7 +25,19 @@ pub(super) struct Actions {
     pub(super) panel: xr::Action<bool>,
 }
 
+/// An action of `set` for the `subactions` (hands; none: either).
+fn action<T: xr::ActionTy>(
+    set: &xr::ActionSet,
+    name: &str,
+    label: &str,
+    subactions: &[xr::Path],
+) -> Result<xr::Action<T>, XrError> {
+    set.create_action(name, label, subactions)
+        .call("xrCreateAction")
+}
+
 impl Actions {
+    /// The viewer's action set and actions, with their bindings suggested.
     pub(super) fn new(instance: &xr::Instance) -> Result<Actions, XrError> {
         let set = instance
             .create_action_set("viewer", "Sculpture viewer", 0)
@@ -38,28 +50,15 @@ impl Actions {
                 .string_to_path("/user/hand/right")
                 .call("xrStringToPath")?,
         ];
+        let button = |name: &str, label: &str| action::<bool>(&set, name, label, &[]);
         let a = Actions {
-            grab: set
-                .create_action("grab", "Grab the sculpture", &hands)
-                .call("xrCreateAction")?,
-            pose: set
-                .create_action("hand_pose", "Hand pose", &hands)
-                .call("xrCreateAction")?,
-            stick: set
-                .create_action("step_keys", "Step through key timings", &hands)
-                .call("xrCreateAction")?,
-            toggle: set
-                .create_action("toggle_group", "Show or hide the part group", &[])
-                .call("xrCreateAction")?,
-            next_group: set
-                .create_action("next_group", "Select the next part group", &[])
-                .call("xrCreateAction")?,
-            switch_set: set
-                .create_action("switch_set", "Switch comparison sets", &[])
-                .call("xrCreateAction")?,
-            panel: set
-                .create_action("toggle_panel", "Show or hide the panel", &[])
-                .call("xrCreateAction")?,
+            grab: action(&set, "grab", "Grab the sculpture", &hands)?,
+            pose: action(&set, "hand_pose", "Hand pose", &hands)?,
+            stick: action(&set, "step_keys", "Step through key timings", &hands)?,
+            toggle: button("toggle_group", "Show or hide the part group")?,
+            next_group: button("next_group", "Select the next part group")?,
+            switch_set: button("switch_set", "Switch comparison sets")?,
+            panel: button("toggle_panel", "Show or hide the panel")?,
             hands,
             set,
         };
@@ -67,6 +66,7 @@ impl Actions {
         Ok(a)
     }
 
+    /// Suggests bindings for every one of [`PROFILES`].
     fn suggest(&self, instance: &xr::Instance) -> Result<(), XrError> {
         let p = |s: &str| instance.string_to_path(s).call("xrStringToPath");
         let both = |suffix: &str| -> Result<[xr::Path; 2], XrError> {

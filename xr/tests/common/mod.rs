@@ -83,15 +83,18 @@ pub fn harness() -> Option<Harness> {
     })
 }
 
-/// The test runtime cdylib beside the test binary (`target/<profile>/` or its `deps/`),
-/// built with cargo if it is not there yet.
+/// The test runtime cdylib beside the test binary (its `deps/`, where `cargo test` has just
+/// built it, else `target/<profile>/`, where `cargo build -p mosculp-xr-test-runtime` puts
+/// it), built with cargo if it is not there yet. `deps/` first: the copy in
+/// `target/<profile>/` is only refreshed by a build of the runtime package itself, so it
+/// can be older than the runtime's sources.
 pub fn runtime_library() -> PathBuf {
     let name = "libmosculp_xr_test_runtime.so";
     let exe = std::env::current_exe().expect("test binary path");
     let deps = exe.parent().expect("deps folder").to_path_buf();
     let profile = deps.parent().expect("profile folder").to_path_buf();
     let find = || {
-        [profile.join(name), deps.join(name)]
+        [deps.join(name), profile.join(name)]
             .into_iter()
             .find(|p| p.exists())
     };
