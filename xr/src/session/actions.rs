@@ -90,26 +90,24 @@ impl Actions {
                         None,
                     ],
                 ),
-                "/interaction_profiles/oculus/touch_controller" => (
-                    both("squeeze/value")?,
-                    Some(both("thumbstick")?),
-                    [
-                        Some(p("/user/hand/right/input/a/click")?),
-                        Some(p("/user/hand/right/input/b/click")?),
-                        Some(p("/user/hand/left/input/x/click")?),
-                        Some(p("/user/hand/left/input/y/click")?),
-                    ],
-                ),
-                _ => (
-                    both("squeeze/value")?,
-                    Some(both("thumbstick")?),
-                    [
-                        Some(p("/user/hand/right/input/a/click")?),
-                        Some(p("/user/hand/right/input/b/click")?),
-                        Some(p("/user/hand/left/input/a/click")?),
-                        Some(p("/user/hand/left/input/b/click")?),
-                    ],
-                ),
+                _ => {
+                    // Oculus Touch has X and Y on the left controller, Valve Index A and B.
+                    let (first, second) = if profile == PROFILES[1] {
+                        ("x", "y")
+                    } else {
+                        ("a", "b")
+                    };
+                    (
+                        both("squeeze/value")?,
+                        Some(both("thumbstick")?),
+                        [
+                            Some(p("/user/hand/right/input/a/click")?),
+                            Some(p("/user/hand/right/input/b/click")?),
+                            Some(p(&format!("/user/hand/left/input/{first}/click"))?),
+                            Some(p(&format!("/user/hand/left/input/{second}/click"))?),
+                        ],
+                    )
+                }
             };
             for h in 0..2 {
                 b.push(xr::Binding::new(&self.pose, pose[h]));
