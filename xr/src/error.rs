@@ -1,5 +1,5 @@
-//! What can go wrong in the viewer, shared by the OpenXR session ([`crate::session`]) and
-//! the Vulkan side ([`crate::vulkan`]); on its own so that neither has to import the other
+//! What can go wrong in the viewer, shared by the OpenXR session (`session`) and
+//! the Vulkan side (`vulkan`); on its own so that neither has to import the other
 //! for it.
 
 use std::path::PathBuf;

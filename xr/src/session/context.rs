@@ -1,4 +1,4 @@
-//! What a session needs from the instance, gathered once by [`super::start`].
+//! What a session needs from the instance, gathered once when a session starts.
 
 use openxr as xr;
 
