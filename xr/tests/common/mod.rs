@@ -83,15 +83,18 @@ pub fn harness() -> Option<Harness> {
     })
 }
 
-/// The test runtime cdylib beside the test binary (`target/<profile>/` or its `deps/`),
-/// built with cargo if it is not there yet.
+/// The test runtime cdylib beside the test binary (its `deps/`, where `cargo test` has just
+/// built it, else `target/<profile>/`, where `cargo build -p mosculp-xr-test-runtime` puts
+/// it), built with cargo if it is not there yet. `deps/` first: the copy in
+/// `target/<profile>/` is only refreshed by a build of the runtime package itself, so it
+/// can be older than the runtime's sources.
 pub fn runtime_library() -> PathBuf {
     let name = "libmosculp_xr_test_runtime.so";
     let exe = std::env::current_exe().expect("test binary path");
     let deps = exe.parent().expect("deps folder").to_path_buf();
     let profile = deps.parent().expect("profile folder").to_path_buf();
     let find = || {
-        [profile.join(name), deps.join(name)]
+        [deps.join(name), profile.join(name)]
             .into_iter()
             .find(|p| p.exists())
     };
@@ -275,6 +278,30 @@ pub fn volumes_scene() -> Scene {
             .with_role(PartRole::compared(keypose(0))),
         ],
     }
+}
+
+/// A test-runtime script: Oculus Touch controllers, `frames` frames, the head looking 40
+/// degrees down at the table and both hands held in front of it at frame 0, then `lines`.
+pub fn script(frames: u32, lines: &str) -> String {
+    format!(
+        "profile /interaction_profiles/oculus/touch_controller\n\
+         frames {frames}\n\
+         at 0 /user/head 0 1.6 0  -0.34202014 0 0 0.93969262\n\
+         at 0 /user/hand/right/input/grip/pose 0.2 1.0 -0.4  0 0 0 1\n\
+         at 0 /user/hand/left/input/grip/pose -0.2 1.0 -0.4  0 0 0 1\n\
+         {lines}"
+    )
+}
+
+/// Asserts that a viewer run failed with exit code 3 and a message naming every one of
+/// `words`, without a panic.
+pub fn assert_clear_error(out: &std::process::Output, words: &[&str]) {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{err}");
+    for word in words {
+        assert!(err.contains(word), "{word:?} missing from {err}");
+    }
+    assert!(!err.contains("panicked"), "{err}");
 }
 
 /// The largest difference of one channel between two pictures of the same size.
