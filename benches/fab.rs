@@ -10,14 +10,10 @@
 //! Debian's `assimp-testmodels` (`/usr/share/assimp/models/BVH/01_01.bvh`); without it that
 //! bench is skipped with a notice.
 
-#[path = "../tests/common/shapes.rs"]
-#[allow(dead_code)]
-mod shapes;
-
 use criterion::{criterion_group, criterion_main, Criterion};
 use mosculp::export::{write_3mf, ThreeMfMetadata};
 use mosculp::fab::{prepare, union_parts, Profile};
-use mosculp::mesh::{Part, Scene};
+use mosculp::mesh::{shapes, Part, Scene};
 use mosculp::pipeline::{print_motion, PrintOptions};
 use nalgebra::{Point3, Vector3};
 use std::f64::consts::PI;

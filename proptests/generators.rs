@@ -125,7 +125,7 @@ pub struct PrintScene {
 impl PrintScene {
     /// The scene in metres: low-poly meshes (spheres and capsules of 6 bands x 8 sides).
     pub fn scene(&self) -> mosculp::mesh::Scene {
-        use crate::common::shapes::{box_mesh, capsule, uv_sphere};
+        use mosculp::mesh::shapes::{box_mesh, capsule, uv_sphere};
         use nalgebra::{Rotation3, Vector3};
         let parts = self
             .prims

@@ -12,7 +12,7 @@ mod common;
 use std::process::Command;
 
 use common::clients::{available, clients_dir, python, run_json};
-use common::shapes::coloured_cube;
+use mosculp::mesh::shapes::coloured_cube;
 
 use mosculp::export::{write_3mf, write_glb, GlbMetadata, ThreeMfMetadata};
 use mosculp::mesh::{Mesh, Part, Scene, Solid, SolidMm};
@@ -20,7 +20,7 @@ use nalgebra::Vector3;
 
 /// The unit tetrahedron at a tenth of its size, moved 0.2 along x.
 fn small_tetra() -> Mesh {
-    let mut t = common::shapes::tetra();
+    let mut t = mosculp::mesh::shapes::tetra();
     t.scale(0.1);
     t.translate(Vector3::new(0.2, 0.0, 0.0));
     t

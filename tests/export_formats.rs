@@ -6,7 +6,7 @@
 mod common;
 
 use common::facts::signed_volume as volume;
-use common::shapes::{coloured_cube, cuboid, tetra};
+use mosculp::mesh::shapes::{coloured_cube, cuboid, tetra};
 use std::fs;
 use std::io::Write;
 use std::path::Path;

@@ -8,8 +8,8 @@
 mod common;
 
 use common::facts::{components, signed_volume, winding_number};
-use common::shapes::{box_mesh, cylinder, uv_sphere};
 use mosculp::fab::{prepare_with, union_parts, Base, PrepareError, PrepareOptions, Profile};
+use mosculp::mesh::shapes::{box_mesh, cylinder, uv_sphere};
 use mosculp::mesh::{Mesh, Part, Scene};
 use nalgebra::{Point3, Vector3};
 use std::f64::consts::PI;

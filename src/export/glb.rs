@@ -699,7 +699,7 @@ mod tests {
     #[test]
     fn roles_and_title_read_back() {
         use crate::mesh::{PartKind, PartSet};
-        let tri = |z: f64| crate::mesh::test_shapes::box_mesh([0.0, 0.0, z], [1.0, 1.0, z + 0.5]);
+        let tri = |z: f64| crate::mesh::shapes::box_mesh([0.0, 0.0, z], [1.0, 1.0, z + 0.5]);
         let keypose = PartRole::compared(PartKind::Keypose {
             key: 1,
             primary: false,

@@ -403,7 +403,7 @@ impl Welder {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh::test_shapes::tetra;
+    use crate::mesh::shapes::tetra;
 
     fn p() -> &'static Path {
         Path::new("m.stl")

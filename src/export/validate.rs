@@ -44,7 +44,7 @@ pub(crate) fn check_f32_range(mesh: &Mesh, path: &Path, what: &str) -> Result<()
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh::test_shapes::tetra;
+    use crate::mesh::shapes::tetra;
 
     #[test]
     fn tetrahedron_passes_and_its_defects_fail() {

@@ -370,7 +370,7 @@ impl fmt::Display for PrintReport {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh::test_shapes::box_mesh;
+    use crate::mesh::shapes::box_mesh;
 
     fn j750() -> Profile {
         Profile::builtin("j750").unwrap()

@@ -232,7 +232,7 @@ pub(crate) fn struts(comps: &[Component], diameter: f64) -> (Vec<Manifold>, Vec<
 mod tests {
     use super::*;
     use crate::fab::manifold_io::import_strict;
-    use crate::mesh::test_shapes::uv_sphere;
+    use crate::mesh::shapes::uv_sphere;
 
     #[test]
     fn a_strut_is_a_cylinder_at_least_its_diameter_thick() {

@@ -90,7 +90,7 @@ pub(crate) fn drop_cavities_and_slivers(mesh: Mesh, min_shell_volume: f64) -> (M
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh::test_shapes::box_mesh;
+    use crate::mesh::shapes::box_mesh;
 
     /// A 4 mm cube with a 2 mm cavity (an inward copy of a smaller cube) and a flat sliver.
     fn cube_with_cavity_and_sliver() -> Mesh {

@@ -173,7 +173,7 @@ pub(crate) fn signed_volume(m: &Manifold) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh::test_shapes::box_mesh;
+    use crate::mesh::shapes::box_mesh;
 
     /// A coloured primitive united with an imported coloured mesh keeps both colours, opaque
     /// (the engine's property count once read as xyz + xyzrgba gave alphas of 0.01).

@@ -208,7 +208,7 @@ mod tests {
 
     fn solid(boxes: &[([f64; 3], [f64; 3])]) -> Manifold {
         use crate::fab::manifold_io::import_strict;
-        use crate::mesh::test_shapes::box_mesh;
+        use crate::mesh::shapes::box_mesh;
         crate::fab::union_parts::union_all(
             boxes
                 .iter()

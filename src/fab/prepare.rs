@@ -634,7 +634,7 @@ fn boxes_of(solids: &[Manifold]) -> Vec<BoxMm> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh::test_shapes::box_mesh;
+    use crate::mesh::shapes::box_mesh;
     use crate::mesh::{check_solid_invariants, Part};
 
     fn part(name: &str, mesh: Mesh) -> Part {

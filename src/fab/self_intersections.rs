@@ -162,7 +162,7 @@ mod tests {
 
     #[test]
     fn two_overlapping_boxes_cross_where_their_faces_meet() {
-        use crate::mesh::test_shapes::box_mesh;
+        use crate::mesh::shapes::box_mesh;
         let a = box_mesh([0.0; 3], [2.0; 3]);
         let b = box_mesh([1.0, 0.5, 0.5], [3.0, 1.5, 1.5]);
         let mut m = a.clone();
@@ -182,7 +182,7 @@ mod tests {
 
     #[test]
     fn slabs_find_the_pairs_that_every_pair_tested_finds() {
-        use crate::mesh::test_shapes::uv_sphere;
+        use crate::mesh::shapes::uv_sphere;
         // Two overlapping spheres: their surfaces cross along a circle.
         let mut m = uv_sphere([0.0; 3], 1.0, 12, 16);
         let b = uv_sphere([1.2, 0.3, 0.1], 1.0, 12, 16);

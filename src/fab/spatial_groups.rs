@@ -129,7 +129,7 @@ impl SlabTriMesh {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh::test_shapes::uv_sphere;
+    use crate::mesh::shapes::uv_sphere;
 
     #[test]
     fn every_triangle_is_in_one_slab_and_slabs_follow_the_long_axis() {

@@ -426,7 +426,7 @@ mod sheet_tests {
     use super::*;
     use crate::fab::manifold_io::{import_strict, to_mesh};
     use crate::fab::wall_thickness::{summarise, thickness_map};
-    use crate::mesh::test_shapes::box_mesh;
+    use crate::mesh::shapes::box_mesh;
 
     #[test]
     fn a_thin_sheet_is_grown_to_the_target_and_thick_parts_are_kept() {

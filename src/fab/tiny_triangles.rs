@@ -201,7 +201,7 @@ pub(crate) fn collapse_tiny_triangles(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh::test_shapes::box_mesh;
+    use crate::mesh::shapes::box_mesh;
     use nalgebra::Point3;
 
     #[test]

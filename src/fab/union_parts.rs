@@ -263,7 +263,7 @@ pub fn union_parts(parts: &[Part]) -> Result<Solid, PrepareError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh::test_shapes::{box_mesh, uv_sphere};
+    use crate::mesh::shapes::{box_mesh, uv_sphere};
 
     fn part(mesh: Mesh) -> Part {
         Part {

@@ -479,7 +479,7 @@ fn thickness_map_where(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh::test_shapes::{box_mesh, cylinder};
+    use crate::mesh::shapes::{box_mesh, cylinder};
 
     #[test]
     fn a_slab_measures_its_thickness_at_every_face() {

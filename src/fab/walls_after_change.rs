@@ -112,7 +112,7 @@ pub(crate) fn changed_triangles(before: &Mesh, after: &Mesh) -> Vec<(Point3<f64>
 mod tests {
     use super::*;
     use crate::fab::wall_thickness::{summarise, thickness_map};
-    use crate::mesh::test_shapes::box_mesh;
+    use crate::mesh::shapes::box_mesh;
 
     #[test]
     fn an_unchanged_mesh_has_no_changed_triangles_in_any_order() {

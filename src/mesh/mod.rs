@@ -36,10 +36,9 @@ mod marching_cubes;
 mod marching_cubes_table;
 mod metrics;
 mod part_role;
+pub mod shapes;
 mod smooth;
 mod solid;
-#[cfg(test)]
-pub(crate) mod test_shapes;
 mod topology;
 mod transform;
 mod weld;

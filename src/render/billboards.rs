@@ -210,7 +210,7 @@ mod tests {
         let scene = crate::mesh::Scene {
             parts: vec![crate::mesh::Part::new(
                 "cube",
-                crate::mesh::test_shapes::box_mesh([0.0; 3], [1.0; 3]),
+                crate::mesh::shapes::box_mesh([0.0; 3], [1.0; 3]),
                 [0.2, 0.6, 0.3, 1.0],
             )],
         };

@@ -134,7 +134,7 @@ fn vertex_normals(mesh: &Mesh) -> Vec<Vector3<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh::test_shapes::tetra;
+    use crate::mesh::shapes::tetra;
     use crate::mesh::Part;
 
     fn scene(mesh: Mesh) -> Scene {

@@ -10,7 +10,9 @@
 //! - [`bvh`]: the BVH fixtures and the CMU clips (skipped, or failed under
 //!   `MOSCULP_REQUIRE_CLIENTS=1`, when missing).
 //! - [`engine`]: meshes into and out of the boolean engine (manifold-rust).
-//! - [`shapes`]: small closed meshes (cuboid, coloured cube, tetrahedron, sphere, capsule).
+//!
+//! Small closed meshes (cuboid, coloured cube, tetrahedron, sphere, capsule, cylinder) are the
+//! crate's own `mosculp::mesh::shapes`, shared with the unit tests and benches.
 //!
 //! Each test binary uses a part of this, hence `allow(dead_code)`.
 #![allow(dead_code)]
@@ -21,4 +23,3 @@ pub mod clients;
 pub mod corpus;
 pub mod engine;
 pub mod facts;
-pub mod shapes;

@@ -1,5 +1,7 @@
-//! Small closed test shapes, built here from closed forms (not by the crate), each a closed,
-//! outward, edge-manifold mesh with shared vertices.
+//! Small closed shapes from closed forms, each a closed, outward, edge-manifold mesh with
+//! shared vertices: fixtures for the tests of every stage (unit, integration, property
+//! tests and benches share this one library), and simple solids for callers (a strut, a
+//! marker ball). Their measures are known in closed form, so tests check against those.
 //!
 //! - [`cuboid`]: `[0,a] x [0,b] x [0,c]`, corner `i` at `(a*(i&1), b*(i>>1&1), c*(i>>2&1))`,
 //!   triangles in a fixed order (bottom, top, front, back, left, right; two each), so tests
@@ -9,12 +11,10 @@
 //! - [`uv_sphere`] and [`capsule`]: latitude-longitude tessellations (poles as single
 //!   vertices), low-poly enough for property tests.
 //! - [`cylinder`]: a closed cylinder along z (a rod).
-//!
-//! Self-contained (no other `common` module), so benches include it too.
 
 use std::f64::consts::PI;
 
-use mosculp::mesh::Mesh;
+use super::Mesh;
 use nalgebra::{Point3, Rotation3, Vector3};
 
 /// Axis-aligned box `[0,a] x [0,b] x [0,c]`: 8 shared corners, 12 outward triangles.
