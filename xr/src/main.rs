@@ -93,7 +93,7 @@ fn main() -> ExitCode {
 }
 
 fn run_cli(args: &Args) -> anyhow::Result<()> {
-    if !(args.table_size.is_finite() && args.table_size > 0.0) {
+    if !mosculp::units::is_positive_finite(args.table_size) {
         anyhow::bail!(
             "--table-size must be a positive number of metres, not {}",
             args.table_size

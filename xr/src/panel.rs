@@ -95,7 +95,7 @@ pub fn parse_report(json: &serde_json::Value) -> Option<Vec<PartDeviation>> {
 
 fn length(m: f64) -> String {
     if m < 0.01 {
-        format!("{:.0} mm", m * 1000.0)
+        format!("{:.0} mm", mosculp::units::m_to_mm(m))
     } else {
         format!("{:.0} cm", m * 100.0)
     }
