@@ -1,5 +1,7 @@
 //! Finding an adapter (a GPU, or Mesa's software rasteriser) and opening a device, headless.
 
+use wgpu::util::DeviceExt;
+
 use super::RenderError;
 
 /// An open device and its queue, with a description of the adapter for messages.
@@ -10,6 +12,48 @@ pub(crate) struct Gpu {
     pub adapter: String,
     /// Whether the adapter is a software rasteriser (llvmpipe/lavapipe).
     pub software: bool,
+}
+
+impl Gpu {
+    /// A 2D texture (or array of `size.2` layers) of one mip level, `size` in texels.
+    pub fn texture(
+        &self,
+        label: &str,
+        size: (u32, u32, u32),
+        samples: u32,
+        format: wgpu::TextureFormat,
+        usage: wgpu::TextureUsages,
+    ) -> wgpu::Texture {
+        self.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some(label),
+            size: wgpu::Extent3d {
+                width: size.0,
+                height: size.1,
+                depth_or_array_layers: size.2,
+            },
+            mip_level_count: 1,
+            sample_count: samples,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage,
+            view_formats: &[],
+        })
+    }
+
+    /// A buffer holding `data` (vertices, indices or uniforms, as `usage` says).
+    pub fn buffer<T: bytemuck::Pod>(
+        &self,
+        label: &str,
+        data: &[T],
+        usage: wgpu::BufferUsages,
+    ) -> wgpu::Buffer {
+        self.device
+            .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(label),
+                contents: bytemuck::cast_slice(data),
+                usage,
+            })
+    }
 }
 
 /// Opens a device on the best adapter found, with no window or display.

@@ -27,12 +27,19 @@
 //! `shaders/billboard.wgsl`), [`text_image`](mod@text_image) (text to a picture), `targets`
 //! (render targets kept between draws of one size).
 
+mod billboard_upload;
 mod billboards;
+mod bindings;
 pub mod camera;
+mod formats;
 mod gpu;
+mod gpu_scene;
 pub mod lighting;
 pub mod material;
 pub mod output;
+mod passes;
+mod pipeline_key;
+mod pipelines;
 mod prepared;
 mod renderer;
 mod scene_buffers;

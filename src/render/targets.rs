@@ -4,7 +4,10 @@
 //! tens of megabytes. A draw takes a matching set from the renderer's pool (or makes one)
 //! and gives it back when the picture is read; concurrent draws each get their own.
 
-use super::renderer::{Renderer, COLOR_FORMAT, DEPTH_FORMAT, REFLECTION_FORMAT};
+use std::sync::Mutex;
+
+use super::formats::{COLOR_FORMAT, DEPTH_FORMAT, REFLECTION_FORMAT};
+use super::gpu::Gpu;
 
 /// Sets kept per renderer; the oldest is dropped beyond this (each holds the shadow maps,
 /// three square depth layers of the shadow map size).
@@ -44,86 +47,82 @@ pub(crate) struct Targets {
     pub row_bytes: u32,
 }
 
-impl Renderer {
-    /// A set of targets for `key`: a kept one, else a new one.
-    pub(crate) fn take_targets(&self, key: TargetsKey) -> Targets {
-        let mut pool = self.targets.lock().unwrap_or_else(|e| e.into_inner());
-        match pool.iter().position(|t| t.key == key) {
-            Some(i) => pool.remove(i),
-            None => {
-                drop(pool);
-                self.make_targets(key)
-            }
+/// A set of targets for `key` from `pool`: a kept one, else a new one made on `gpu`.
+pub(crate) fn take(pool: &Mutex<Vec<Targets>>, gpu: &Gpu, key: TargetsKey) -> Targets {
+    let mut kept = pool.lock().unwrap_or_else(|e| e.into_inner());
+    match kept.iter().position(|t| t.key == key) {
+        Some(i) => kept.remove(i),
+        None => {
+            drop(kept);
+            make(gpu, key)
         }
     }
+}
 
-    /// Keeps a set for the next draw of its size.
-    pub(crate) fn keep_targets(&self, targets: Targets) {
-        let mut pool = self.targets.lock().unwrap_or_else(|e| e.into_inner());
-        pool.push(targets);
-        if pool.len() > KEPT_SETS {
-            pool.remove(0);
-        }
+/// Keeps a set in `pool` for the next draw of its size.
+pub(crate) fn keep(pool: &Mutex<Vec<Targets>>, targets: Targets) {
+    let mut kept = pool.lock().unwrap_or_else(|e| e.into_inner());
+    kept.push(targets);
+    if kept.len() > KEPT_SETS {
+        kept.remove(0);
     }
+}
 
-    fn make_targets(&self, key: TargetsKey) -> Targets {
-        let att = wgpu::TextureUsages::RENDER_ATTACHMENT;
-        let bind = wgpu::TextureUsages::TEXTURE_BINDING;
-        let (w, h) = key.size;
-        let s = key.shadow_size;
-        let shadow = self.texture("shadow maps", (s, s, 3), 1, DEPTH_FORMAT, att | bind);
-        let shadow_all = shadow.create_view(&wgpu::TextureViewDescriptor {
-            dimension: Some(wgpu::TextureViewDimension::D2Array),
+/// A new set of targets for `key`.
+fn make(gpu: &Gpu, key: TargetsKey) -> Targets {
+    let att = wgpu::TextureUsages::RENDER_ATTACHMENT;
+    let bind = wgpu::TextureUsages::TEXTURE_BINDING;
+    let (w, h) = key.size;
+    let s = key.shadow_size;
+    let shadow = gpu.texture("shadow maps", (s, s, 3), 1, DEPTH_FORMAT, att | bind);
+    let shadow_all = shadow.create_view(&wgpu::TextureViewDescriptor {
+        dimension: Some(wgpu::TextureViewDimension::D2Array),
+        ..Default::default()
+    });
+    let shadow_layers = std::array::from_fn(|i| {
+        shadow.create_view(&wgpu::TextureViewDescriptor {
+            dimension: Some(wgpu::TextureViewDimension::D2),
+            base_array_layer: i as u32,
+            array_layer_count: Some(1),
             ..Default::default()
-        });
-        let shadow_layers = std::array::from_fn(|i| {
-            shadow.create_view(&wgpu::TextureViewDescriptor {
-                dimension: Some(wgpu::TextureViewDimension::D2),
-                base_array_layer: i as u32,
-                array_layer_count: Some(1),
-                ..Default::default()
-            })
-        });
-        let (rw, rh) = key.reflection;
-        let view = |t: wgpu::Texture| t.create_view(&Default::default());
-        let reflection =
-            view(self.texture("reflection", (rw, rh, 1), 1, REFLECTION_FORMAT, att | bind));
-        let reflection_depth =
-            view(self.texture("reflection depth", (rw, rh, 1), 1, DEPTH_FORMAT, att));
-        let no_reflection =
-            view(self.texture("no reflection", (1, 1, 1), 1, REFLECTION_FORMAT, bind));
-        let resolved = self.texture(
-            "picture",
-            (w, h, 1),
-            1,
-            COLOR_FORMAT,
-            att | wgpu::TextureUsages::COPY_SRC,
-        );
-        let resolved_view = resolved.create_view(&Default::default());
-        let msaa_view = (key.samples > 1)
-            .then(|| view(self.texture("picture msaa", (w, h, 1), key.samples, COLOR_FORMAT, att)));
-        let depth = view(self.texture("depth", (w, h, 1), key.samples, DEPTH_FORMAT, att));
-        let row_bytes = (w * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
-            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let readback = self.gpu.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: row_bytes as u64 * h as u64,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        Targets {
-            key,
-            shadow_all,
-            shadow_layers,
-            reflection,
-            reflection_depth,
-            no_reflection,
-            resolved,
-            resolved_view,
-            msaa_view,
-            depth,
-            readback,
-            row_bytes,
-        }
+        })
+    });
+    let (rw, rh) = key.reflection;
+    let view = |t: wgpu::Texture| t.create_view(&Default::default());
+    let reflection = view(gpu.texture("reflection", (rw, rh, 1), 1, REFLECTION_FORMAT, att | bind));
+    let reflection_depth = view(gpu.texture("reflection depth", (rw, rh, 1), 1, DEPTH_FORMAT, att));
+    let no_reflection = view(gpu.texture("no reflection", (1, 1, 1), 1, REFLECTION_FORMAT, bind));
+    let resolved = gpu.texture(
+        "picture",
+        (w, h, 1),
+        1,
+        COLOR_FORMAT,
+        att | wgpu::TextureUsages::COPY_SRC,
+    );
+    let resolved_view = resolved.create_view(&Default::default());
+    let msaa_view = (key.samples > 1)
+        .then(|| view(gpu.texture("picture msaa", (w, h, 1), key.samples, COLOR_FORMAT, att)));
+    let depth = view(gpu.texture("depth", (w, h, 1), key.samples, DEPTH_FORMAT, att));
+    let row_bytes =
+        (w * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let readback = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("readback"),
+        size: row_bytes as u64 * h as u64,
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    Targets {
+        key,
+        shadow_all,
+        shadow_layers,
+        reflection,
+        reflection_depth,
+        no_reflection,
+        resolved,
+        resolved_view,
+        msaa_view,
+        depth,
+        readback,
+        row_bytes,
     }
 }
