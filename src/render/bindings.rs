@@ -86,20 +86,12 @@ impl Bindings {
         globals: &wgpu::Buffer,
         pass: &wgpu::Buffer,
     ) -> wgpu::BindGroup {
-        device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("globals"),
-            layout: &self.globals_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: globals.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: pass.as_entire_binding(),
-                },
-            ],
-        })
+        bind_group(
+            device,
+            "globals",
+            &self.globals_layout,
+            [globals.as_entire_binding(), pass.as_entire_binding()],
+        )
     }
 
     /// Group 1 of a shaded pass: the shadow maps and the floor's reflection.
@@ -109,28 +101,17 @@ impl Bindings {
         shadow: &wgpu::TextureView,
         reflection: &wgpu::TextureView,
     ) -> wgpu::BindGroup {
-        device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("textures"),
-            layout: &self.textures_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: wgpu::BindingResource::TextureView(shadow),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: wgpu::BindingResource::Sampler(&self.shadow_sampler),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 2,
-                    resource: wgpu::BindingResource::TextureView(reflection),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 3,
-                    resource: wgpu::BindingResource::Sampler(&self.linear_sampler),
-                },
+        bind_group(
+            device,
+            "textures",
+            &self.textures_layout,
+            [
+                wgpu::BindingResource::TextureView(shadow),
+                wgpu::BindingResource::Sampler(&self.shadow_sampler),
+                wgpu::BindingResource::TextureView(reflection),
+                wgpu::BindingResource::Sampler(&self.linear_sampler),
             ],
-        })
+        )
     }
 
     /// The bind group of a billboard picture.
@@ -139,21 +120,35 @@ impl Bindings {
         device: &wgpu::Device,
         view: &wgpu::TextureView,
     ) -> wgpu::BindGroup {
-        device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("billboard"),
-            layout: &self.billboard_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: wgpu::BindingResource::TextureView(view),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: wgpu::BindingResource::Sampler(&self.linear_sampler),
-                },
+        bind_group(
+            device,
+            "billboard",
+            &self.billboard_layout,
+            [
+                wgpu::BindingResource::TextureView(view),
+                wgpu::BindingResource::Sampler(&self.linear_sampler),
             ],
-        })
+        )
     }
+}
+
+/// A bind group of `layout` with `resources` at bindings 0, 1, 2...
+fn bind_group<'a>(
+    device: &wgpu::Device,
+    label: &str,
+    layout: &wgpu::BindGroupLayout,
+    resources: impl IntoIterator<Item = wgpu::BindingResource<'a>>,
+) -> wgpu::BindGroup {
+    let entries: Vec<wgpu::BindGroupEntry<'a>> = resources
+        .into_iter()
+        .zip(0..)
+        .map(|(resource, binding)| wgpu::BindGroupEntry { binding, resource })
+        .collect();
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some(label),
+        layout,
+        entries: &entries,
+    })
 }
 
 /// A fragment-stage binding of a filterable 2D colour texture.

@@ -11,6 +11,7 @@ use std::str::FromStr;
 use nalgebra::{Point3, Vector3};
 
 use super::camera::Camera;
+use super::names::unknown;
 use super::RenderError;
 
 /// Which lights are on.
@@ -56,11 +57,8 @@ impl FromStr for Lights {
 
     /// Parses a comma-separated list of `left`, `right`, `top`, or `all` / `none`.
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        let err = |word: &str| RenderError::Parse {
-            what: "light",
-            input: word.to_string(),
-            expected: "a comma-separated list of left, right, top; or all, none".to_string(),
-        };
+        let expected = "a comma-separated list of left, right, top; or all, none";
+        let err = |word: &str| unknown("light", word, expected);
         let t = s.trim().to_ascii_lowercase();
         match t.as_str() {
             "all" => return Ok(Lights::ALL),

@@ -7,6 +7,7 @@
 use std::fmt;
 use std::str::FromStr;
 
+use super::names::parse_word;
 use super::RenderError;
 
 /// A procedural surface material.
@@ -74,15 +75,9 @@ impl FromStr for Material {
 
     /// Parses a material name, case-insensitively.
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        let t = s.trim().to_ascii_lowercase();
-        Material::ALL
-            .into_iter()
-            .find(|m| m.name() == t)
-            .ok_or_else(|| RenderError::Parse {
-                what: "material",
-                input: s.to_string(),
-                expected: Material::ALL.map(Material::name).join(", "),
-            })
+        let words = Material::ALL.map(|m| (m.name(), m));
+        let expected = Material::ALL.map(Material::name).join(", ");
+        parse_word(s, "material", &words, &expected)
     }
 }
 
@@ -106,17 +101,15 @@ impl FromStr for ColorSource {
 
     /// Parses `auto`, `material`, `vertex` (or `time`) and `part`.
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s.trim().to_ascii_lowercase().as_str() {
-            "auto" => Ok(ColorSource::Auto),
-            "material" => Ok(ColorSource::Material),
-            "vertex" | "time" => Ok(ColorSource::Vertex),
-            "part" => Ok(ColorSource::Part),
-            _ => Err(RenderError::Parse {
-                what: "colour source",
-                input: s.to_string(),
-                expected: "auto, material, vertex (or time), part".to_string(),
-            }),
-        }
+        let words = [
+            ("auto", ColorSource::Auto),
+            ("material", ColorSource::Material),
+            ("vertex", ColorSource::Vertex),
+            ("time", ColorSource::Vertex),
+            ("part", ColorSource::Part),
+        ];
+        let expected = "auto, material, vertex (or time), part";
+        parse_word(s, "colour source", &words, expected)
     }
 }
 

@@ -81,28 +81,17 @@ impl Pipelines {
             label: Some("scene.wgsl"),
             source: wgpu::ShaderSource::Wgsl(include_str!("shaders/scene.wgsl").into()),
         });
-        let shadow_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("shadow"),
-            bind_group_layouts: &[Some(&bindings.globals_layout)],
-            immediate_size: 0,
-        });
-        let main_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("main"),
-            bind_group_layouts: &[
-                Some(&bindings.globals_layout),
-                Some(&bindings.textures_layout),
-            ],
-            immediate_size: 0,
-        });
+        let shadow_layout = pipeline_layout(device, "shadow", &[&bindings.globals_layout]);
+        let main_layout = pipeline_layout(
+            device,
+            "main",
+            &[&bindings.globals_layout, &bindings.textures_layout],
+        );
         let billboard_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("billboard.wgsl"),
             source: wgpu::ShaderSource::Wgsl(include_str!("shaders/billboard.wgsl").into()),
         });
-        let billboard_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("billboard"),
-            bind_group_layouts: &[Some(&bindings.billboard_layout)],
-            immediate_size: 0,
-        });
+        let billboard_layout = pipeline_layout(device, "billboard", &[&bindings.billboard_layout]);
         Pipelines {
             shader,
             shadow_layout,
@@ -248,6 +237,20 @@ impl Pipelines {
             bias: wgpu::DepthBiasState::default(),
         }
     }
+}
+
+/// A pipeline layout of bind `groups` 0, 1...
+fn pipeline_layout(
+    device: &wgpu::Device,
+    label: &str,
+    groups: &[&wgpu::BindGroupLayout],
+) -> wgpu::PipelineLayout {
+    let groups: Vec<Option<&wgpu::BindGroupLayout>> = groups.iter().copied().map(Some).collect();
+    device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some(label),
+        bind_group_layouts: &groups,
+        immediate_size: 0,
+    })
 }
 
 /// Builds a pipeline: triangle lists, counter-clockwise front faces, one depth buffer of

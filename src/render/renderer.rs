@@ -97,7 +97,7 @@ impl Renderer {
     ) -> Result<RgbaImage, RenderError> {
         self.check(view, style, options)?;
         let gpu_scene = self.upload(scene, style)?;
-        let camera = view.frame(&gpu_scene.positions, aspect(options));
+        let camera = view.frame(&gpu_scene.positions, options.aspect());
         self.draw(&gpu_scene, &camera, style, options, &[])
     }
 
@@ -149,7 +149,36 @@ impl Renderer {
     }
 }
 
-/// Width over height of the picture.
-pub(crate) fn aspect(options: &RenderOptions) -> f64 {
-    options.width as f64 / options.height.max(1) as f64
+/// Renders `scene` seen from `view` in `style` at the default size (1024x768).
+///
+/// Uses a renderer shared by the whole process (made on first use, see [`Renderer::shared`]).
+///
+/// # Example
+/// ```no_run
+/// use mosculp::render::{render, Style, View};
+/// # let scene = mosculp::mesh::Scene::default();
+/// let image = render(&scene, &View::default(), &Style::default())?;
+/// image.save("preview.png").ok();
+/// # Ok::<(), mosculp::render::RenderError>(())
+/// ```
+///
+/// # Errors
+/// [`RenderError::NoAdapter`] where the machine has no GPU and no software driver,
+/// [`RenderError::EmptyScene`] and [`RenderError::BadMesh`] for bad input,
+/// [`RenderError::BadSetting`] for an out-of-range style.
+pub fn render(scene: &Scene, view: &View, style: &Style) -> Result<RgbaImage, RenderError> {
+    render_with(scene, view, style, &RenderOptions::default())
+}
+
+/// [`render`] with explicit [`RenderOptions`] (size, anti-aliasing, shadow map size).
+///
+/// # Errors
+/// As [`render`], and [`RenderError::BadSetting`] for a size the device cannot hold.
+pub fn render_with(
+    scene: &Scene,
+    view: &View,
+    style: &Style,
+    options: &RenderOptions,
+) -> Result<RgbaImage, RenderError> {
+    Renderer::shared()?.render(scene, view, style, options)
 }

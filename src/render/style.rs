@@ -4,7 +4,9 @@ use std::str::FromStr;
 
 use super::lighting::Lights;
 use super::material::{ColorSource, Material};
+use super::names::parse_word;
 use super::RenderError;
+use crate::units::is_positive_finite;
 
 /// The floor under the scene (a plane at the scene's lowest point).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
@@ -23,16 +25,13 @@ impl FromStr for Floor {
 
     /// Parses `glossy`, `matte` or `none`.
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s.trim().to_ascii_lowercase().as_str() {
-            "glossy" => Ok(Floor::Glossy),
-            "matte" => Ok(Floor::Matte),
-            "none" | "off" => Ok(Floor::None),
-            _ => Err(RenderError::Parse {
-                what: "floor",
-                input: s.to_string(),
-                expected: "glossy, matte, none".to_string(),
-            }),
-        }
+        let words = [
+            ("glossy", Floor::Glossy),
+            ("matte", Floor::Matte),
+            ("none", Floor::None),
+            ("off", Floor::None),
+        ];
+        parse_word(s, "floor", &words, "glossy, matte, none")
     }
 }
 
@@ -51,15 +50,12 @@ impl FromStr for Background {
 
     /// Parses `studio` or `transparent`.
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s.trim().to_ascii_lowercase().as_str() {
-            "studio" => Ok(Background::Studio),
-            "transparent" | "none" => Ok(Background::Transparent),
-            _ => Err(RenderError::Parse {
-                what: "background",
-                input: s.to_string(),
-                expected: "studio, transparent".to_string(),
-            }),
-        }
+        let words = [
+            ("studio", Background::Studio),
+            ("transparent", Background::Transparent),
+            ("none", Background::Transparent),
+        ];
+        parse_word(s, "background", &words, "studio, transparent")
     }
 }
 
@@ -131,7 +127,7 @@ impl Style {
                 self.specularity
             )));
         }
-        if !(self.texture_scale.is_finite() && self.texture_scale > 0.0) {
+        if !is_positive_finite(self.texture_scale as f64) {
             return Err(RenderError::BadSetting(format!(
                 "texture scale {} must be finite and > 0",
                 self.texture_scale

@@ -5,7 +5,7 @@ use std::f64::consts::TAU;
 use image::RgbaImage;
 
 use super::camera::{Fit, View};
-use super::renderer::{aspect, Renderer};
+use super::renderer::Renderer;
 use super::style::Style;
 use super::{RenderError, RenderOptions};
 use crate::mesh::Scene;
@@ -48,7 +48,7 @@ pub fn turntable_with(
     let gpu_scene = renderer.upload(scene, style)?;
     let points = &gpu_scene.positions;
     let (az0, el) = view.angles(points);
-    let aspect = aspect(options);
+    let aspect = options.aspect();
     let fits: Vec<Fit> = (0..frames)
         .map(|k| {
             let az = az0 + TAU * k as f64 / frames as f64;

@@ -10,6 +10,7 @@ use nalgebra::Point3;
 
 use super::framing::Fit;
 use super::projection::{Camera, Projection};
+use crate::render::names::unknown;
 use crate::render::RenderError;
 
 /// Where the camera looks from.
@@ -145,13 +146,9 @@ impl FromStr for View {
     /// `AZIMUTH,ELEVATION` in degrees (`30,20`); an `:ortho` suffix makes it orthographic
     /// (`front:ortho`).
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        let err = || RenderError::Parse {
-            what: "view",
-            input: s.to_string(),
-            expected: "auto, front, side, top, three-quarter, or AZIMUTH,ELEVATION in degrees \
-                       (e.g. 30,20), optionally followed by :ortho"
-                .to_string(),
-        };
+        let expected = "auto, front, side, top, three-quarter, or AZIMUTH,ELEVATION in degrees \
+                        (e.g. 30,20), optionally followed by :ortho";
+        let err = || unknown("view", s, expected);
         let t = s.trim().to_ascii_lowercase();
         let (name, ortho) = match t.split_once(':') {
             Some((n, "ortho" | "orthographic")) => (n.trim().to_string(), true),
