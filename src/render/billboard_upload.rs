@@ -4,6 +4,7 @@
 use image::RgbaImage;
 
 use super::billboards::{write_rgba, BillboardTexture, BILLBOARD_FORMAT};
+use super::bindings::Group;
 use super::renderer::Renderer;
 
 impl Renderer {
@@ -18,7 +19,9 @@ impl Renderer {
             wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
         );
         let view = texture.create_view(&Default::default());
-        let group = self.bindings.billboard_group(&self.gpu.device, &view);
+        let group = self
+            .bindings
+            .group(&self.gpu.device, Group::Billboard { picture: &view });
         let t = BillboardTexture {
             texture,
             group,

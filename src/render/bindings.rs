@@ -79,57 +79,56 @@ impl Bindings {
         }
     }
 
+    /// A bind group of one of the layouts, with the renderer's samplers where it has them.
+    pub(super) fn group(&self, device: &wgpu::Device, group: Group<'_>) -> wgpu::BindGroup {
+        use wgpu::BindingResource::{Sampler, TextureView};
+        let (label, layout, resources) = match group {
+            Group::Globals { globals, pass } => (
+                "globals",
+                &self.globals_layout,
+                vec![globals.as_entire_binding(), pass.as_entire_binding()],
+            ),
+            Group::Textures { shadow, reflection } => (
+                "textures",
+                &self.textures_layout,
+                vec![
+                    TextureView(shadow),
+                    Sampler(&self.shadow_sampler),
+                    TextureView(reflection),
+                    Sampler(&self.linear_sampler),
+                ],
+            ),
+            Group::Billboard { picture } => (
+                "billboard",
+                &self.billboard_layout,
+                vec![TextureView(picture), Sampler(&self.linear_sampler)],
+            ),
+        };
+        bind_group(device, label, layout, resources)
+    }
+}
+
+/// What a bind group holds.
+pub(super) enum Group<'a> {
     /// Group 0 of a scene pass: the frame's `Globals` and this pass's `Pass` uniform.
-    pub(super) fn globals_group(
-        &self,
-        device: &wgpu::Device,
-        globals: &wgpu::Buffer,
-        pass: &wgpu::Buffer,
-    ) -> wgpu::BindGroup {
-        bind_group(
-            device,
-            "globals",
-            &self.globals_layout,
-            [globals.as_entire_binding(), pass.as_entire_binding()],
-        )
-    }
-
+    Globals {
+        /// The `Globals` uniform.
+        globals: &'a wgpu::Buffer,
+        /// The `Pass` uniform.
+        pass: &'a wgpu::Buffer,
+    },
     /// Group 1 of a shaded pass: the shadow maps and the floor's reflection.
-    pub(super) fn textures_group(
-        &self,
-        device: &wgpu::Device,
-        shadow: &wgpu::TextureView,
-        reflection: &wgpu::TextureView,
-    ) -> wgpu::BindGroup {
-        bind_group(
-            device,
-            "textures",
-            &self.textures_layout,
-            [
-                wgpu::BindingResource::TextureView(shadow),
-                wgpu::BindingResource::Sampler(&self.shadow_sampler),
-                wgpu::BindingResource::TextureView(reflection),
-                wgpu::BindingResource::Sampler(&self.linear_sampler),
-            ],
-        )
-    }
-
-    /// The bind group of a billboard picture.
-    pub(super) fn billboard_group(
-        &self,
-        device: &wgpu::Device,
-        view: &wgpu::TextureView,
-    ) -> wgpu::BindGroup {
-        bind_group(
-            device,
-            "billboard",
-            &self.billboard_layout,
-            [
-                wgpu::BindingResource::TextureView(view),
-                wgpu::BindingResource::Sampler(&self.linear_sampler),
-            ],
-        )
-    }
+    Textures {
+        /// All shadow map layers.
+        shadow: &'a wgpu::TextureView,
+        /// The reflection picture (or its stand-in).
+        reflection: &'a wgpu::TextureView,
+    },
+    /// A billboard's picture.
+    Billboard {
+        /// The picture.
+        picture: &'a wgpu::TextureView,
+    },
 }
 
 /// A bind group of `layout` with `resources` at bindings 0, 1, 2...

@@ -2,6 +2,7 @@
 //! shading of hidden pixels, then see-through surfaces and billboards over them.
 
 use super::super::billboards::Billboard;
+use super::super::bindings::Group;
 use super::super::pipeline_key::{Cull, Faces, PipelineKey, Target};
 use super::super::style::{Background, Floor, Style};
 use super::super::targets::Targets;
@@ -40,17 +41,25 @@ impl MainPass<'_> {
         let renderer = object.renderer;
         let device = &renderer.gpu.device;
         let (samples, opaque, style) = (self.samples, self.opaque, self.style);
-        let g0 = renderer
-            .bindings
-            .globals_group(device, self.globals, self.pass_uniform);
+        let g0 = renderer.bindings.group(
+            device,
+            Group::Globals {
+                globals: self.globals,
+                pass: self.pass_uniform,
+            },
+        );
         let reflection = if self.glossy {
             &targets.reflection
         } else {
             &targets.no_reflection
         };
-        let g1 = renderer
-            .bindings
-            .textures_group(device, &targets.shadow_all, reflection);
+        let g1 = renderer.bindings.group(
+            device,
+            Group::Textures {
+                shadow: &targets.shadow_all,
+                reflection,
+            },
+        );
         let (view, resolve) = match &targets.msaa_view {
             Some(m) => (m, Some(&targets.resolved_view)),
             None => (&targets.resolved_view, None),

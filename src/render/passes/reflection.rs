@@ -3,6 +3,7 @@
 
 use nalgebra::Matrix4;
 
+use super::super::bindings::Group;
 use super::super::pipeline_key::{Cull, Faces, Target};
 use super::super::targets::Targets;
 use super::attachments::color_pass;
@@ -33,12 +34,20 @@ pub(super) fn reflection(
     } else {
         &[Faces::TransparentCw, Faces::TransparentCcw]
     };
-    let g0 = renderer
-        .bindings
-        .globals_group(device, globals, pass_uniform);
-    let g1 = renderer
-        .bindings
-        .textures_group(device, &targets.shadow_all, &targets.no_reflection);
+    let g0 = renderer.bindings.group(
+        device,
+        Group::Globals {
+            globals,
+            pass: pass_uniform,
+        },
+    );
+    let g1 = renderer.bindings.group(
+        device,
+        Group::Textures {
+            shadow: &targets.shadow_all,
+            reflection: &targets.no_reflection,
+        },
+    );
     if opaque {
         object.depth_prepass(
             encoder,

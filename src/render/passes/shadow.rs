@@ -3,6 +3,7 @@
 
 use nalgebra::{Matrix4, Vector3};
 
+use super::super::bindings::Group;
 use super::super::camera::{Camera, CameraProjection};
 use super::super::lighting::PlacedLight;
 use super::super::pipeline_key::{Cull, PipelineKey};
@@ -49,9 +50,13 @@ pub(super) fn shadow_maps(
             continue;
         }
         let layer = &layers[i];
-        let group = renderer
-            .bindings
-            .globals_group(&renderer.gpu.device, globals, &passes[i]);
+        let group = renderer.bindings.group(
+            &renderer.gpu.device,
+            Group::Globals {
+                globals,
+                pass: &passes[i],
+            },
+        );
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("shadow"),
             color_attachments: &[],
