@@ -1,10 +1,11 @@
-//! Atomic file replacement, and the guard that keeps outputs off inputs.
+//! Atomic file replacement, the writing of encoded bytes to a stream, and the guard that
+//! keeps outputs off inputs.
 
 use std::fs;
 use std::io::{self, BufWriter, Write};
 use std::path::{Path, PathBuf};
 
-use super::ExportError;
+use super::{ExportError, STREAM_LABEL};
 
 /// Writes a file atomically: `write` fills a temporary file in the destination's folder,
 /// which is flushed, synced to disk and then renamed over `path`.
@@ -114,6 +115,20 @@ fn same_inode(a: &Path, b: &Path) -> bool {
 #[cfg(not(unix))]
 fn same_inode(_: &Path, _: &Path) -> bool {
     false
+}
+
+/// Writes the bytes `encode` makes to a stream `w` and flushes it: the body of the writers'
+/// `write_x_to` functions, whose errors name the file [`STREAM_LABEL`] (`encode` is given
+/// that label to name in its own).
+pub(crate) fn write_encoded_to(
+    mut w: impl Write,
+    encode: impl FnOnce(&Path) -> Result<Vec<u8>, ExportError>,
+) -> Result<(), ExportError> {
+    let label = Path::new(STREAM_LABEL);
+    let bytes = encode(label)?;
+    w.write_all(&bytes)
+        .and_then(|()| w.flush())
+        .map_err(|e| ExportError::io(label, e))
 }
 
 #[cfg(test)]

@@ -11,9 +11,10 @@ use quick_xml::writer::Writer;
 use rayon::prelude::*;
 
 use super::names::{CORE_NS, MATERIAL_NS, MODEL_PART, MODEL_REL_TYPE, MOSCULP_NS};
+use crate::export::atomic::write_encoded_to;
 use crate::export::srgb::hex_from_linear;
 use crate::export::validate::check_mesh;
-use crate::export::{write_atomic, ExportError, STREAM_LABEL};
+use crate::export::{write_atomic, ExportError};
 use crate::mesh::{Mesh, SolidMm};
 
 /// Descriptive metadata of a 3MF file.
@@ -51,14 +52,10 @@ pub fn write_3mf(solid: &SolidMm, path: &Path, meta: &ThreeMfMetadata) -> Result
 /// As [`write_3mf`].
 pub fn write_3mf_to(
     solid: &SolidMm,
-    mut w: impl Write,
+    w: impl Write,
     meta: &ThreeMfMetadata,
 ) -> Result<(), ExportError> {
-    let label = Path::new(STREAM_LABEL);
-    let bytes = encode(solid.mesh(), meta, label)?;
-    w.write_all(&bytes)
-        .and_then(|()| w.flush())
-        .map_err(|e| ExportError::io(label, e))
+    write_encoded_to(w, |label| encode(solid.mesh(), meta, label))
 }
 
 fn encode(mesh: &Mesh, meta: &ThreeMfMetadata, path: &Path) -> Result<Vec<u8>, ExportError> {
