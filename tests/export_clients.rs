@@ -15,7 +15,7 @@ use common::clients::{available, clients_dir, python, run_json};
 use common::shapes::coloured_cube;
 
 use mosculp::export::{write_3mf, write_glb, GlbMetadata, ThreeMfMetadata};
-use mosculp::mesh::{Mesh, Part, Scene};
+use mosculp::mesh::{Mesh, Part, PartKind, PartRole, Scene};
 use nalgebra::Vector3;
 
 /// The unit tetrahedron at a tenth of its size, moved 0.2 along x.
@@ -104,7 +104,11 @@ fn gltf_validator_finds_no_errors_and_no_warnings() {
                 name: "cube".into(),
                 mesh: coloured_cube(0.1),
                 color: [0.2, 0.4, 0.6, 1.0],
-                role: Default::default(),
+                role: PartRole::compared(PartKind::Keypose {
+                    key: 0,
+                    primary: true,
+                    take: 1,
+                }),
             },
             Part {
                 name: "empty".into(),
@@ -116,7 +120,11 @@ fn gltf_validator_finds_no_errors_and_no_warnings() {
                 name: "tetra".into(),
                 mesh: small_tetra(),
                 color: [0.9, 0.5, 0.1, 0.5],
-                role: Default::default(),
+                role: PartRole::new(PartKind::Figure {
+                    index: 0,
+                    frame: 3,
+                    time_s: 0.025,
+                }),
             },
         ],
     };
