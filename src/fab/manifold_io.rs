@@ -6,7 +6,7 @@
 //! booleans (new vertices get interpolated values), so every piece added later (struts,
 //! thickening, a base) is given a colour first with [`with_colour`].
 
-use crate::mesh::{Mesh, Rgba};
+use crate::mesh::{Aabb, Mesh, Rgba};
 use manifold_rust::linalg::{Mat3x4, Vec3};
 use manifold_rust::manifold::Manifold;
 use manifold_rust::properties::Property;
@@ -156,13 +156,13 @@ pub(crate) fn transform(m: &Manifold, linear: &Matrix3<f64>, shift: &Vector3<f64
     m.transform(&t)
 }
 
-/// The solid's axis-aligned bounds as `(min, max)`, or `None` when it is empty.
-pub(crate) fn bounds(m: &Manifold) -> Option<(Point3<f64>, Point3<f64>)> {
+/// The solid's axis-aligned bounds (its units), or `None` when it is empty.
+pub(crate) fn bounds(m: &Manifold) -> Option<Aabb> {
     if m.is_empty() {
         return None;
     }
     let b = m.bounding_box();
-    Some((point(b.min), point(b.max)))
+    Some(Aabb::new(point(b.min), point(b.max)))
 }
 
 /// The engine's signed volume (its `volume()` is the absolute value).

@@ -124,12 +124,12 @@ pub(crate) fn place(
     tray: &Vector3<f64>,
 ) -> (Manifold, Vector3<f64>) {
     let turned = transform(solid, rot, &Vector3::zeros());
-    let Some((lo, hi)) = bounds(&turned) else {
+    let Some(b) = bounds(&turned) else {
         return (turned, Vector3::zeros());
     };
-    let centre = (lo.coords + hi.coords) * 0.5;
-    let shift = Vector3::new(0.5 * tray.x - centre.x, 0.5 * tray.y - centre.y, -lo.z);
-    (transform(&turned, &Matrix3::identity(), &shift), hi - lo)
+    let centre = b.center();
+    let shift = Vector3::new(0.5 * tray.x - centre.x, 0.5 * tray.y - centre.y, -b.min.z);
+    (transform(&turned, &Matrix3::identity(), &shift), b.size())
 }
 
 /// Whether a box of `size` fits in `tray`, possibly turned a quarter about z; returns the
@@ -223,8 +223,7 @@ mod tests {
         let r = orientation(&brick, Orient::LargestBase, 1e-3);
         let (placed, size) = place(&brick, r.matrix(), &Vector3::new(100.0, 100.0, 100.0));
         assert!((size.z - 1.0).abs() < 1e-9, "{size:?}");
-        let (lo, _) = bounds(&placed).unwrap();
-        assert!(lo.z.abs() < 1e-12);
+        assert!(bounds(&placed).unwrap().min.z.abs() < 1e-12);
         assert_eq!(
             orientation(&brick, Orient::AsIs, 1e-3),
             Rotation3::identity()

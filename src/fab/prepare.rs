@@ -20,7 +20,7 @@ use super::wall_thickness::{
 };
 use super::walls_after_change::{changed_triangles, Walls};
 use super::{PrepareError, Profile};
-use crate::mesh::{debug_assert_solid, Mesh, Scene, Solid, SolidMm};
+use crate::mesh::{debug_assert_solid, Aabb, Mesh, Scene, Solid, SolidMm};
 use crate::units::MM_PER_M;
 use manifold_rust::linalg::Vec3;
 use manifold_rust::manifold::Manifold;
@@ -213,16 +213,16 @@ fn orient_and_scale(
     options: &PrepareOptions,
     notes: &mut Vec<String>,
 ) -> Result<(Manifold, f64), PrepareError> {
-    let Some((lo, hi)) = bounds(life) else {
+    let Some(life_box) = bounds(life) else {
         return Err(PrepareError::EmptyScene);
     };
-    let band = 0.002 * (hi - lo).norm();
+    let band = 0.002 * life_box.diagonal();
     let rot = orientation(life, options.orient, band).into_inner();
     let turned = transform(life, &rot, &Vector3::zeros());
-    let Some((tlo, thi)) = bounds(&turned) else {
+    let Some(turned_box) = bounds(&turned) else {
         return Err(PrepareError::EmptyScene);
     };
-    let life_size = thi - tlo;
+    let life_size = turned_box.size();
     let tray = profile.tray();
     let room = room(profile, options);
     let scale = scale_for(&(life_size / MM_PER_M), profile, options);
@@ -348,10 +348,10 @@ fn connect_floating(
     options: &PrepareOptions,
     strut_d: f64,
     notes: &mut Vec<String>,
-) -> Result<Vec<BoxMm>, PrepareError> {
+) -> Result<Vec<Aabb>, PrepareError> {
     let base = resolve_base(options.base, profile);
     let (plate_t, plate_margin) = base_dims(profile);
-    let mut added: Vec<BoxMm> = Vec::new();
+    let mut added: Vec<Aabb> = Vec::new();
     let mut parts = solid.decompose();
     if parts.len() > 1 {
         parts.sort_by(|a, b| b.volume().total_cmp(&a.volume()));
@@ -464,16 +464,20 @@ fn walls_on_tray(
     measured: Option<Walls>,
     before: &Manifold,
     placed: &Placed,
-    added: &[BoxMm],
+    added: &[Aabb],
     strut_d: f64,
     profile: &Profile,
 ) -> WallThickness {
     let mesh = &placed.mesh;
     let walls_after = match (measured, bounds(before), bounds(&placed.solid)) {
-        (Some(w), Some((a, _)), Some((b, _))) => {
-            let shift = b - a;
+        (Some(w), Some(a), Some(b)) => {
+            let shift = b.min - a.min;
             let mut changed = changed_triangles(&placed.engine_mesh, mesh);
-            changed.extend(added.iter().map(|(lo, hi)| (lo + shift, hi + shift)));
+            changed.extend(
+                added
+                    .iter()
+                    .map(|r| Aabb::new(r.min + shift, r.max + shift)),
+            );
             // A wall's width around the clean-up's changes; around struts and posts,
             // where the new surface meets the old, two of their diameters.
             let margin = if added.is_empty() {
@@ -575,10 +579,11 @@ fn add_base(
     (thickness, margin): (f64, f64),
     post_d: f64,
     posts: bool,
-) -> (Manifold, usize, Vec<BoxMm>) {
-    let Some((lo, hi)) = bounds(solid) else {
+) -> (Manifold, usize, Vec<Aabb>) {
+    let Some(b) = bounds(solid) else {
         return (solid.clone(), 0, Vec::new());
     };
+    let (lo, size) = (b.min, b.size());
     // The sculpture's lowest point sinks a little into the plate so they weld.
     let sink = 0.25 * thickness;
     let top = lo.z + sink;
@@ -588,8 +593,8 @@ fn add_base(
         .map_or([0.8, 0.8, 0.8, 1.0], |c| c.colour_near(&c.lowest()));
     let plate = match base {
         Base::Disc => {
-            let centre = Point3::from((lo.coords + hi.coords) * 0.5);
-            let r = 0.5 * ((hi.x - lo.x).hypot(hi.y - lo.y)) + margin;
+            let centre = b.center();
+            let r = 0.5 * (size.x.hypot(size.y)) + margin;
             strut(
                 &Point3::new(centre.x, centre.y, bottom),
                 &Point3::new(centre.x, centre.y, top),
@@ -598,11 +603,7 @@ fn add_base(
             )
         }
         _ => Manifold::cube(
-            Vec3::new(
-                hi.x - lo.x + 2.0 * margin,
-                hi.y - lo.y + 2.0 * margin,
-                thickness,
-            ),
+            Vec3::new(size.x + 2.0 * margin, size.y + 2.0 * margin, thickness),
             false,
         )
         .translate(Vec3::new(lo.x - margin, lo.y - margin, bottom)),
@@ -623,11 +624,8 @@ fn add_base(
     (union_into(solid, all), count, boxes)
 }
 
-/// An axis-aligned box `(min, max)`, mm.
-type BoxMm = (Point3<f64>, Point3<f64>);
-
-/// The bounding boxes of `solids`.
-fn boxes_of(solids: &[Manifold]) -> Vec<BoxMm> {
+/// The bounding boxes of `solids` (mm).
+fn boxes_of(solids: &[Manifold]) -> Vec<Aabb> {
     solids.iter().filter_map(bounds).collect()
 }
 

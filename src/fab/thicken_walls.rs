@@ -13,10 +13,10 @@
 //! then with the solid in one boolean, so the wall there becomes at least `target` thick while thick
 //! regions are untouched. Lengths are in the solid's units (mm).
 
-use super::manifold_io::{point, vec3, with_colour};
+use super::manifold_io::{bounds, vec3, with_colour};
 use super::union_parts::union_into;
 use super::wall_thickness::{Sample, SampleSite, ThicknessMap};
-use crate::mesh::{Mesh, Rgba};
+use crate::mesh::{Aabb, Mesh, Rgba};
 use manifold_rust::linalg::Vec3;
 use manifold_rust::manifold::Manifold;
 use nalgebra::{Point3, Vector3};
@@ -346,8 +346,8 @@ pub(crate) struct Thickened {
     pub solid: Manifold,
     /// Dilation pieces united.
     pub pieces: usize,
-    /// The pieces' bounds `(min, max)`: the only places where the surface changed.
-    pub regions: Vec<(Point3<f64>, Point3<f64>)>,
+    /// The pieces' bounds: the only places where the surface changed.
+    pub regions: Vec<Aabb>,
 }
 
 /// Dilates the thin regions of `solid` (given also as `mesh`, with thickness samples `map`):
@@ -383,13 +383,8 @@ pub(crate) fn thicken(
         .filter(|h| !h.is_empty())
         .collect();
     let n = hulls.len();
-    let regions = hulls
-        .iter()
-        .map(|h| {
-            let b = h.bounding_box();
-            (point(b.min), point(b.max))
-        })
-        .collect();
+    // The hulls are not empty: each has its bounds.
+    let regions = hulls.iter().filter_map(bounds).collect();
     Some(Thickened {
         solid: union_into(solid, hulls),
         pieces: n,

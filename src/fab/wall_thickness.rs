@@ -203,10 +203,10 @@ pub(crate) fn thickness_map(mesh: &Mesh, spacing: f64) -> ThicknessMap {
 /// parts stop early, and [`thickness_map_near`] takes only the triangles within reach.
 pub(crate) const REACH_WALLS: f64 = 4.0;
 
-/// Axis-aligned boxes `(min, max)` grown by a margin, binned in a hash grid so that a point
-/// or a box is tested against the few boxes of its cells only.
+/// Axis-aligned boxes grown by a margin, binned in a hash grid so that a point or a box is
+/// tested against the few boxes of its cells only.
 pub(crate) struct Regions<'a> {
-    boxes: &'a [(Point3<f64>, Point3<f64>)],
+    boxes: &'a [Aabb],
     margin: f64,
     cell: f64,
     /// The boxes (indices) whose grown extent touches each cell.
@@ -215,10 +215,10 @@ pub(crate) struct Regions<'a> {
 
 impl<'a> Regions<'a> {
     /// The `boxes` grown by `margin` (mesh units).
-    pub fn new(boxes: &'a [(Point3<f64>, Point3<f64>)], margin: f64) -> Self {
+    pub fn new(boxes: &'a [Aabb], margin: f64) -> Self {
         let cell = boxes
             .iter()
-            .map(|(lo, hi)| (hi - lo).max())
+            .map(|b| b.size().max())
             .fold(0.0, f64::max)
             .max(margin)
             .max(f64::MIN_POSITIVE);
@@ -229,8 +229,8 @@ impl<'a> Regions<'a> {
             cells: HashMap::new(),
         };
         let mut cells: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
-        for (i, (lo, hi)) in boxes.iter().enumerate() {
-            regions.any_cell(lo, hi, margin, |c| {
+        for (i, b) in boxes.iter().enumerate() {
+            regions.any_cell(b, margin, |c| {
                 cells.entry(c).or_default().push(i as u32);
                 false
             });
@@ -239,17 +239,11 @@ impl<'a> Regions<'a> {
         regions
     }
 
-    /// Calls `f` on the cells that the box `[lo, hi]` grown by `grow` touches, until it
-    /// returns `true`; returns whether it did.
-    fn any_cell(
-        &self,
-        lo: &Point3<f64>,
-        hi: &Point3<f64>,
-        grow: f64,
-        mut f: impl FnMut([i64; 3]) -> bool,
-    ) -> bool {
+    /// Calls `f` on the cells that the box `bounds` grown by `grow` touches, until it returns
+    /// `true`; returns whether it did.
+    fn any_cell(&self, bounds: &Aabb, grow: f64, mut f: impl FnMut([i64; 3]) -> bool) -> bool {
         let g = Vector3::repeat(grow);
-        let (a, b) = (self.key(&(lo - g)), self.key(&(hi + g)));
+        let (a, b) = (self.key(&(bounds.min - g)), self.key(&(bounds.max + g)));
         for i in a[0]..=b[0] {
             for j in a[1]..=b[1] {
                 for k in a[2]..=b[2] {
@@ -267,7 +261,7 @@ impl<'a> Regions<'a> {
     }
 
     /// The boxes binned in `cell`.
-    fn in_cell(&self, cell: [i64; 3]) -> impl Iterator<Item = &(Point3<f64>, Point3<f64>)> {
+    fn in_cell(&self, cell: [i64; 3]) -> impl Iterator<Item = &Aabb> {
         self.cells
             .get(&cell)
             .into_iter()
@@ -277,30 +271,28 @@ impl<'a> Regions<'a> {
 
     /// Whether `p` lies in one of the grown boxes.
     pub fn contains(&self, p: &Point3<f64>) -> bool {
-        let m = self.margin;
         self.in_cell(self.key(p))
-            .any(|(lo, hi)| (0..3).all(|k| p[k] >= lo[k] - m && p[k] <= hi[k] + m))
+            .any(|b| b.contains_within(p, self.margin))
     }
 
-    /// Whether the box `[lo, hi]` overlaps one of the grown boxes.
-    pub fn overlaps(&self, lo: &Point3<f64>, hi: &Point3<f64>) -> bool {
-        let m = self.margin;
+    /// Whether the box `query` overlaps one of the grown boxes.
+    pub fn overlaps(&self, query: &Aabb) -> bool {
         // The cells hold the grown boxes: the query box's own cells are enough.
-        self.any_cell(lo, hi, 0.0, |c| {
+        self.any_cell(query, 0.0, |c| {
             self.in_cell(c)
-                .any(|(a, b)| (0..3).all(|k| lo[k] <= b[k] + m && hi[k] >= a[k] - m))
+                .any(|b| b.overlaps_within(query, self.margin))
         })
     }
 }
 
-/// [`thickness_map`] at the samples within `margin` of one of the boxes `regions` (`(min,
-/// max)`) only; the others are left unmeasured (infinitely thick). Rays look
+/// [`thickness_map`] at the samples within `margin` of one of the boxes `regions` only; the
+/// others are left unmeasured (infinitely thick). Rays look
 /// [`REACH_WALLS`] times `spacing` far: a wall thicker than that is reported as
 /// infinitely thick, and only the triangles within that reach are cast against, so the cost
 /// follows the regions, not the mesh.
 pub(crate) fn thickness_map_near(
     mesh: &Mesh,
-    regions: &[(Point3<f64>, Point3<f64>)],
+    regions: &[Aabb],
     margin: f64,
     spacing: f64,
 ) -> ThicknessMap {
@@ -316,7 +308,7 @@ pub(crate) fn thickness_map_near(
         .into_par_iter()
         .filter(|&t| {
             let [a, b, c] = mesh.triangles[t as usize].map(|v| p[v as usize]);
-            around.overlaps(&a.inf(&b).inf(&c), &a.sup(&b).sup(&c))
+            around.overlaps(&Aabb::of_triangle(&a, &b, &c))
         })
         .collect();
     thickness_map_where(mesh, spacing, Some(&within), reach, |p| at.contains(p))

@@ -9,8 +9,8 @@
 //! changes is measured again.
 
 use super::wall_thickness::{thickness_map_near, Regions, Sample};
-use crate::mesh::Mesh;
-use nalgebra::{Point3, Vector3};
+use crate::mesh::{Aabb, Mesh};
+use nalgebra::Vector3;
 use rayon::prelude::*;
 
 /// The wall samples of a solid (mm).
@@ -33,13 +33,7 @@ impl Walls {
     /// The samples of `mesh`, which differs from the measured solid only within `margin` of
     /// the boxes `changed`: the samples there are measured again on `mesh` (rays looking as
     /// far as [`thickness_map_near`] does), the others kept.
-    pub fn after_change(
-        self,
-        mesh: &Mesh,
-        changed: &[(Point3<f64>, Point3<f64>)],
-        margin: f64,
-        threshold: f64,
-    ) -> Walls {
+    pub fn after_change(self, mesh: &Mesh, changed: &[Aabb], margin: f64, threshold: f64) -> Walls {
         if changed.is_empty() {
             return self;
         }
@@ -55,11 +49,11 @@ impl Walls {
     }
 }
 
-/// The boxes `(min, max)` of the triangles of `before` that `after` lacks and of those of
+/// The boxes of the triangles of `before` that `after` lacks and of those of
 /// `after` that `before` lacks, comparing triangles by their corners' positions (so vertex
 /// and triangle order do not matter): where an edit of `before` into `after` changed the
 /// surface.
-pub(crate) fn changed_triangles(before: &Mesh, after: &Mesh) -> Vec<(Point3<f64>, Point3<f64>)> {
+pub(crate) fn changed_triangles(before: &Mesh, after: &Mesh) -> Vec<Aabb> {
     // Each triangle's corners (as bits, smallest first: the same triangle from any starting
     // corner), sorted, so that the two lists are compared in one merge-like walk.
     let sorted_keys = |m: &Mesh| -> Vec<([[u64; 3]; 3], u32)> {
@@ -80,7 +74,7 @@ pub(crate) fn changed_triangles(before: &Mesh, after: &Mesh) -> Vec<(Point3<f64>
     let (kb, ka) = (sorted_keys(before), sorted_keys(after));
     let bounds = |m: &Mesh, t: u32| {
         let [a, b, c] = m.triangles[t as usize].map(|v| m.positions[v as usize]);
-        (a.inf(&b).inf(&c), a.sup(&b).sup(&c))
+        Aabb::of_triangle(&a, &b, &c)
     };
     let (mut i, mut j) = (0, 0);
     let mut out = Vec::new();

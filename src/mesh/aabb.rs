@@ -33,6 +33,12 @@ impl Aabb {
         Some(b)
     }
 
+    /// The box of the triangle with corners `a`, `b`, `c`, from nalgebra's componentwise
+    /// `inf` and `sup` (`a.inf(b).inf(c)`, `a.sup(b).sup(c)`, in that order).
+    pub fn of_triangle(a: &Point3<f64>, b: &Point3<f64>, c: &Point3<f64>) -> Self {
+        Aabb::new(a.inf(b).inf(c), a.sup(b).sup(c))
+    }
+
     /// Grows the box to contain `p`.
     pub fn include(&mut self, p: &Point3<f64>) {
         for k in 0..3 {
@@ -72,6 +78,19 @@ impl Aabb {
     /// Whether `other` lies entirely in this closed box.
     pub fn contains_box(&self, other: &Aabb) -> bool {
         self.contains(&other.min) && self.contains(&other.max)
+    }
+
+    /// Whether `p` lies in this closed box grown by `margin` on every side (in the box's
+    /// units; the grown faces are `min - margin` and `max + margin`, not clamped).
+    pub fn contains_within(&self, p: &Point3<f64>, margin: f64) -> bool {
+        (0..3).all(|k| p[k] >= self.min[k] - margin && p[k] <= self.max[k] + margin)
+    }
+
+    /// Whether the closed box `other` meets this closed box grown by `margin` on every side
+    /// (in the box's units; compares `other.min <= max + margin` and
+    /// `other.max >= min - margin` on each axis).
+    pub fn overlaps_within(&self, other: &Aabb, margin: f64) -> bool {
+        (0..3).all(|k| other.min[k] <= self.max[k] + margin && other.max[k] >= self.min[k] - margin)
     }
 
     /// The box grown by `margin` on every side (a negative margin shrinks it; each axis is
@@ -124,5 +143,33 @@ mod tests {
         assert_eq!(u.max, Point3::new(6.0, 6.0, 6.0));
         assert_eq!(u.min, b.min);
         assert!(Aabb::from_points(&[]).is_none());
+    }
+
+    #[test]
+    fn a_triangle_box_holds_its_corners() {
+        let (a, b, c) = (
+            Point3::new(1.0, -2.0, 0.5),
+            Point3::new(-1.0, 3.0, 0.0),
+            Point3::new(0.0, 0.0, 2.0),
+        );
+        let t = Aabb::of_triangle(&a, &b, &c);
+        assert_eq!(t.min, Point3::new(-1.0, -2.0, 0.0));
+        assert_eq!(t.max, Point3::new(1.0, 3.0, 2.0));
+    }
+
+    #[test]
+    fn nearness_within_a_margin() {
+        let b = Aabb::new(Point3::new(0.0, 0.0, 0.0), Point3::new(1.0, 1.0, 1.0));
+        let p = Point3::new(1.5, 0.5, 0.5);
+        assert!(!b.contains_within(&p, 0.25));
+        assert!(b.contains_within(&p, 0.5));
+        assert!(b.contains_within(&Point3::new(0.5, 0.5, 0.5), 0.0));
+        let far = Aabb::new(Point3::new(2.0, 0.0, 0.0), Point3::new(3.0, 1.0, 1.0));
+        assert!(!b.overlaps_within(&far, 0.5));
+        assert!(b.overlaps_within(&far, 1.0));
+        assert!(far.overlaps_within(&b, 1.0));
+        let touching = Aabb::new(Point3::new(1.0, 1.0, 1.0), Point3::new(2.0, 2.0, 2.0));
+        assert!(b.overlaps_within(&touching, 0.0));
+        assert!(!b.overlaps_within(&touching, -0.1));
     }
 }
