@@ -3,6 +3,8 @@
 
 use nalgebra::{Point3, Vector3};
 
+use crate::mesh::Aabb;
+
 /// The convex hull of two spheres: centres `a`, `b` (metres) and radii `radius_a`, `radius_b`
 /// (metres, non-negative).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -61,13 +63,13 @@ impl RoundCone {
         }
     }
 
-    /// Axis-aligned bounds `(min, max)` of the shape, metres.
-    pub fn bounds(&self) -> (Point3<f64>, Point3<f64>) {
+    /// Axis-aligned bounds of the shape, metres.
+    pub fn bounds(&self) -> Aabb {
         let ra = Vector3::repeat(self.radius_a);
         let rb = Vector3::repeat(self.radius_b);
         let min = (self.a - ra).inf(&(self.b - rb));
         let max = (self.a + ra).sup(&(self.b + rb));
-        (min, max)
+        Aabb::new(min, max)
     }
 
     /// The same shape with both radii multiplied by `factor`.

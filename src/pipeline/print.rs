@@ -69,8 +69,9 @@ pub fn sculpt_for_print(
         cause,
     };
     let mut sculpting = options.sculpture.clone();
-    let (lo, hi) = sculpture_bounds(motion, &sculpting).map_err(sculpt_error)?;
-    let size = hi - lo;
+    let size = sculpture_bounds(motion, &sculpting)
+        .map_err(sculpt_error)?
+        .size();
     let min_radius = min_life_radius(&size, profile, &options.prepare);
     sculpting.min_radius = Some(
         sculpting

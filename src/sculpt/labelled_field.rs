@@ -94,9 +94,15 @@ impl LabelledField {
         let boxes: Vec<Option<[[usize; 2]; 3]>> = primitives
             .par_iter()
             .map(|p| {
-                let (lo, hi) = p.shape.bounds();
+                let b = p.shape.bounds();
                 let grow = Vector3::repeat(band);
-                index_box(&(lo - grow), &(hi + grow), &origin, spacing, self.grid.dims)
+                index_box(
+                    &(b.min - grow),
+                    &(b.max + grow),
+                    &origin,
+                    spacing,
+                    self.grid.dims,
+                )
             })
             .collect();
         let mut per_slab: Vec<Vec<u32>> = vec![Vec::new(); slab_count];

@@ -25,7 +25,7 @@ pub use primitive::{closest_point_on_triangle, PreparedCone, Primitive, ThickTri
 pub use time_samples::{sample_poses, TimeSample};
 
 use crate::body::{back_contour, view_direction, BodyModel};
-use crate::mesh::{Mesh, Part, PartKind, PartRole, Scene, Smoothing};
+use crate::mesh::{Aabb, Mesh, Part, PartKind, PartRole, Scene, Smoothing};
 use crate::motion::{BodyPart, Motion, MotionError};
 use crate::units::{is_positive_finite, m_to_mm};
 
@@ -106,10 +106,10 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
     let frames = motion.all_joint_positions();
     let used_joints = used_joints(&body);
     let margin = body.max_radius() * options.figure_scale.max(1.0);
-    let (lo, hi) = joint_bounds(&frames, &used_joints, margin);
+    let bounds = joint_bounds(&frames, &used_joints, margin);
     let voxel = options
         .voxel
-        .unwrap_or_else(|| (hi - lo).max() / DEFAULT_VOXELS_ALONG_LONGEST_SIDE);
+        .unwrap_or_else(|| bounds.size().max() / DEFAULT_VOXELS_ALONG_LONGEST_SIDE);
     let duration = (motion.frame_count() - 1) as f64 * motion.frame_time;
     let relative = |t: f64| if duration > 0.0 { t / duration } else { 0.0 };
     // Each limb is sampled on its own: a slow torso needs far fewer poses than a fast hand.
@@ -126,7 +126,7 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
         })
         .collect();
 
-    let mut field = new_field(&lo, &hi, voxel, options.closing_radius)?;
+    let mut field = new_field(&bounds, voxel, options.closing_radius)?;
     match options.style {
         Style::Swept => {
             let cones: Vec<_> = limb_samples
@@ -178,8 +178,8 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
                 part: part as u16,
             })
             .collect();
-        let (flo, fhi) = joint_bounds(&frames[frame..=frame], &used_joints, margin);
-        let mut figure_field = new_field(&flo, &fhi, voxel, options.closing_radius)?;
+        let figure_bounds = joint_bounds(&frames[frame..=frame], &used_joints, margin);
+        let mut figure_field = new_field(&figure_bounds, voxel, options.closing_radius)?;
         figure_field.add(&cones);
         close(&mut figure_field, options.closing_radius);
         let mesh = labelled_mesh(&figure_field, &colour_of, &options.smoothing);
@@ -203,17 +203,14 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
     })
 }
 
-/// The box (metres, `(min, max)`) that [`sculpt_with`] samples for `motion` and `options`:
+/// The box (metres) that [`sculpt_with`] samples for `motion` and `options`:
 /// the range of the used joints over all frames grown by the largest limb radius. The
 /// sculpture lies inside it (so its size is at most this box's); cheap next to sculpting,
 /// for choosing options that depend on the final size (a print's scale).
 ///
 /// # Errors
 /// As [`sculpt_with`] for an empty motion, a part the skeleton lacks, or a bad option.
-pub fn sculpture_bounds(
-    motion: &Motion,
-    options: &SculptOptions,
-) -> Result<(Point3<f64>, Point3<f64>), SculptError> {
+pub fn sculpture_bounds(motion: &Motion, options: &SculptOptions) -> Result<Aabb, SculptError> {
     validate(options)?;
     if motion.frame_count() == 0 {
         return Err(SculptError::EmptyMotion(motion.source.clone()));
@@ -265,11 +262,7 @@ fn validate(options: &SculptOptions) -> Result<(), SculptError> {
 }
 
 /// Bounds of the used joints over `frames`, grown by `margin` metres.
-fn joint_bounds(
-    frames: &[Vec<Point3<f64>>],
-    joints: &[usize],
-    margin: f64,
-) -> (Point3<f64>, Point3<f64>) {
+fn joint_bounds(frames: &[Vec<Point3<f64>>], joints: &[usize], margin: f64) -> Aabb {
     let mut lo = Point3::from(Vector3::repeat(f64::INFINITY));
     let mut hi = Point3::from(Vector3::repeat(f64::NEG_INFINITY));
     for frame in frames {
@@ -279,21 +272,20 @@ fn joint_bounds(
         }
     }
     let m = Vector3::repeat(margin);
-    (lo - m, hi + m)
+    Aabb::new(lo - m, hi + m)
 }
 
-/// A field covering `[lo, hi]` with a margin of three voxels (and the closing radius), so the
+/// A field covering `bounds` with a margin of three voxels (and the closing radius), so the
 /// surface is inside it; exact to a voxel beyond the closing radius, when there is one.
 fn new_field(
-    lo: &Point3<f64>,
-    hi: &Point3<f64>,
+    bounds: &Aabb,
     voxel: f64,
     closing_radius: Option<f64>,
 ) -> Result<LabelledField, SculptError> {
     let closing = closing_radius.unwrap_or(0.0);
     let margin = Vector3::repeat(3.0 * voxel + closing);
-    let origin = lo - margin;
-    let size = (hi - lo) + 2.0 * margin;
+    let origin = bounds.min - margin;
+    let size = bounds.size() + 2.0 * margin;
     let dims = [0, 1, 2].map(|a| (size[a] / voxel).ceil() as usize + 1);
     let samples = dims
         .iter()

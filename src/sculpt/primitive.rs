@@ -4,13 +4,14 @@
 use nalgebra::{Point3, Vector3};
 
 use crate::body::RoundCone;
+use crate::mesh::Aabb;
 
 /// A solid with a signed distance (negative inside, metres) and bounds.
 pub trait Primitive: Sync {
     /// Signed distance from `p` to the surface; exact outside, correct sign inside, 1-Lipschitz.
     fn signed_distance(&self, p: &Point3<f64>) -> f64;
-    /// Axis-aligned bounds `(min, max)`.
-    fn bounds(&self) -> (Point3<f64>, Point3<f64>);
+    /// Axis-aligned bounds, metres.
+    fn bounds(&self) -> Aabb;
     /// The x interval of the line `(x, y, z)` where points may lie within `grow` of the
     /// shape, or `None` for "the whole bounds" (a shape that cannot say better). Lets thin
     /// diagonal shapes skip most of their bounding box.
@@ -133,7 +134,7 @@ impl Primitive for PreparedCone {
         }
     }
 
-    fn bounds(&self) -> (Point3<f64>, Point3<f64>) {
+    fn bounds(&self) -> Aabb {
         self.cone.bounds()
     }
 
@@ -171,10 +172,11 @@ impl Primitive for ThickTriangle {
         (p - closest_point_on_triangle(p, &a, &b, &c)).norm() - self.half_thickness
     }
 
-    fn bounds(&self) -> (Point3<f64>, Point3<f64>) {
+    fn bounds(&self) -> Aabb {
         let [a, b, c] = self.corners;
         let r = Vector3::repeat(self.half_thickness);
-        (a.inf(&b).inf(&c) - r, a.sup(&b).sup(&c) + r)
+        let t = Aabb::of_triangle(&a, &b, &c);
+        Aabb::new(t.min - r, t.max + r)
     }
 }
 
