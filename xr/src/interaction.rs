@@ -19,6 +19,7 @@
 use nalgebra::{Isometry3, Point3, Similarity3, Translation3, UnitQuaternion, Vector2, Vector3};
 
 use crate::scene::{ComparisonSet, ScenePart, ViewerScene};
+use mosculp::mesh::Aabb;
 
 /// Thumbstick deflection that steps a key timing (the stick must come back below
 /// [`STICK_RELEASE`] before the next step).
@@ -57,18 +58,19 @@ impl ScaleMode {
     /// Life size with the defaults.
     pub const LIFE_SIZE: ScaleMode = ScaleMode::LifeSize { distance_m: 1.5 };
 
-    /// The model transform that places a scene with these bounds: its footprint centre at
-    /// the base on the table (or floor), in front of the user.
-    pub fn place(&self, bounds: (Point3<f64>, Point3<f64>)) -> Similarity3<f64> {
-        let (lo, hi) = bounds;
-        let anchor = Vector3::new((lo.x + hi.x) / 2.0, (lo.y + hi.y) / 2.0, lo.z);
+    /// The model transform that places a scene with these bounds (metres): its footprint
+    /// centre at the base on the table (or floor), in front of the user.
+    pub fn place(&self, bounds: &Aabb) -> Similarity3<f64> {
+        // `x / 2.0` and `x * 0.5` round alike: the centre is the footprint's centre exactly.
+        let centre = bounds.center();
+        let anchor = Vector3::new(centre.x, centre.y, bounds.min.z);
         let (scale, target) = match *self {
             ScaleMode::Tabletop {
                 size_m,
                 height_m,
                 distance_m,
             } => {
-                let extent = (hi - lo).max().max(1e-9);
+                let extent = bounds.size().max().max(1e-9);
                 (size_m / extent, Vector3::new(0.0, distance_m, height_m))
             }
             ScaleMode::LifeSize { distance_m } => (1.0, Vector3::new(0.0, distance_m, 0.0)),
@@ -184,7 +186,7 @@ impl Viewer {
     /// A viewer for `scene`, placed by `mode`; everything shown, all keys, overlay.
     pub fn new(scene: &ViewerScene, mode: ScaleMode) -> Viewer {
         Viewer {
-            model: mode.place(scene.bounds),
+            model: mode.place(&scene.bounds),
             group_visible: vec![true; scene.groups.len()],
             selected_group: 0,
             key: None,
@@ -416,13 +418,17 @@ mod tests {
 
     #[test]
     fn tabletop_places_the_base_on_the_table() {
-        let m =
-            ScaleMode::TABLETOP.place((Point3::new(-1.0, -1.0, 0.0), Point3::new(1.0, 1.0, 2.0)));
+        let m = ScaleMode::TABLETOP.place(&Aabb::new(
+            Point3::new(-1.0, -1.0, 0.0),
+            Point3::new(1.0, 1.0, 2.0),
+        ));
         assert!((m.scaling() - 0.25).abs() < 1e-12);
         let base = m * Point3::new(0.0, 0.0, 0.0);
         assert!((base - Point3::new(0.0, 0.6, 0.8)).norm() < 1e-12);
-        let life =
-            ScaleMode::LIFE_SIZE.place((Point3::new(0.0, 0.0, 0.5), Point3::new(2.0, 2.0, 1.0)));
+        let life = ScaleMode::LIFE_SIZE.place(&Aabb::new(
+            Point3::new(0.0, 0.0, 0.5),
+            Point3::new(2.0, 2.0, 1.0),
+        ));
         assert_eq!(life.scaling(), 1.0);
         assert!((life * Point3::new(1.0, 1.0, 0.5) - Point3::new(0.0, 1.5, 0.0)).norm() < 1e-12);
     }

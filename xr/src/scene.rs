@@ -14,7 +14,7 @@
 use std::path::{Path, PathBuf};
 
 use mosculp::export::{read_glb_with_metadata, read_mesh_file, ExportError, GlbMetadata};
-use mosculp::mesh::{Part, PartKind, PartRole, Scene};
+use mosculp::mesh::{Aabb, Part, PartKind, PartRole, Scene};
 use nalgebra::Point3;
 
 /// Which set of a comparison a part belongs to (the set of its [`PartRole`]).
@@ -56,7 +56,7 @@ pub struct ViewerScene {
     /// Whether the scene holds a comparison (some part is in [`ComparisonSet::Compared`]).
     pub has_comparison: bool,
     /// Bounding box of all parts (metres).
-    pub bounds: (Point3<f64>, Point3<f64>),
+    pub bounds: Aabb,
     /// Total triangle count.
     pub triangles: usize,
 }
@@ -162,7 +162,7 @@ pub fn group_scene(scene: Scene, title: String) -> Option<ViewerScene> {
         parts,
         groups,
         keys,
-        bounds: (lo, hi),
+        bounds: Aabb::new(lo, hi),
         triangles,
     })
 }
@@ -322,7 +322,7 @@ mod tests {
         assert_eq!(v.parts.len(), 3);
         assert_eq!(v.keys.len(), 1);
         assert_eq!(v.triangles, 3);
-        assert_eq!(v.bounds.1.z, 2.0);
+        assert_eq!(v.bounds.max.z, 2.0);
         assert!(!v.has_comparison);
     }
 
