@@ -26,7 +26,7 @@ pub use time_samples::{sample_poses, TimeSample};
 
 use crate::body::{back_contour, view_direction, BodyModel};
 use crate::mesh::{Aabb, Mesh, Part, PartKind, PartRole, Scene, Smoothing};
-use crate::motion::{BodyPart, Motion, MotionError};
+use crate::motion::{BodyPart, JointPositions, Motion, MotionError};
 use crate::units::{is_positive_finite, m_to_mm};
 
 /// Largest grid a sculpture may sample (about 2.4 GB of labelled samples).
@@ -98,15 +98,13 @@ pub fn sculpt(motion: &Motion) -> Result<Sculpture, SculptError> {
 /// [`SculptError`] for an empty motion, a part the skeleton lacks, a bad option, or a voxel
 /// too small for the sculpture's size.
 pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture, SculptError> {
-    validate(options)?;
-    if motion.frame_count() == 0 {
-        return Err(SculptError::EmptyMotion(motion.source.clone()));
-    }
-    let body = body_model(motion, options)?;
-    let frames = motion.all_joint_positions();
-    let used_joints = used_joints(&body);
-    let margin = body.max_radius() * options.figure_scale.max(1.0);
-    let bounds = joint_bounds(&frames, &used_joints, margin);
+    let Sampled {
+        body,
+        frames,
+        used_joints,
+        margin,
+        bounds,
+    } = sampled(motion, options)?;
     let voxel = options
         .voxel
         .unwrap_or_else(|| bounds.size().max() / DEFAULT_VOXELS_ALONG_LONGEST_SIDE);
@@ -211,14 +209,41 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
 /// # Errors
 /// As [`sculpt_with`] for an empty motion, a part the skeleton lacks, or a bad option.
 pub fn sculpture_bounds(motion: &Motion, options: &SculptOptions) -> Result<Aabb, SculptError> {
+    Ok(sampled(motion, options)?.bounds)
+}
+
+/// What [`sculpt_with`] and [`sculpture_bounds`] both start from.
+struct Sampled {
+    /// The limb model of the options.
+    body: BodyModel,
+    /// Every frame's joint positions, metres.
+    frames: Vec<JointPositions>,
+    /// The joints at the ends of the model's bones.
+    used_joints: Vec<usize>,
+    /// The largest limb radius (times the figure scale, when over 1), metres.
+    margin: f64,
+    /// The used joints' range over all frames grown by `margin`, metres.
+    bounds: Aabb,
+}
+
+/// Checks `options` and `motion` and finds the [`Sampled`] box of their sculpture.
+fn sampled(motion: &Motion, options: &SculptOptions) -> Result<Sampled, SculptError> {
     validate(options)?;
     if motion.frame_count() == 0 {
         return Err(SculptError::EmptyMotion(motion.source.clone()));
     }
     let body = body_model(motion, options)?;
     let frames = motion.all_joint_positions();
+    let used_joints = used_joints(&body);
     let margin = body.max_radius() * options.figure_scale.max(1.0);
-    Ok(joint_bounds(&frames, &used_joints(&body), margin))
+    let bounds = joint_bounds(&frames, &used_joints, margin);
+    Ok(Sampled {
+        body,
+        frames,
+        used_joints,
+        margin,
+        bounds,
+    })
 }
 
 /// The limb model of `options`, with radii raised to `options.min_radius`.
