@@ -44,8 +44,7 @@ fn unit_to_mm(unit: &str) -> f64 {
 
 #[test]
 fn read_3mf_sees_what_lib3mf_sees() {
-    let cases = corpus::cases(Some("threemf"));
-    assert!(cases.len() >= 2);
+    let cases = corpus::cases_at_least("threemf", 2);
     for c in &cases {
         let m = read_3mf(&c.input_path("3mf")).unwrap_or_else(|e| panic!("{}: {e}", c.name));
         let (verts, tris, volume) = lib3mf_totals(c);

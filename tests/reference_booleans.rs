@@ -20,8 +20,7 @@ fn tol(scale: f64) -> Tol {
 
 #[test]
 fn booleans_match_manifold3d() {
-    let cases = corpus::cases(Some("boolean"));
-    assert!(cases.len() >= 6);
+    let cases = corpus::cases_at_least("boolean", 6);
     for c in &cases {
         let a = manifold_of(&corpus::read_obj_plain(&c.input_path("a")));
         let b = manifold_of(&corpus::read_obj_plain(&c.input_path("b")));

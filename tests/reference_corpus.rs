@@ -64,10 +64,7 @@ fn corpus_has_at_least_40_cases_and_covers_every_metric() {
 /// The tests' own facts match the libraries' on every mesh of the corpus.
 #[test]
 fn own_mesh_facts_match_trimesh_and_libigl() {
-    let cases = corpus::cases(Some("mesh"));
-    assert!(cases.len() >= 25);
-    for c in &cases {
-        let m = corpus::read_obj_plain(&c.input_path("mesh"));
+    for (c, m) in corpus::meshes_at_least(25) {
         let what = |f: &str| format!("{}: {f}", c.name);
         assert_eq!(
             m.positions.len() as u64,
@@ -108,7 +105,7 @@ fn own_mesh_facts_match_trimesh_and_libigl() {
         );
         // a sum of a few thousand products: rounding only; absolute part for open meshes
         // whose signed volume is near zero
-        let scale = bbox_scale(c);
+        let scale = bbox_scale(&c);
         let vol_tol = Tol {
             rel: 1e-12,
             abs: 1e-14 * scale.powi(3),
@@ -140,8 +137,7 @@ fn bbox_scale(c: &Case) -> f64 {
 /// STL soups read by the tests' own reader and welded exactly have trimesh's topology.
 #[test]
 fn stl_soups_weld_to_the_reference_topology() {
-    let cases = corpus::cases(Some("stl"));
-    assert!(!cases.is_empty());
+    let cases = corpus::cases_at_least("stl", 1);
     for c in &cases {
         let soup = corpus::read_stl_soup(&c.input_path("stl"));
         assert_eq!(

@@ -8,7 +8,7 @@
 
 mod common;
 
-use common::corpus::{self, assert_close, Tol};
+use common::corpus::{self, Tol, WINDING};
 use common::facts;
 
 /// libigl and parry both find the closest point on the nearest triangle, each with its own
@@ -19,64 +19,35 @@ const DISTANCE: Tol = Tol {
     why: "closest point on a triangle by two formulas",
 };
 
-/// Both sum the same atan2 terms (Van Oosterom-Strackee) in the same order: rounding only.
-/// Absolute, because 0 (outside) is a common value.
-const WINDING: Tol = Tol {
-    rel: 0.0,
-    abs: 1e-10,
-    why: "same solid-angle sum, rounding only",
-};
-
 #[test]
 fn unsigned_distance_matches_libigl() {
-    for c in corpus::cases(Some("mesh")) {
-        let m = corpus::read_obj_plain(&c.input_path("mesh"));
+    for (c, m) in corpus::meshes_at_least(25) {
         let tm = facts::parry_trimesh(&m);
-        let expected = c.f64s("/samples/unsigned_distance");
-        for (i, p) in c.points("/samples/points").iter().enumerate() {
-            assert_close(
-                &format!("{}: distance at point {i}", c.name),
-                facts::unsigned_distance(&tm, p),
-                expected[i],
-                DISTANCE,
-            );
-        }
+        corpus::assert_at_samples(&c, "unsigned_distance", "distance", DISTANCE, |p| {
+            facts::unsigned_distance(&tm, p)
+        });
     }
 }
 
 #[test]
 fn winding_number_matches_libigl() {
-    for c in corpus::cases(Some("mesh")) {
-        let m = corpus::read_obj_plain(&c.input_path("mesh"));
-        let expected = c.f64s("/samples/winding_number");
-        for (i, p) in c.points("/samples/points").iter().enumerate() {
-            assert_close(
-                &format!("{}: winding number at point {i}", c.name),
-                facts::winding_number(&m, p),
-                expected[i],
-                WINDING,
-            );
-        }
+    for (c, m) in corpus::meshes_at_least(25) {
+        corpus::assert_at_samples(&c, "winding_number", "winding number", WINDING, |p| {
+            facts::winding_number(&m, p)
+        });
     }
 }
 
 #[test]
 fn signed_distance_matches_libigl() {
     let mut negative = 0;
-    for c in corpus::cases(Some("mesh")) {
-        let m = corpus::read_obj_plain(&c.input_path("mesh"));
+    for (c, m) in corpus::meshes_at_least(25) {
         let tm = facts::parry_trimesh(&m);
-        let expected = c.f64s("/samples/signed_distance");
-        for (i, p) in c.points("/samples/points").iter().enumerate() {
+        corpus::assert_at_samples(&c, "signed_distance", "signed distance", DISTANCE, |p| {
             let d = facts::signed_distance(&m, &tm, p);
             negative += usize::from(d < 0.0);
-            assert_close(
-                &format!("{}: signed distance at point {i}", c.name),
-                d,
-                expected[i],
-                DISTANCE,
-            );
-        }
+            d
+        });
     }
     assert!(
         negative > 50,

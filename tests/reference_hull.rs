@@ -22,10 +22,7 @@ const HULL: Tol = Tol {
 
 #[test]
 fn convex_hull_volume_matches_qhull() {
-    let cases = corpus::cases(Some("mesh"));
-    assert!(cases.len() >= 25);
-    for c in &cases {
-        let m = corpus::read_obj_plain(&c.input_path("mesh"));
+    for (c, m) in corpus::meshes_at_least(25) {
         let used: BTreeSet<u32> = m.triangles.iter().flatten().copied().collect();
         let points: Vec<_> = used.iter().map(|&i| m.positions[i as usize]).collect();
         let (vertices, triangles) = try_convex_hull(&points)

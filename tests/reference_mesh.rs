@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::corpus::{self, assert_close, Case, Tol, EXACT};
+use common::corpus::{self, assert_close, Case, Tol, EXACT, WINDING};
 use mosculp::export::{read_obj, read_stl};
 use mosculp::mesh::{winding_number, Mesh};
 
@@ -42,11 +42,8 @@ fn read_obj_gives_the_files_numbers_exactly() {
 
 #[test]
 fn metrics_match_the_reference_on_every_mesh() {
-    let cases = corpus::cases(Some("mesh"));
-    assert!(cases.len() >= 25);
-    for c in &cases {
-        let m = corpus::read_obj_plain(&c.input_path("mesh"));
-        check_metrics(c, &m);
+    for (c, m) in corpus::meshes_at_least(25) {
+        check_metrics(&c, &m);
     }
 }
 
@@ -205,27 +202,14 @@ fn weld_vertices_matches_the_reference_weld() {
     );
 }
 
-/// The crate's winding number sums the same solid angles as libigl: rounding only, absolute
-/// because 0 is a common value.
-const WINDING: Tol = Tol {
-    rel: 0.0,
-    abs: 1e-10,
-    why: "same solid-angle sum, rounding only",
-};
-
+/// The crate's winding number sums the same solid angles as libigl: rounding only
+/// (`corpus::WINDING`).
 #[test]
 fn winding_number_matches_libigl() {
-    for c in corpus::cases(Some("mesh")) {
-        let m = corpus::read_obj_plain(&c.input_path("mesh"));
-        let expected = c.f64s("/samples/winding_number");
-        for (i, p) in c.points("/samples/points").iter().enumerate() {
-            assert_close(
-                &format!("{}: winding number at point {i}", c.name),
-                winding_number(&m, p),
-                expected[i],
-                WINDING,
-            );
-        }
+    for (c, m) in corpus::meshes_at_least(25) {
+        corpus::assert_at_samples(&c, "winding_number", "winding number", WINDING, |p| {
+            winding_number(&m, p)
+        });
     }
 }
 

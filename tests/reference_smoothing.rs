@@ -9,8 +9,7 @@ use mosculp::mesh::{laplacian_smooth, taubin_smooth};
 
 #[test]
 fn smoothing_matches_the_umbrella_reference() {
-    let cases = corpus::cases(Some("smoothing"));
-    assert!(cases.len() >= 4);
+    let cases = corpus::cases_at_least("smoothing", 4);
     for c in &cases {
         let mut m = corpus::read_obj_plain(&c.input_path("mesh"));
         let iterations = c.input["iterations"].as_u64().expect("iterations") as usize;

@@ -55,8 +55,7 @@ const DISTANCE: Tol = Tol {
 
 #[test]
 fn union_of_frames_distance_matches_and_bounds_the_continuous_sweep() {
-    let cases = corpus::cases(Some("swept"));
-    assert!(cases.len() >= 3);
+    let cases = corpus::cases_at_least("swept", 3);
     for c in &cases {
         let (r, fr) = frames(c);
         let pts = corpus::points_of(&c.input["sample_points"]);

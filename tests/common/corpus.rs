@@ -58,36 +58,33 @@ impl Case {
         self.json.parent().expect("case folder").join(rel)
     }
 
-    /// `expected` at a JSON pointer (`"/union/volume"`), as f64.
-    pub fn f64(&self, pointer: &str) -> f64 {
+    /// `expected` at a JSON pointer, read by `read` (one of `Value::as_*`); `what` names
+    /// the type in the panic message of a missing or mistyped entry.
+    fn typed<T>(&self, pointer: &str, read: fn(&Value) -> Option<T>, what: &str) -> T {
         self.expected
             .pointer(pointer)
-            .and_then(Value::as_f64)
-            .unwrap_or_else(|| panic!("{}: expected{pointer} is not a number", self.name))
+            .and_then(read)
+            .unwrap_or_else(|| panic!("{}: expected{pointer} is not {what}", self.name))
+    }
+
+    /// `expected` at a JSON pointer (`"/union/volume"`), as f64.
+    pub fn f64(&self, pointer: &str) -> f64 {
+        self.typed(pointer, Value::as_f64, "a number")
     }
 
     /// `expected` at a JSON pointer, as an integer.
     pub fn u64(&self, pointer: &str) -> u64 {
-        self.expected
-            .pointer(pointer)
-            .and_then(Value::as_u64)
-            .unwrap_or_else(|| panic!("{}: expected{pointer} is not an integer", self.name))
+        self.typed(pointer, Value::as_u64, "an integer")
     }
 
     /// `expected` at a JSON pointer, as an integer that may be negative.
     pub fn i64(&self, pointer: &str) -> i64 {
-        self.expected
-            .pointer(pointer)
-            .and_then(Value::as_i64)
-            .unwrap_or_else(|| panic!("{}: expected{pointer} is not an integer", self.name))
+        self.typed(pointer, Value::as_i64, "an integer")
     }
 
     /// `expected` at a JSON pointer, as a bool.
     pub fn bool(&self, pointer: &str) -> bool {
-        self.expected
-            .pointer(pointer)
-            .and_then(Value::as_bool)
-            .unwrap_or_else(|| panic!("{}: expected{pointer} is not a bool", self.name))
+        self.typed(pointer, Value::as_bool, "a bool")
     }
 
     /// `expected` at a JSON pointer, if present and not null.
@@ -149,6 +146,31 @@ pub fn cases(kind: Option<&str>) -> Vec<Case> {
         .iter()
         .filter(|c| kind.is_none_or(|k| c["kind"].as_str() == Some(k)))
         .map(|c| Case::load(&dir.join(c["json"].as_str().expect("case path"))))
+        .collect()
+}
+
+/// The cases of one kind, at least `min` of them: a test that loops over the cases then
+/// cannot pass on a corpus that lost them.
+#[track_caller]
+pub fn cases_at_least(kind: &str, min: usize) -> Vec<Case> {
+    let cases = cases(Some(kind));
+    assert!(
+        cases.len() >= min,
+        "{} {kind} cases in the corpus, fewer than {min}",
+        cases.len()
+    );
+    cases
+}
+
+/// The `mesh` cases (at least `min`) with their meshes, read by [`read_obj_plain`].
+#[track_caller]
+pub fn meshes_at_least(min: usize) -> Vec<(Case, Mesh)> {
+    cases_at_least("mesh", min)
+        .into_iter()
+        .map(|c| {
+            let m = read_obj_plain(&c.input_path("mesh"));
+            (c, m)
+        })
         .collect()
 }
 
@@ -288,6 +310,37 @@ pub const EXACT: Tol = Tol {
     abs: 1e-12,
     why: "same arithmetic up to rounding and summation order",
 };
+
+/// The tolerance of a winding number against libigl's: both sum the same atan2 terms
+/// (Van Oosterom-Strackee) in the same order, so rounding only. Absolute, because 0
+/// (outside) is a common value.
+pub const WINDING: Tol = Tol {
+    rel: 0.0,
+    abs: 1e-10,
+    why: "same solid-angle sum, rounding only",
+};
+
+/// Checks `at(point)` against `expected/samples/<key>` at each of the case's
+/// `expected/samples/points`; `label` names the quantity in a failure (`"{case}: {label} at
+/// point {i}"`).
+#[track_caller]
+pub fn assert_at_samples(
+    c: &Case,
+    key: &str,
+    label: &str,
+    tol: Tol,
+    mut at: impl FnMut(&Point3<f64>) -> f64,
+) {
+    let expected = c.f64s(&format!("/samples/{key}"));
+    for (i, p) in c.points("/samples/points").iter().enumerate() {
+        assert_close(
+            &format!("{}: {label} at point {i}", c.name),
+            at(p),
+            expected[i],
+            tol,
+        );
+    }
+}
 
 /// Checks one number against its reference.
 #[track_caller]
