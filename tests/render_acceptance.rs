@@ -121,6 +121,22 @@ fn mask(scene: &Scene, view: &View) -> Vec<bool> {
     img.pixels().map(|p| p[3] > 128).collect()
 }
 
+/// The test scene and its coverage mask seen from `view`, or `None` where no renderer is
+/// available (the test is then skipped).
+fn scene_seen_from(view: &View) -> Option<(Scene, Vec<bool>)> {
+    if !common::clients::renderer_available() {
+        return None;
+    }
+    let s = scene();
+    let m = mask(&s, view);
+    Some((s, m))
+}
+
+/// Whether pixel (x, y) is covered, per a mask of [`mask`].
+fn covered(m: &[bool]) -> impl Fn(u32, u32) -> bool + Copy + '_ {
+    move |x, y| m[(y * W + x) as usize]
+}
+
 fn bbox(mask: &[bool]) -> (u32, u32, u32, u32) {
     let (mut x0, mut y0, mut x1, mut y1) = (W, H, 0, 0);
     for (i, &m) in mask.iter().enumerate() {
@@ -209,12 +225,10 @@ fn below_band(m: &[bool]) -> impl Fn(u32, u32) -> bool + '_ {
 
 #[test]
 fn glossy_floor_reflects_the_scene() {
-    if !common::clients::renderer_available() {
-        return;
-    }
-    let s = scene();
     let v = View::default();
-    let m = mask(&s, &v);
+    let Some((s, m)) = scene_seen_from(&v) else {
+        return;
+    };
     let style = |floor| Style {
         floor,
         color: ColorSource::Part,
@@ -241,12 +255,10 @@ fn glossy_floor_reflects_the_scene() {
 
 #[test]
 fn shadow_darkens_the_floor_under_the_scene() {
-    if !common::clients::renderer_available() {
-        return;
-    }
-    let s = scene();
     let v = View::from_angles(0.3, 0.9);
-    let m = mask(&s, &v);
+    let Some((s, m)) = scene_seen_from(&v) else {
+        return;
+    };
     let style = |shadows| Style {
         floor: Floor::Matte,
         lights: "top".parse().unwrap(),
@@ -288,7 +300,7 @@ struct Stats {
 }
 
 fn stats(img: &RgbaImage, m: &[bool]) -> Stats {
-    let inside = |x: u32, y: u32| m[(y * W + x) as usize];
+    let inside = covered(m);
     let mean = [0, 1, 2].map(|c| mean_where(img, inside, |p| p[c] as f64));
     let l = mean_where(img, inside, luma);
     let std = mean_where(img, inside, |p| (luma(p) - l).powi(2)).sqrt();
@@ -311,12 +323,10 @@ fn stats(img: &RgbaImage, m: &[bool]) -> Stats {
 
 #[test]
 fn materials_differ_clearly() {
-    if !common::clients::renderer_available() {
-        return;
-    }
-    let s = scene();
     let v = View::from_direction(mosculp::render::ViewDirection::ThreeQuarter);
-    let m = mask(&s, &v);
+    let Some((s, m)) = scene_seen_from(&v) else {
+        return;
+    };
     let all: Vec<(Material, Stats)> = Material::ALL
         .iter()
         .map(|&mat| {
@@ -360,13 +370,11 @@ fn materials_differ_clearly() {
 
 #[test]
 fn turning_lights_off_darkens_the_picture() {
-    if !common::clients::renderer_available() {
-        return;
-    }
-    let s = scene();
     let v = View::default();
-    let m = mask(&s, &v);
-    let inside = |x: u32, y: u32| m[(y * W + x) as usize];
+    let Some((s, m)) = scene_seen_from(&v) else {
+        return;
+    };
+    let inside = covered(&m);
     let lum = |lights: &str| {
         let img = draw(
             &s,
@@ -428,13 +436,11 @@ fn same_input_gives_the_same_picture() {
 
 #[test]
 fn see_through_and_specularity_change_the_picture() {
-    if !common::clients::renderer_available() {
-        return;
-    }
-    let s = scene();
     let v = View::default();
-    let m = mask(&s, &v);
-    let inside = |x: u32, y: u32| m[(y * W + x) as usize];
+    let Some((s, m)) = scene_seen_from(&v) else {
+        return;
+    };
+    let inside = covered(&m);
     let base = draw(&s, &v, &Style::with_material(Material::Tarp));
     let clear = draw(
         &s,

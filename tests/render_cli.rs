@@ -40,6 +40,29 @@ fn sculpt_glb(dir: &TestDir, name: &str) -> PathBuf {
     dir.join(name)
 }
 
+/// A fresh folder to run in, or `None` where no renderer is available (the test is then
+/// skipped).
+fn render_dir() -> Option<TestDir> {
+    common::clients::renderer_available().then(TestDir::new)
+}
+
+/// Runs `cmd --frames 0..60 --preview-size 256x192 -o out --json` in `dir` and checks that
+/// its summary names the preview `preview` and that the preview is 256x192.
+fn assert_preview_beside(dir: &TestDir, cmd: &str, out: &str, preview: &str) {
+    let summary = json(&dir.run(&[
+        cmd,
+        "--frames",
+        "0..60",
+        "--preview-size",
+        "256x192",
+        "-o",
+        out,
+        "--json",
+    ]));
+    assert_eq!(summary["preview"], preview, "{summary}");
+    assert_eq!(png(&dir.join(preview)).dimensions(), (256, 192));
+}
+
 fn assert_no_panic(run: &Run) {
     assert!(
         !run.stderr.contains("panicked"),
@@ -50,10 +73,9 @@ fn assert_no_panic(run: &Run) {
 
 #[test]
 fn render_of_a_sculpted_glb_has_the_size_asked_and_a_plausible_object() {
-    if !common::clients::renderer_available() {
+    let Some(dir) = render_dir() else {
         return;
-    }
-    let dir = TestDir::new();
+    };
     sculpt_glb(&dir, "s.glb");
     let summary = json(&dir.run(&[
         "render",
@@ -98,10 +120,9 @@ fn render_of_a_sculpted_glb_has_the_size_asked_and_a_plausible_object() {
 
 #[test]
 fn render_of_a_motion_draws_stick_figures_at_keyframes() {
-    if !common::clients::renderer_available() {
+    let Some(dir) = render_dir() else {
         return;
-    }
-    let dir = TestDir::new();
+    };
     let bvh = bundled_bvh();
     let summary = json(&dir.run(&[
         "render",
@@ -133,10 +154,9 @@ fn render_of_a_motion_draws_stick_figures_at_keyframes() {
 
 #[test]
 fn a_mesh_and_a_turntable() {
-    if !common::clients::renderer_available() {
+    let Some(dir) = render_dir() else {
         return;
-    }
-    let dir = TestDir::new();
+    };
     // A print of a short span as STL, then that STL rendered as a turntable.
     dir.run(&[
         "print",
@@ -178,10 +198,9 @@ fn a_mesh_and_a_turntable() {
 
 #[test]
 fn unknown_material_view_or_lights_is_a_usage_error_naming_the_valid_values() {
-    if !common::clients::renderer_available() {
+    let Some(dir) = render_dir() else {
         return;
-    }
-    let dir = TestDir::new();
+    };
     let run = dir.run(&["render", "x.glb", "--material", "plasticine"]);
     assert_eq!(run.code, Some(2), "{}", run.stderr);
     for name in ["leather", "marble", "metal", "tarp", "tiles", "wood"] {
@@ -208,10 +227,9 @@ fn unknown_material_view_or_lights_is_a_usage_error_naming_the_valid_values() {
 
 #[test]
 fn truncated_or_empty_glb_fails_naming_the_file() {
-    if !common::clients::renderer_available() {
+    let Some(dir) = render_dir() else {
         return;
-    }
-    let dir = TestDir::new();
+    };
     let glb = sculpt_glb(&dir, "s.glb");
     let bytes = std::fs::read(&glb).unwrap();
     std::fs::write(dir.join("cut.glb"), &bytes[..bytes.len() / 2]).unwrap();
@@ -252,22 +270,10 @@ fn truncated_or_empty_glb_fails_naming_the_file() {
 
 #[test]
 fn sculpt_writes_a_preview_beside_its_output_unless_told_not_to() {
-    if !common::clients::renderer_available() {
+    let Some(dir) = render_dir() else {
         return;
-    }
-    let dir = TestDir::new();
-    let summary = json(&dir.run(&[
-        "sculpt",
-        "--frames",
-        "0..60",
-        "--preview-size",
-        "256x192",
-        "-o",
-        "a.glb",
-        "--json",
-    ]));
-    assert_eq!(summary["preview"], "a.png", "{summary}");
-    assert_eq!(png(&dir.join("a.png")).dimensions(), (256, 192));
+    };
+    assert_preview_beside(&dir, "sculpt", "a.glb", "a.png");
     #[cfg(unix)]
     {
         // An ordinary new file (like the GLB beside it), not a private temporary one.
@@ -289,23 +295,10 @@ fn sculpt_writes_a_preview_beside_its_output_unless_told_not_to() {
 
 #[test]
 fn print_and_volumes_write_previews_beside_their_outputs() {
-    if !common::clients::renderer_available() {
+    let Some(dir) = render_dir() else {
         return;
-    }
-    let dir = TestDir::new();
-    let summary = json(&dir.run(&[
-        "print",
-        "--frames",
-        "0..60",
-        "--preview-size",
-        "256x192",
-        "-o",
-        "p.3mf",
-        "--json",
-    ]));
-    assert_eq!(summary["preview"], "p.png", "{summary}");
-    let img = png(&dir.join("p.png"));
-    assert_eq!(img.dimensions(), (256, 192));
+    };
+    assert_preview_beside(&dir, "print", "p.3mf", "p.png");
     let json_run = dir.run(&[
         "print",
         "--frames",
@@ -350,10 +343,9 @@ fn print_and_volumes_write_previews_beside_their_outputs() {
 /// done, with a warning.
 #[test]
 fn a_failed_preview_is_a_warning_not_a_failure() {
-    if !common::clients::renderer_available() {
+    let Some(dir) = render_dir() else {
         return;
-    }
-    let dir = TestDir::new();
+    };
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_mosculp"))
         .args([
             "sculpt",
