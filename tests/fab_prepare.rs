@@ -95,6 +95,19 @@ fn distance_to_surface(m: &Mesh, p: &Point3<f64>) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// Asserts that one of a report's notes mentions `word`.
+#[track_caller]
+fn assert_noted(notes: &[String], word: &str) {
+    assert!(notes.iter().any(|n| n.contains(word)), "{notes:?}");
+}
+
+/// Asserts that `m` encloses `expected` (in the mesh's unit cubed) to within `within`.
+#[track_caller]
+fn assert_volume(m: &Mesh, expected: f64, within: f64) {
+    let v = signed_volume(m);
+    assert!((v - expected).abs() < within, "{v}");
+}
+
 fn bounds(m: &Mesh) -> (Point3<f64>, Point3<f64>) {
     let mut lo = Point3::from([f64::INFINITY; 3]);
     let mut hi = Point3::from([f64::NEG_INFINITY; 3]);
@@ -117,11 +130,7 @@ fn union_of_overlapping_boxes_has_the_closed_form_volume() {
         box_mesh([-1.0, 0.0, 0.0], [0.5, 2.0, 1.0]),
     ]);
     let u = union_parts(&parts.parts).unwrap().into_mesh();
-    assert!(
-        (signed_volume(&u) - 11.0).abs() < 1e-9,
-        "{}",
-        signed_volume(&u)
-    );
+    assert_volume(&u, 11.0, 1e-9);
     assert!(closed_and_consistent(&u));
     assert_eq!(components(&u), 1);
 }
@@ -180,7 +189,7 @@ fn disjoint_parts_union_to_separate_components_with_summed_volume() {
     )
     .unwrap()
     .into_mesh();
-    assert!((signed_volume(&u) - 3.0).abs() < 1e-12);
+    assert_volume(&u, 3.0, 1e-12);
     assert_eq!(components(&u), 2);
 }
 
@@ -220,11 +229,7 @@ fn twenty_disjoint_spheres_come_out_as_one_component() {
     let (lo, hi) = bounds(m);
     let longest = (hi - lo).max();
     assert!(longest > 140.0 && longest < 160.0, "{longest}");
-    assert!(
-        job.report.notes.iter().any(|n| n.contains("struts")),
-        "{:?}",
-        job.report.notes
-    );
+    assert_noted(&job.report.notes, "struts");
 }
 
 /// A hand: a palm and five fingers, each a box overlapping the palm.
@@ -384,11 +389,7 @@ fn a_default_size_larger_than_the_tray_is_reduced_with_a_note() {
     let job = prepare_with(&sc, &form3, &o).unwrap();
     let (lo, hi) = bounds(job.solid_mm.mesh());
     assert!(hi.z - lo.z <= 185.0 + 1e-9);
-    assert!(
-        job.report.notes.iter().any(|n| n.contains("reduced")),
-        "{:?}",
-        job.report.notes
-    );
+    assert_noted(&job.report.notes, "reduced");
 }
 
 // ---------- bad input ----------
@@ -399,25 +400,14 @@ fn a_self_intersecting_part_is_repaired() {
     // itself. The repaired solid is their union.
     let mut m = box_mesh([0.0; 3], [0.02; 3]);
     let b = box_mesh([0.01, 0.005, 0.005], [0.03, 0.015, 0.015]);
-    let n = m.positions.len() as u32;
-    m.positions.extend(b.positions);
-    m.triangles
-        .extend(b.triangles.iter().map(|t| t.map(|v| v + n)));
+    m.append(&b);
     let j750 = Profile::load("j750").unwrap();
     let job = prepare_with(&scene(vec![m]), &j750, &life_size()).unwrap();
     let out = job.solid_mm.mesh();
     // 20^3 + 20*10*10 - 10*10*10 mm^3.
-    assert!(
-        (signed_volume(out) - 9000.0).abs() < 1e-6,
-        "{}",
-        signed_volume(out)
-    );
+    assert_volume(out, 9000.0, 1e-6);
     assert_eq!(job.report.self_intersections.pairs, 0);
-    assert!(
-        job.report.notes.iter().any(|n| n.contains("part 0")),
-        "{:?}",
-        job.report.notes
-    );
+    assert_noted(&job.report.notes, "part 0");
 }
 
 #[test]
@@ -504,17 +494,9 @@ fn a_triangle_soup_part_is_welded() {
     let j750 = Profile::load("j750").unwrap();
     let job = prepare_with(&scene(vec![soup]), &j750, &life_size()).unwrap();
     let m = job.solid_mm.mesh();
-    assert!(
-        (signed_volume(m) - 2000.0).abs() < 1e-6,
-        "{}",
-        signed_volume(m)
-    );
+    assert_volume(m, 2000.0, 1e-6);
     assert!(closed_and_consistent(m));
-    assert!(
-        job.report.notes.iter().any(|n| n.contains("merged")),
-        "{:?}",
-        job.report.notes
-    );
+    assert_noted(&job.report.notes, "merged");
 }
 
 #[test]
