@@ -12,6 +12,7 @@ mod common;
 use std::process::Command;
 
 use common::clients::{available, clients_dir, python, run_json};
+use common::temp;
 use mosculp::mesh::shapes::coloured_cube;
 
 use mosculp::export::{write_3mf, write_glb, GlbMetadata, ThreeMfMetadata};
@@ -35,8 +36,7 @@ fn lib3mf_reads_the_coloured_cube_without_warnings() {
     ) {
         return;
     }
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("cube.3mf");
+    let (_dir, path) = temp::file("cube.3mf");
     let meta = ThreeMfMetadata {
         title: "cube".into(),
         source: "01_01.bvh".into(),
@@ -97,28 +97,12 @@ fn gltf_validator_finds_no_errors_and_no_warnings() {
     ) {
         return;
     }
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("scene.glb");
+    let (_dir, path) = temp::file("scene.glb");
     let scene = Scene {
         parts: vec![
-            Part {
-                name: "cube".into(),
-                mesh: coloured_cube(0.1),
-                color: [0.2, 0.4, 0.6, 1.0],
-                role: Default::default(),
-            },
-            Part {
-                name: "empty".into(),
-                mesh: Mesh::default(),
-                color: [1.0; 4],
-                role: Default::default(),
-            },
-            Part {
-                name: "tetra".into(),
-                mesh: small_tetra(),
-                color: [0.9, 0.5, 0.1, 0.5],
-                role: Default::default(),
-            },
+            Part::new("cube", coloured_cube(0.1), [0.2, 0.4, 0.6, 1.0]),
+            Part::new("empty", Mesh::default(), [1.0; 4]),
+            Part::new("tetra", small_tetra(), [0.9, 0.5, 0.1, 0.5]),
         ],
     };
     let meta = GlbMetadata {

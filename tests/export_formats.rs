@@ -6,6 +6,7 @@
 mod common;
 
 use common::facts::signed_volume as volume;
+use common::temp;
 use mosculp::mesh::shapes::{coloured_cube, cuboid, tetra};
 use std::fs;
 use std::io::Write;
@@ -44,8 +45,7 @@ fn names_file(e: &ExportError, file: &Path) -> bool {
 
 #[test]
 fn stl_binary_round_trip_keeps_topology_and_volume() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("box.stl");
+    let (_dir, path) = temp::file("box.stl");
     let m = cuboid(1.0, 2.0, 3.0);
     write_stl(&m, &path).unwrap();
     assert_eq!(fs::metadata(&path).unwrap().len(), 84 + 12 * 50);
@@ -78,8 +78,7 @@ fn stl_binary_round_trip_keeps_topology_and_volume() {
 
 #[test]
 fn stl_ascii_is_read_with_welding() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("tetra.stl");
+    let (_dir, path) = temp::file("tetra.stl");
     let m = tetra();
     let mut text = String::from("solid tetra\n");
     for t in &m.triangles {
@@ -100,8 +99,7 @@ fn stl_ascii_is_read_with_welding() {
 
 #[test]
 fn truncated_binary_stl_names_the_file() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("cut.stl");
+    let (_dir, path) = temp::file("cut.stl");
     write_stl(&tetra(), &path).unwrap();
     let bytes = fs::read(&path).unwrap();
     fs::write(&path, &bytes[..bytes.len() - 20]).unwrap();
@@ -118,24 +116,9 @@ fn truncated_binary_stl_names_the_file() {
 fn scene() -> Scene {
     Scene {
         parts: vec![
-            Part {
-                name: "left hand".into(),
-                mesh: coloured_cube(0.1),
-                color: [0.2, 0.4, 0.6, 1.0],
-                role: Default::default(),
-            },
-            Part {
-                name: "nothing".into(),
-                mesh: Mesh::default(),
-                color: [1.0; 4],
-                role: Default::default(),
-            },
-            Part {
-                name: "ghost".into(),
-                mesh: tetra(),
-                color: [0.9, 0.5, 0.1, 0.5],
-                role: Default::default(),
-            },
+            Part::new("left hand", coloured_cube(0.1), [0.2, 0.4, 0.6, 1.0]),
+            Part::new("nothing", Mesh::default(), [1.0; 4]),
+            Part::new("ghost", tetra(), [0.9, 0.5, 0.1, 0.5]),
         ],
     }
 }
@@ -155,8 +138,7 @@ fn glb_json(bytes: &[u8]) -> serde_json::Value {
 
 #[test]
 fn glb_round_trip_keeps_parts_geometry_and_colours() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("scene.glb");
+    let (_dir, path) = temp::file("scene.glb");
     let meta = GlbMetadata {
         title: "test".into(),
         source: "01_01.bvh".into(),
@@ -184,15 +166,9 @@ fn glb_round_trip_keeps_parts_geometry_and_colours() {
 
 #[test]
 fn glb_json_follows_the_spec_and_the_axis_convention() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("box.glb");
+    let (_dir, path) = temp::file("box.glb");
     let s = Scene {
-        parts: vec![Part {
-            name: "box".into(),
-            mesh: coloured_cube(1.0),
-            color: [1.0; 4],
-            role: Default::default(),
-        }],
+        parts: vec![Part::new("box", coloured_cube(1.0), [1.0; 4])],
     };
     let mut box_scene = s.clone();
     box_scene.parts[0].mesh.positions = cuboid(1.0, 2.0, 3.0).positions;
@@ -233,15 +209,9 @@ fn glb_json_follows_the_spec_and_the_axis_convention() {
 
 #[test]
 fn glb_refuses_an_empty_scene() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("empty.glb");
+    let (_dir, path) = temp::file("empty.glb");
     let s = Scene {
-        parts: vec![Part {
-            name: "x".into(),
-            mesh: Mesh::default(),
-            color: [1.0; 4],
-            role: Default::default(),
-        }],
+        parts: vec![Part::new("x", Mesh::default(), [1.0; 4])],
     };
     let e = write_glb(&s, &path, &GlbMetadata::default()).unwrap_err();
     assert!(matches!(e, ExportError::InvalidInput { .. }), "{e}");
@@ -304,8 +274,7 @@ fn hand_gltf(mode: u32) -> String {
 
 #[test]
 fn gltf_json_with_data_uri_applies_transforms_and_reads_u8_colours() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("tri.gltf");
+    let (_dir, path) = temp::file("tri.gltf");
     fs::write(&path, hand_gltf(4)).unwrap();
     let s = read_glb(&path).unwrap();
     assert_eq!(s.parts.len(), 1);
@@ -324,8 +293,7 @@ fn gltf_json_with_data_uri_applies_transforms_and_reads_u8_colours() {
 
 #[test]
 fn gltf_line_primitive_is_refused_by_name() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("lines.gltf");
+    let (_dir, path) = temp::file("lines.gltf");
     fs::write(&path, hand_gltf(1)).unwrap();
     let e = read_glb(&path).unwrap_err().to_string();
     assert!(
@@ -338,8 +306,7 @@ fn gltf_line_primitive_is_refused_by_name() {
 
 #[test]
 fn threemf_round_trip_keeps_geometry_exactly_and_colours_to_8_bits() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("cube.3mf");
+    let (_dir, path) = temp::file("cube.3mf");
     let mut m = coloured_cube(10.0);
     m.positions[7].x = 10.000_000_000_000_002; // exact decimal round trip, not f32
     m.colors.as_mut().unwrap()[5] = [0.5, 0.25, 0.125, 1.0];
@@ -397,8 +364,7 @@ fn threemf_takes_only_a_solid_and_an_open_mesh_is_none() {
 
 #[test]
 fn zip_without_model_names_the_file() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("hollow.3mf");
+    let (_dir, path) = temp::file("hollow.3mf");
     let mut zip = zip::ZipWriter::new(fs::File::create(&path).unwrap());
     zip.start_file(
         "[Content_Types].xml",
@@ -422,8 +388,7 @@ fn zip_without_model_names_the_file() {
 
 #[test]
 fn obj_round_trip_and_bad_index() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("cube.obj");
+    let (dir, path) = temp::file("cube.obj");
     let m = coloured_cube(2.5);
     write_obj(&m, &path).unwrap();
     let back = read_obj(&path).unwrap();
@@ -448,8 +413,7 @@ fn obj_round_trip_and_bad_index() {
 
 #[test]
 fn failed_write_leaves_no_file() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("half.stl");
+    let (dir, path) = temp::file("half.stl");
     let r = write_atomic(&path, |w| {
         w.write_all(&[0u8; 4096])?;
         Err(std::io::Error::other("interrupted"))

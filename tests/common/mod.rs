@@ -10,6 +10,7 @@
 //! - [`bvh`]: the BVH fixtures and the CMU clips (skipped, or failed under
 //!   `MOSCULP_REQUIRE_CLIENTS=1`, when missing).
 //! - [`engine`]: meshes into and out of the boolean engine (manifold-rust).
+//! - [`temp`]: files in fresh temporary folders.
 //!
 //! Small closed meshes (cuboid, coloured cube, tetrahedron, sphere, capsule, cylinder) are the
 //! crate's own `mosculp::mesh::shapes`, shared with the unit tests and benches.
@@ -23,3 +24,4 @@ pub mod clients;
 pub mod corpus;
 pub mod engine;
 pub mod facts;
+pub mod temp;
