@@ -123,13 +123,13 @@ fn mask(scene: &Scene, view: &View) -> Vec<bool> {
 
 /// The test scene and its coverage mask seen from `view`, or `None` where no renderer is
 /// available (the test is then skipped).
-fn scene_seen_from(view: &View) -> Option<(Scene, Vec<bool>)> {
+fn scene_seen_from(view: View) -> Option<(Scene, View, Vec<bool>)> {
     if !common::clients::renderer_available() {
         return None;
     }
     let s = scene();
-    let m = mask(&s, view);
-    Some((s, m))
+    let m = mask(&s, &view);
+    Some((s, view, m))
 }
 
 /// Whether pixel (x, y) is covered, per a mask of [`mask`].
@@ -225,8 +225,7 @@ fn below_band(m: &[bool]) -> impl Fn(u32, u32) -> bool + '_ {
 
 #[test]
 fn glossy_floor_reflects_the_scene() {
-    let v = View::default();
-    let Some((s, m)) = scene_seen_from(&v) else {
+    let Some((s, v, m)) = scene_seen_from(View::default()) else {
         return;
     };
     let style = |floor| Style {
@@ -255,8 +254,7 @@ fn glossy_floor_reflects_the_scene() {
 
 #[test]
 fn shadow_darkens_the_floor_under_the_scene() {
-    let v = View::from_angles(0.3, 0.9);
-    let Some((s, m)) = scene_seen_from(&v) else {
+    let Some((s, v, m)) = scene_seen_from(View::from_angles(0.3, 0.9)) else {
         return;
     };
     let style = |shadows| Style {
@@ -323,8 +321,9 @@ fn stats(img: &RgbaImage, m: &[bool]) -> Stats {
 
 #[test]
 fn materials_differ_clearly() {
-    let v = View::from_direction(mosculp::render::ViewDirection::ThreeQuarter);
-    let Some((s, m)) = scene_seen_from(&v) else {
+    let Some((s, v, m)) = scene_seen_from(View::from_direction(
+        mosculp::render::ViewDirection::ThreeQuarter,
+    )) else {
         return;
     };
     let all: Vec<(Material, Stats)> = Material::ALL
@@ -370,8 +369,7 @@ fn materials_differ_clearly() {
 
 #[test]
 fn turning_lights_off_darkens_the_picture() {
-    let v = View::default();
-    let Some((s, m)) = scene_seen_from(&v) else {
+    let Some((s, v, m)) = scene_seen_from(View::default()) else {
         return;
     };
     let inside = covered(&m);
@@ -436,8 +434,7 @@ fn same_input_gives_the_same_picture() {
 
 #[test]
 fn see_through_and_specularity_change_the_picture() {
-    let v = View::default();
-    let Some((s, m)) = scene_seen_from(&v) else {
+    let Some((s, v, m)) = scene_seen_from(View::default()) else {
         return;
     };
     let inside = covered(&m);

@@ -63,6 +63,19 @@ fn assert_preview_beside(dir: &TestDir, cmd: &str, out: &str, preview: &str) {
     assert_eq!(png(&dir.join(preview)).dimensions(), (256, 192));
 }
 
+/// Runs `mosculp render <args> --json` in `dir`, checks that the summary's `fields` have
+/// the values given, and returns the summary.
+fn render_json(dir: &TestDir, args: &[&str], fields: &[(&str, &str)]) -> serde_json::Value {
+    let mut all = vec!["render"];
+    all.extend_from_slice(args);
+    all.push("--json");
+    let summary = json(&dir.run(&all));
+    for (key, value) in fields {
+        assert_eq!(summary[key], *value, "{summary}");
+    }
+    summary
+}
+
 fn assert_no_panic(run: &Run) {
     assert!(
         !run.stderr.contains("panicked"),
@@ -77,26 +90,29 @@ fn render_of_a_sculpted_glb_has_the_size_asked_and_a_plausible_object() {
         return;
     };
     sculpt_glb(&dir, "s.glb");
-    let summary = json(&dir.run(&[
-        "render",
-        "s.glb",
-        "--size",
-        "256x192",
-        "--material",
-        "wood",
-        "--view",
-        "three-quarter",
-        "--floor",
-        "none",
-        "--background",
-        "transparent",
-        "-o",
-        "s_wood.png",
-        "--json",
-    ]));
-    assert_eq!(summary["kind"], "scene", "{summary}");
-    assert_eq!(summary["output"], "s_wood.png", "{summary}");
-    assert_eq!(summary["material"], "wood", "{summary}");
+    let summary = render_json(
+        &dir,
+        &[
+            "s.glb",
+            "--size",
+            "256x192",
+            "--material",
+            "wood",
+            "--view",
+            "three-quarter",
+            "--floor",
+            "none",
+            "--background",
+            "transparent",
+            "-o",
+            "s_wood.png",
+        ],
+        &[
+            ("kind", "scene"),
+            ("output", "s_wood.png"),
+            ("material", "wood"),
+        ],
+    );
     assert!(summary["triangles"].as_u64().unwrap() > 1000, "{summary}");
     let img = png(&dir.join("s_wood.png"));
     assert_eq!(img.dimensions(), (256, 192));
@@ -124,22 +140,23 @@ fn render_of_a_motion_draws_stick_figures_at_keyframes() {
         return;
     };
     let bvh = bundled_bvh();
-    let summary = json(&dir.run(&[
-        "render",
-        bvh.to_str().unwrap(),
-        "--frames",
-        "0..240",
-        "--figures",
-        "5",
-        "--size",
-        "256x192",
-        "--floor",
-        "none",
-        "--background",
-        "transparent",
-        "--json",
-    ]));
-    assert_eq!(summary["kind"], "motion", "{summary}");
+    let summary = render_json(
+        &dir,
+        &[
+            bvh.to_str().unwrap(),
+            "--frames",
+            "0..240",
+            "--figures",
+            "5",
+            "--size",
+            "256x192",
+            "--floor",
+            "none",
+            "--background",
+            "transparent",
+        ],
+        &[("kind", "motion")],
+    );
     assert_eq!(
         summary["keyframes"],
         serde_json::json!([0, 60, 120, 179, 239])
@@ -168,21 +185,21 @@ fn a_mesh_and_a_turntable() {
         "p.stl",
     ])
     .assert_success();
-    let summary = json(&dir.run(&[
-        "render",
-        "p.stl",
-        "--turntable",
-        "3",
-        "--size",
-        "128x96",
-        "--lights",
-        "left,top",
-        "-o",
-        "turn.png",
-        "--json",
-    ]));
-    assert_eq!(summary["kind"], "mesh", "{summary}");
-    assert_eq!(summary["lights"], "left,top", "{summary}");
+    let summary = render_json(
+        &dir,
+        &[
+            "p.stl",
+            "--turntable",
+            "3",
+            "--size",
+            "128x96",
+            "--lights",
+            "left,top",
+            "-o",
+            "turn.png",
+        ],
+        &[("kind", "mesh"), ("lights", "left,top")],
+    );
     assert_eq!(
         summary["frames"],
         serde_json::json!(["./turn_0000.png", "./turn_0001.png", "./turn_0002.png"])
