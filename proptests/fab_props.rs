@@ -200,30 +200,40 @@ mod fab_regressions {
     use super::*;
     use crate::generators::Prim;
 
+    /// A print scene of one box (centre, extents and turn angles as in [`Prim::Box`]) at
+    /// `scale`.
+    fn one_box(
+        centre: [f64; 3],
+        extents: [f64; 3],
+        angles: [f64; 3],
+        scale: Option<f64>,
+    ) -> PrintScene {
+        PrintScene {
+            prims: vec![Prim::Box(centre, extents, angles)],
+            scale,
+        }
+    }
+
     #[test]
     fn default_size_of_a_turned_sheet_fits_the_form3_tray() {
-        let s = PrintScene {
-            prims: vec![Prim::Box(
-                [0.0; 3],
-                [5.000010422861203, 7.9633132734558245, 0.469648521187084],
-                [3.685342008996484, 1.3205205650094087, 4.110533073314868],
-            )],
-            scale: None,
-        };
+        let s = one_box(
+            [0.0; 3],
+            [5.000010422861203, 7.9633132734558245, 0.469648521187084],
+            [3.685342008996484, 1.3205205650094087, 4.110533073314868],
+            None,
+        );
         let form3 = Profile::builtin("form3").unwrap();
         prepare_with(&s.scene(), &form3, &options(&s)).expect("fits at the default size");
     }
 
     #[test]
     fn a_coarse_thin_sheet_is_thickened_to_the_form3_minimum() {
-        let s = PrintScene {
-            prims: vec![Prim::Box(
-                [0.0; 3],
-                [4.0, 4.0, 0.39053338603606236],
-                [0.0; 3],
-            )],
-            scale: Some(1.0064480726441682),
-        };
+        let s = one_box(
+            [0.0; 3],
+            [4.0, 4.0, 0.39053338603606236],
+            [0.0; 3],
+            Some(1.0064480726441682),
+        );
         let form3 = Profile::builtin("form3").unwrap();
         let job = prepare_with(&s.scene(), &form3, &options(&s)).unwrap();
         let (wall, _, _) = thinnest_wall(job.solid_mm.mesh());
@@ -239,14 +249,12 @@ mod fab_regressions {
     /// here) on the J750.
     #[test]
     fn a_coarse_sheet_is_thickened_for_the_j750_without_slivers() {
-        let s = PrintScene {
-            prims: vec![Prim::Box(
-                [0.0; 3],
-                [13.676633750857887, 7.166324281377552, 0.42669961604550344],
-                [0.0; 3],
-            )],
-            scale: Some(1.1174879936473436),
-        };
+        let s = one_box(
+            [0.0; 3],
+            [13.676633750857887, 7.166324281377552, 0.42669961604550344],
+            [0.0; 3],
+            Some(1.1174879936473436),
+        );
         let j750 = Profile::builtin("j750").unwrap();
         assert_eq!(check_print(&s, &s.scene(), &j750).unwrap(), Outcome::Good);
     }
@@ -254,14 +262,12 @@ mod fab_regressions {
     /// Issue 3: a turned sheet 0.15 mm thick, scaled down, on every profile.
     #[test]
     fn a_turned_very_thin_sheet_is_thickened_on_every_profile() {
-        let s = PrintScene {
-            prims: vec![Prim::Box(
-                [3.0848273968879814, -11.762902015824361, -2.616659731564042],
-                [4.0, 13.652689619308935, 0.15],
-                [2.7985415627924186, 2.7593347068655913, 4.0444231983494525],
-            )],
-            scale: Some(0.7706917305054123),
-        };
+        let s = one_box(
+            [3.0848273968879814, -11.762902015824361, -2.616659731564042],
+            [4.0, 13.652689619308935, 0.15],
+            [2.7985415627924186, 2.7593347068655913, 4.0444231983494525],
+            Some(0.7706917305054123),
+        );
         for name in Profile::builtin_names() {
             let profile = Profile::builtin(name).unwrap();
             assert_eq!(
