@@ -6,32 +6,22 @@
 //! `GLTF_VALIDATOR_DIR` (the `npm install --prefix` folder of gltf-validator), and `admesh`
 //! on the PATH.
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+
+pub use super::skipping::clients_required;
+use super::skipping::skip_or_fail;
 
 /// The folder of the client scripts (`tests/clients`).
 pub fn clients_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/clients")
 }
 
-/// Whether outside clients must be present (CI).
-pub fn clients_required() -> bool {
-    std::env::var("MOSCULP_REQUIRE_CLIENTS").as_deref() == Ok("1")
-}
-
 /// Skips (returns false) with a notice, or panics when clients are required.
 pub fn available(name: &str, probe: &mut Command) -> bool {
     let ok = probe.output().map(|o| o.status.success()).unwrap_or(false);
     if !ok {
-        if clients_required() {
-            panic!("{name} is not installed and MOSCULP_REQUIRE_CLIENTS=1");
-        }
-        // Straight to the process's stderr: the harness captures eprintln! of passing tests.
-        let _ = writeln!(
-            std::io::stderr(),
-            "SKIPPED: {name} is not installed (set MOSCULP_REQUIRE_CLIENTS=1 to fail instead)"
-        );
+        skip_or_fail(&format!("{name} is not installed"), "");
     }
     ok
 }
@@ -191,13 +181,7 @@ pub fn renderer_available() -> bool {
     }) {
         Ok(()) => true,
         Err(e) => {
-            if clients_required() {
-                panic!("{e} and MOSCULP_REQUIRE_CLIENTS=1");
-            }
-            let _ = writeln!(
-                std::io::stderr(),
-                "SKIPPED: {e} (set MOSCULP_REQUIRE_CLIENTS=1 to fail instead)"
-            );
+            skip_or_fail(e, "");
             false
         }
     }

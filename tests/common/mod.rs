@@ -10,6 +10,8 @@
 //! - [`bvh`]: the BVH fixtures and the CMU clips (skipped, or failed under
 //!   `MOSCULP_REQUIRE_CLIENTS=1`, when missing).
 //! - [`engine`]: meshes into and out of the boolean engine (manifold-rust).
+//! - [`skipping`]: a test skips with a notice where a client is missing, or fails where
+//!   `MOSCULP_REQUIRE_CLIENTS=1`.
 //! - [`temp`]: files in fresh temporary folders.
 //!
 //! Small closed meshes (cuboid, coloured cube, tetrahedron, sphere, capsule, cylinder) are the
@@ -24,4 +26,5 @@ pub mod clients;
 pub mod corpus;
 pub mod engine;
 pub mod facts;
+pub mod skipping;
 pub mod temp;

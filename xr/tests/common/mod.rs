@@ -7,7 +7,6 @@
 
 #![allow(dead_code)]
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -20,10 +19,9 @@ pub const LAYER: &str = "XR_APILAYER_LUNARG_core_validation";
 /// Where Debian installs the layer's manifest (override with `MOSCULP_XR_LAYER_PATH`).
 pub const DEBIAN_LAYER_DIR: &str = "/usr/share/openxr/1/api_layers/explicit.d";
 
-/// Whether outside clients must be present (CI).
-pub fn required() -> bool {
-    std::env::var("MOSCULP_REQUIRE_CLIENTS").as_deref() == Ok("1")
-}
+/// The skip-or-fail rule of the crate's integration tests, the same file.
+#[path = "../../../tests/common/skipping.rs"]
+mod skipping;
 
 /// What a run needs: the layer manifest folder and the runtime library.
 pub struct Harness {
@@ -34,13 +32,7 @@ pub struct Harness {
 }
 
 fn skip(what: &str) -> Option<Harness> {
-    if required() {
-        panic!("{what} and MOSCULP_REQUIRE_CLIENTS=1");
-    }
-    let _ = writeln!(
-        std::io::stderr(),
-        "SKIPPED: {what} (run .ci/install-xr.sh; set MOSCULP_REQUIRE_CLIENTS=1 to fail instead)"
-    );
+    skipping::skip_or_fail(what, "run .ci/install-xr.sh; ");
     None
 }
 
