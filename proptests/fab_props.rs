@@ -214,6 +214,11 @@ mod fab_regressions {
         }
     }
 
+    /// A box at the origin, not turned (the axis-aligned sheets proptest found), at `scale`.
+    fn flat_sheet(extents: [f64; 3], scale: f64) -> PrintScene {
+        one_box([0.0; 3], extents, [0.0; 3], Some(scale))
+    }
+
     #[test]
     fn default_size_of_a_turned_sheet_fits_the_form3_tray() {
         let s = one_box(
@@ -228,12 +233,7 @@ mod fab_regressions {
 
     #[test]
     fn a_coarse_thin_sheet_is_thickened_to_the_form3_minimum() {
-        let s = one_box(
-            [0.0; 3],
-            [4.0, 4.0, 0.39053338603606236],
-            [0.0; 3],
-            Some(1.0064480726441682),
-        );
+        let s = flat_sheet([4.0, 4.0, 0.39053338603606236], 1.0064480726441682);
         let form3 = Profile::builtin("form3").unwrap();
         let job = prepare_with(&s.scene(), &form3, &options(&s)).unwrap();
         let (wall, _, _) = thinnest_wall(job.solid_mm.mesh());
@@ -249,11 +249,9 @@ mod fab_regressions {
     /// here) on the J750.
     #[test]
     fn a_coarse_sheet_is_thickened_for_the_j750_without_slivers() {
-        let s = one_box(
-            [0.0; 3],
+        let s = flat_sheet(
             [13.676633750857887, 7.166324281377552, 0.42669961604550344],
-            [0.0; 3],
-            Some(1.1174879936473436),
+            1.1174879936473436,
         );
         let j750 = Profile::builtin("j750").unwrap();
         assert_eq!(check_print(&s, &s.scene(), &j750).unwrap(), Outcome::Good);

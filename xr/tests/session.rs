@@ -283,16 +283,9 @@ fn no_runtime_says_which_variable_and_runtimes() {
             .env("XDG_CONFIG_HOME", dir.path())
             .env_remove("XR_ENABLE_API_LAYERS");
     });
-    common::assert_clear_error(
-        &out,
-        &[
-            "no OpenXR runtime",
-            "XR_RUNTIME_JSON",
-            "Monado",
-            "SteamVR",
-            "Meta",
-        ],
-    );
+    // What is missing and the variable that points to one; the runtimes to install.
+    common::assert_clear_error(&out, &["no OpenXR runtime", "XR_RUNTIME_JSON"]);
+    common::assert_clear_error(&out, &["Monado", "SteamVR", "Meta"]);
 }
 
 #[test]
@@ -302,15 +295,9 @@ fn no_loader_says_what_to_install() {
     let out = run_on_scene(dir.path(), |cmd| {
         cmd.env("MOSCULP_XR_LOADER", &missing);
     });
-    common::assert_clear_error(
-        &out,
-        &[
-            "OpenXR loader",
-            missing.to_str().unwrap(),
-            "libopenxr-loader1",
-            "MOSCULP_XR_LOADER",
-        ],
-    );
+    // What is missing, where it was looked for; the package and the variable that fix it.
+    common::assert_clear_error(&out, &["OpenXR loader", missing.to_str().unwrap()]);
+    common::assert_clear_error(&out, &["libopenxr-loader1", "MOSCULP_XR_LOADER"]);
 }
 
 #[test]
