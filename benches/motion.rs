@@ -41,7 +41,7 @@ fn bench_motion(c: &mut Criterion) {
         c.bench_function(&format!("joint_positions_serial/{name}"), |b| {
             b.iter(|| {
                 let plan = m.fk_plan();
-                m.frames
+                m.frames()
                     .iter()
                     .map(|row| plan.positions(row).len())
                     .sum::<usize>()

@@ -45,11 +45,8 @@ fn eight_takes() -> Vec<Motion> {
     let s = 1.0 / base.metres_per_unit();
     (0..8)
         .map(|i| {
-            let mut m = base.clone();
-            for row in &mut m.frames {
-                row[0] += 0.02 * i as f64 * s;
-            }
-            m
+            base.map_rows(|row| row[0] += 0.02 * i as f64 * s)
+                .expect("shifted copies stay finite")
         })
         .collect()
 }

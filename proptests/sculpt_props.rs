@@ -33,7 +33,7 @@ proptest! {
         prop_assert!(topology.is_consistently_oriented(), "not consistently oriented");
         prop_assert!(mesh.signed_volume() > 0.0, "volume {}", mesh.signed_volume());
         prop_assert!(mesh.is_outward());
-        let bones = motion.skeleton.bones(&parts).unwrap();
+        let bones = motion.skeleton().bones(&parts).unwrap();
         for frame in (0..motion.frame_count()).step_by(3) {
             let joints = motion.joint_positions(frame);
             for bone in &bones {

@@ -468,7 +468,7 @@ fn the_two_hands_of_the_bundled_jump_come_out_as_one_component() {
     let frames = motion.all_joint_positions();
     let mut meshes = Vec::new();
     for part in [BodyPart::LeftHand, BodyPart::RightHand] {
-        let bone = motion.skeleton.bone(part).unwrap();
+        let bone = motion.skeleton().bone(part).unwrap();
         for pose in frames.iter().step_by(6) {
             let (a, b) = (pose[bone.start], pose[bone.end]);
             for k in 0..3 {

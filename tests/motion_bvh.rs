@@ -7,7 +7,7 @@ use common::bvh::{cmu_path, fixture};
 
 use mosculp::motion::{
     default_motion, parse_bvh, read_bvh, read_bvh_with, write_bvh, write_bvh_file, BvhOptions,
-    Channel, LengthUnit, Motion, UpAxis, DEFAULT_MOTION_BVH,
+    Channel, LengthUnit, Motion, Skeleton, UpAxis, DEFAULT_MOTION_BVH,
 };
 use nalgebra::{Point3, Rotation3, Unit, Vector3};
 
@@ -54,8 +54,8 @@ fn forward_kinematics_closed_form_every_rotation_order() {
     for (order, knee, tip) in by_hand {
         let path = fixture(&format!("fk_{}.bvh", order.to_lowercase()));
         let m = read_bvh(&path).unwrap();
-        assert_eq!(m.unit, LengthUnit::Metre, "{order}");
-        assert_eq!(m.up, UpAxis::Y, "{order}");
+        assert_eq!(m.unit(), LengthUnit::Metre, "{order}");
+        assert_eq!(m.up(), UpAxis::Y, "{order}");
         assert_eq!(m.frame_count(), 4);
 
         // rest: root at origin, knee one up, tip one forward of the knee
@@ -106,7 +106,7 @@ fn z_up_option_keeps_file_axes() {
         up: Some(UpAxis::Z),
     };
     let m = read_bvh_with(&fixture("fk_zyx.bvh"), &opts).unwrap();
-    assert_eq!(m.up, UpAxis::Z);
+    assert_eq!(m.up(), UpAxis::Z);
     let p = m.joint_positions(1);
     assert!(close(&p[0], &Point3::new(1.0, 2.0, 3.0), 1e-12));
     assert!(
@@ -132,8 +132,8 @@ fn unit_option_scales_everything() {
 #[test]
 fn six_channels_below_the_root_in_any_order() {
     let m = read_bvh(&fixture("six_channels_below_root.bvh")).unwrap();
-    assert_eq!(m.skeleton.joints[1].channels.len(), 6);
-    assert_eq!(m.skeleton.joints[1].channels[0], Channel::Yrotation);
+    assert_eq!(m.skeleton().joints[1].channels.len(), 6);
+    assert_eq!(m.skeleton().joints[1].channels[0], Channel::Yrotation);
     let p = m.joint_positions(0);
     // slider at offset (0,1,0) + position channels (0.5, 0.75, 0.25); Ry(90) takes the end
     // site offset (1,0,0) to (0,0,-1)
@@ -149,7 +149,7 @@ fn crlf_tabs_odd_spacing_and_trailing_blank_lines() {
         "fixture lost its CRLF line ends"
     );
     let m = read_bvh(&fixture("crlf_tabs.bvh")).unwrap();
-    let names: Vec<&str> = m.skeleton.joint_names();
+    let names: Vec<&str> = m.skeleton().joint_names();
     assert_eq!(
         names,
         [
@@ -161,8 +161,8 @@ fn crlf_tabs_odd_spacing_and_trailing_blank_lines() {
         ]
     );
     assert_eq!(m.frame_count(), 2);
-    assert_eq!(m.frame_time, 0.5);
-    assert_eq!(m.unit, LengthUnit::Metre);
+    assert_eq!(m.frame_time(), 0.5);
+    assert_eq!(m.unit(), LengthUnit::Metre);
     let p = m.joint_positions(0);
     assert!(close(&p[3], &yup(-0.5, 1.0, 0.0), 1e-12), "{:?}", p[3]);
     let p = m.joint_positions(1);
@@ -198,14 +198,14 @@ fn round_trip_cmu_clips_to_a_nanometre() {
     for name in ["01_01.bvh", "01_03.bvh"] {
         let Some(path) = cmu_path(name) else { continue };
         let m = read_bvh(&path).unwrap();
-        assert_eq!(m.unit, LengthUnit::Cmu, "{name}");
-        assert_eq!(m.up, UpAxis::Y, "{name}");
+        assert_eq!(m.unit(), LengthUnit::Cmu, "{name}");
+        assert_eq!(m.up(), UpAxis::Y, "{name}");
         assert_eq!(
-            m.skeleton.joints.len(),
+            m.skeleton().joints.len(),
             38,
             "{name}: 31 joints and 7 end sites"
         );
-        assert_eq!(m.skeleton.channel_count(), 96);
+        assert_eq!(m.skeleton().channel_count(), 96);
         assert_eq!(m.frame_rate(), 120.0);
         let mut text = Vec::new();
         write_bvh(&m, &mut text).unwrap();
@@ -215,8 +215,8 @@ fn round_trip_cmu_clips_to_a_nanometre() {
             &BvhOptions::default(),
         )
         .unwrap();
-        assert_eq!(back.unit, m.unit);
-        assert_eq!(back.skeleton.joint_names(), m.skeleton.joint_names());
+        assert_eq!(back.unit(), m.unit());
+        assert_eq!(back.skeleton().joint_names(), m.skeleton().joint_names());
         let gap = max_gap(&m, &back);
         assert!(gap <= 1e-9, "{name}: {gap} m");
         // and through a file, atomically written
@@ -251,7 +251,7 @@ fn cmu_frame_counts_and_hips_height() {
     ));
     // bone lengths are rigid: every 3-channel joint stays |offset| from its parent
     let all = m.all_joint_positions();
-    for (j, joint) in m.skeleton.joints.iter().enumerate().skip(1) {
+    for (j, joint) in m.skeleton().joints.iter().enumerate().skip(1) {
         let parent = joint.parent.unwrap();
         let len = joint.offset.norm() * s;
         for frame in all.iter().step_by(97) {
@@ -263,43 +263,43 @@ fn cmu_frame_counts_and_hips_height() {
         }
     }
     // the performer stands: in the first frame the head is above the feet by 1.2-1.9 m
-    let head = m.skeleton.find_joint("Head").unwrap();
-    let toe = m.skeleton.find_joint("LeftToeBase").unwrap();
+    let head = m.skeleton().find_joint("Head").unwrap();
+    let toe = m.skeleton().find_joint("LeftToeBase").unwrap();
     let h = p[head].z - p[toe].z;
     assert!(h > 1.2 && h < 1.9, "{h}");
 }
 
 /// Rewrites a motion in another length unit (offsets and position channels scaled).
 fn rescaled(m: &Motion, unit: LengthUnit) -> Motion {
-    let k = m.unit.metres() / unit.metres();
-    let mut out = m.clone();
+    let k = m.unit().metres() / unit.metres();
+    let mut skeleton = m.skeleton().clone();
     let mut idx = 0;
     let mut is_pos = Vec::new();
-    for j in &mut out.skeleton.joints {
+    for j in &mut skeleton.joints {
         j.offset *= k;
         for c in &j.channels {
             is_pos.push(c.rotation_axis().is_none());
             idx += 1;
         }
     }
-    assert_eq!(idx, m.skeleton.channel_count());
-    for row in &mut out.frames {
+    assert_eq!(idx, m.skeleton().channel_count());
+    let mut frames = m.frames().to_vec();
+    for row in &mut frames {
         for (v, p) in row.iter_mut().zip(&is_pos) {
             if *p {
                 *v *= k;
             }
         }
     }
-    out.unit = unit;
-    out
+    Motion::new(skeleton, frames, m.frame_time(), unit, m.up(), m.source()).unwrap()
 }
 
 /// Rewrites a Y-up motion as a Z-up file: file (x, y, z) -> (x, -z, y) for offsets and
 /// positions; rotations about Y become rotations about Z, those about Z rotations about -Y.
 fn to_z_up(m: &Motion) -> Motion {
-    let mut out = m.clone();
+    let mut skeleton = m.skeleton().clone();
     let mut map = Vec::new();
-    for j in &mut out.skeleton.joints {
+    for j in &mut skeleton.joints {
         j.offset = Vector3::new(j.offset.x, -j.offset.z, j.offset.y);
         for c in &mut j.channels {
             let (nc, sign) = match *c {
@@ -314,13 +314,14 @@ fn to_z_up(m: &Motion) -> Motion {
             map.push(sign);
         }
     }
-    for row in &mut out.frames {
+    let mut frames = m.frames().to_vec();
+    for row in &mut frames {
         for (v, s) in row.iter_mut().zip(&map) {
             *v *= s;
         }
     }
-    out.up = UpAxis::Z;
-    out
+    let (time, unit) = (m.frame_time(), m.unit());
+    Motion::new(skeleton, frames, time, unit, UpAxis::Z, m.source()).unwrap()
 }
 
 fn reread(m: &Motion) -> Motion {
@@ -350,7 +351,7 @@ fn detects_units_of_the_cmu_skeleton_in_other_units() {
         LengthUnit::Millimetre,
     ] {
         let back = reread(&rescaled(&m, unit));
-        assert_eq!(back.unit, unit);
+        assert_eq!(back.unit(), unit);
         let gap = max_gap(&m, &back);
         assert!(gap < 1e-9, "{unit}: {gap}");
     }
@@ -366,13 +367,13 @@ fn detects_z_up_and_gives_the_same_world_positions() {
         .slice(&mosculp::motion::FrameSpan::parse_frames("200..400").unwrap())
         .unwrap();
     let z = reread(&to_z_up(&m));
-    assert_eq!(z.up, UpAxis::Z);
-    assert_eq!(z.unit, LengthUnit::Cmu);
+    assert_eq!(z.up(), UpAxis::Z);
+    assert_eq!(z.unit(), LengthUnit::Cmu);
     let gap = max_gap(&m, &z);
     assert!(gap < 1e-9, "{gap}");
     // Z-up in centimetres too
     let zc = reread(&rescaled(&to_z_up(&m), LengthUnit::Centimetre));
-    assert_eq!((zc.up, zc.unit), (UpAxis::Z, LengthUnit::Centimetre));
+    assert_eq!((zc.up(), zc.unit()), (UpAxis::Z, LengthUnit::Centimetre));
     assert!(max_gap(&m, &zc) < 1e-9);
 }
 
@@ -387,7 +388,7 @@ fn hand_written_skeletons_detect_unit_and_up() {
     ];
     for (name, unit, up) in cases {
         let m = read_bvh(&fixture(name)).unwrap();
-        assert_eq!((m.unit, m.up), (unit, up), "{name}");
+        assert_eq!((m.unit(), m.up()), (unit, up), "{name}");
         // all stand 1.75 m tall, feet on the floor, in world metres with +Z up
         let p = m.joint_positions(0);
         let top = p.iter().map(|q| q.z).fold(f64::MIN, f64::max);
@@ -420,7 +421,7 @@ fn boxing_file_frame_count_off_by_one_is_reported() {
             .unwrap()
             .replacen("Frames:    3069", "Frames: 3070", 1);
     let m = parse_bvh(&text, "boxing", &BvhOptions::default()).unwrap();
-    assert_eq!((m.unit, m.up), (LengthUnit::Centimetre, UpAxis::Y));
+    assert_eq!((m.unit(), m.up()), (LengthUnit::Centimetre, UpAxis::Y));
     assert_eq!(m.frame_count(), 3070);
     assert_eq!(m.frame_rate(), 100.0);
 }
@@ -436,9 +437,9 @@ fn writer_output_reads_back_identically_for_fixtures() {
     ] {
         let m = read_bvh(&fixture(name)).unwrap();
         let back = reread(&m);
-        assert_eq!(back.frames, m.frames, "{name}");
-        assert_eq!(back.skeleton, m.skeleton, "{name}");
-        assert_eq!(back.frame_time, m.frame_time);
+        assert_eq!(back.frames(), m.frames(), "{name}");
+        assert_eq!(back.skeleton(), m.skeleton(), "{name}");
+        assert_eq!(back.frame_time(), m.frame_time());
     }
 }
 
@@ -447,7 +448,7 @@ fn writer_reorders_a_breadth_first_skeleton() {
     // joints in breadth-first order: root, a, b, a1 (child of a)
     let text = "HIERARCHY\nROOT r\n{\nOFFSET 0 0 0\nCHANNELS 1 Xposition\nJOINT a\n{\nOFFSET 1 0 0\nCHANNELS 1 Zrotation\nJOINT a1\n{\nOFFSET 1 0 0\nCHANNELS 1 Zrotation\nEnd Site\n{\nOFFSET 1 0 0\n}\n}\n}\nJOINT b\n{\nOFFSET 0 1 0\nCHANNELS 1 Zrotation\nEnd Site\n{\nOFFSET 0 1 0\n}\n}\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n0.5 10 20 30\n";
     let m = parse_bvh(text, "t", &BvhOptions::default()).unwrap();
-    let dfs = m.skeleton.joint_names();
+    let dfs = m.skeleton().joint_names();
     assert_eq!(dfs, ["r", "a", "a1", "a1 End", "b", "b End"]);
     // build a breadth-first copy: r, a, b, a1, a1 End, b End
     let order = [0usize, 1, 4, 2, 3, 5];
@@ -455,31 +456,38 @@ fn writer_reorders_a_breadth_first_skeleton() {
     for (new, &old) in order.iter().enumerate() {
         inv[old] = new;
     }
-    let mut bfs = m.clone();
-    bfs.skeleton.joints = order
+    let joints = order
         .iter()
         .map(|&old| {
-            let mut j = m.skeleton.joints[old].clone();
+            let mut j = m.skeleton().joints[old].clone();
             j.parent = j.parent.map(|p| inv[p]);
             j
         })
         .collect();
-    bfs.frames = vec![vec![0.5, 10.0, 30.0, 20.0]];
+    let bfs = Motion::new(
+        Skeleton { joints },
+        vec![vec![0.5, 10.0, 30.0, 20.0]],
+        m.frame_time(),
+        m.unit(),
+        m.up(),
+        m.source(),
+    )
+    .unwrap();
     let expected = m.joint_positions(0);
     let got = bfs.joint_positions(0);
     for (new, &old) in order.iter().enumerate() {
         assert!(close(&got[new], &expected[old], 1e-12));
     }
     let back = reread(&bfs);
-    assert_eq!(back.skeleton.joint_names(), dfs);
-    assert_eq!(back.frames, m.frames);
+    assert_eq!(back.skeleton().joint_names(), dfs);
+    assert_eq!(back.frames(), m.frames());
 }
 
 #[test]
 fn default_motion_is_one_cmu_jump() {
     let m = default_motion();
-    assert_eq!(m.source, "assets/01_01_jump.bvh");
-    assert_eq!((m.unit, m.up), (LengthUnit::Cmu, UpAxis::Y));
+    assert_eq!(m.source(), "assets/01_01_jump.bvh");
+    assert_eq!((m.unit(), m.up()), (LengthUnit::Cmu, UpAxis::Y));
     assert_eq!(m.frame_count(), 360);
     assert!((m.duration() - 3.0).abs() < 1e-9);
     assert!(DEFAULT_MOTION_BVH.len() < 300_000);
@@ -492,7 +500,7 @@ fn default_motion_is_one_cmu_jump() {
     // cut from the real file unchanged
     if let Some(path) = cmu_path("01_01.bvh") {
         let full = read_bvh(&path).unwrap();
-        assert_eq!(m.frames[..], full.frames[20..380]);
-        assert_eq!(m.skeleton, full.skeleton);
+        assert_eq!(m.frames()[..], full.frames()[20..380]);
+        assert_eq!(m.skeleton(), full.skeleton());
     }
 }

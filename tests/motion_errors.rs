@@ -222,7 +222,7 @@ fn files_name_the_path_and_line() {
 fn unknown_part_lists_the_joints() {
     let m = parse_bvh(GOOD, "good.bvh", &BvhOptions::default()).unwrap();
     let msg = m
-        .skeleton
+        .skeleton()
         .bone(BodyPart::LeftForearm)
         .unwrap_err()
         .to_string();

@@ -8,22 +8,22 @@ use mosculp::motion::{parse_bvh, read_bvh, BodyPart, BvhOptions, Motion};
 
 /// Asserts the joint names at both ends of every part.
 fn check_names(m: &Motion, expected: &[(BodyPart, &str, &str)]) {
-    let names = m.skeleton.joint_names();
+    let names = m.skeleton().joint_names();
     for &(part, start, end) in expected {
         let bone = m
-            .skeleton
+            .skeleton()
             .bone(part)
-            .unwrap_or_else(|e| panic!("{}: {e}", m.source));
+            .unwrap_or_else(|e| panic!("{}: {e}", m.source()));
         assert_eq!(bone.part, part);
         assert_eq!(
             (names[bone.start], names[bone.end]),
             (start, end),
             "{}: {}",
-            m.source,
+            m.source(),
             part.name()
         );
     }
-    let all = m.skeleton.bones(&BodyPart::ALL).unwrap();
+    let all = m.skeleton().bones(&BodyPart::ALL).unwrap();
     assert_eq!(all.len(), 16);
 }
 
@@ -57,8 +57,8 @@ fn every_part_on_the_cmu_skeleton() {
     );
     // left is the performer's left: at rest the left hand is on the +X side of the file
     let rest = m.rest_positions();
-    let l = m.skeleton.bone(LeftHand).unwrap().start;
-    let r = m.skeleton.bone(RightHand).unwrap().start;
+    let l = m.skeleton().bone(LeftHand).unwrap().start;
+    let r = m.skeleton().bone(RightHand).unwrap().start;
     assert!(rest[l].x > 0.5 && rest[r].x < -0.5);
 }
 
@@ -111,12 +111,12 @@ fn template_length(part: BodyPart) -> f64 {
 fn check_lengths(m: &Motion) {
     let rest = m.rest_positions();
     for part in BodyPart::ALL {
-        let b = m.skeleton.bone(part).unwrap();
+        let b = m.skeleton().bone(part).unwrap();
         let len = (rest[b.end] - rest[b.start]).norm();
         assert!(
             (len - template_length(part)).abs() < 1e-6,
             "{}: {part} is {len} m",
-            m.source
+            m.source()
         );
     }
 }
@@ -149,15 +149,15 @@ fn every_part_on_a_mixamo_skeleton() {
     );
     check_lengths(&m);
     assert_eq!(
-        m.skeleton.find_joint("LeftArm"),
-        m.skeleton.find_joint("mixamorig:LeftArm")
+        m.skeleton().find_joint("LeftArm"),
+        m.skeleton().find_joint("mixamorig:LeftArm")
     );
     assert_eq!(
-        m.skeleton.find_joint("left_forearm"),
-        m.skeleton.find_joint("mixamorig:LeftForeArm")
+        m.skeleton().find_joint("left_forearm"),
+        m.skeleton().find_joint("mixamorig:LeftForeArm")
     );
-    assert!(m.skeleton.find_joint("LeftArm").is_some());
-    assert_eq!(m.skeleton.find_joint("Tail"), None);
+    assert!(m.skeleton().find_joint("LeftArm").is_some());
+    assert_eq!(m.skeleton().find_joint("Tail"), None);
 }
 
 #[test]
@@ -231,7 +231,7 @@ fn every_part_on_daz_unreal_and_smpl_skeletons() {
 fn missing_parts_name_the_part_and_list_joints() {
     let m = read_bvh(&fixture("crlf_tabs.bvh")).unwrap();
     let err = m
-        .skeleton
+        .skeleton()
         .bone(BodyPart::RightFoot)
         .unwrap_err()
         .to_string();
@@ -240,6 +240,10 @@ fn missing_parts_name_the_part_and_list_joints() {
         err.contains("Hips, Left Up Leg, Left Up Leg End, Chest, Chest End"),
         "{err}"
     );
-    let err = m.skeleton.bones(&[BodyPart::Head]).unwrap_err().to_string();
+    let err = m
+        .skeleton()
+        .bones(&[BodyPart::Head])
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("head"), "{err}");
 }

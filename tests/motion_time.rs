@@ -24,8 +24,8 @@ fn frames_and_time_ranges_agree_on_cmu() {
         .unwrap();
     let by_time = m.slice(&FrameSpan::parse_time("2s..4s").unwrap()).unwrap();
     assert_eq!(by_frames.frame_count(), 240);
-    assert_eq!(by_frames.frames, by_time.frames);
-    assert_eq!(by_frames.frames[0], m.frames[240]);
+    assert_eq!(by_frames.frames(), by_time.frames());
+    assert_eq!(by_frames.frames()[0], m.frames()[240]);
     assert_eq!(by_frames.joint_positions(10), m.joint_positions(250));
     let tail = m
         .slice(&FrameSpan::parse_frames("2700..").unwrap())
@@ -61,9 +61,9 @@ fn resampling_120_to_60_takes_every_other_frame() {
     assert_eq!(m.frame_rate(), 120.0);
     let r = m.resample(60.0).unwrap();
     assert_eq!(r.frame_count(), 180);
-    assert!((r.frame_time - 1.0 / 60.0).abs() < 1e-15);
-    let every_other: Vec<_> = m.frames.iter().step_by(2).cloned().collect();
-    assert_eq!(r.frames, every_other);
+    assert!((r.frame_time() - 1.0 / 60.0).abs() < 1e-15);
+    let every_other: Vec<_> = m.frames().iter().step_by(2).cloned().collect();
+    assert_eq!(r.frames(), every_other);
 }
 
 #[test]
@@ -86,7 +86,7 @@ fn resampling_in_between_stays_between_neighbours() {
     // midpoint by far less
     assert!(worst < 2e-3, "{worst} m");
     // bone lengths are kept exactly by the rotation blend
-    for (j, joint) in r.skeleton.joints.iter().enumerate().skip(1) {
+    for (j, joint) in r.skeleton().joints.iter().enumerate().skip(1) {
         let p = joint.parent.unwrap();
         if joint.channels.len() == 3 {
             let len = joint.offset.norm() * r.metres_per_unit();
@@ -98,9 +98,9 @@ fn resampling_in_between_stays_between_neighbours() {
     // 30 fps: 3 s of motion -> frames at 0, 1/30, ... up to the last source frame time
     let r30 = m.resample(30.0).unwrap();
     assert_eq!(r30.frame_count(), 90);
-    assert_eq!(r30.frames[1], m.frames[4]);
+    assert_eq!(r30.frames()[1], m.frames()[4]);
     // a rate that is not a divisor: 50 fps, first frames land at 0, 2.4, 4.8 source frames
     let r50 = m.resample(50.0).unwrap();
     assert_eq!(r50.frame_count(), 150);
-    assert!(r50.frames.iter().flatten().all(|v| v.is_finite()));
+    assert!(r50.frames().iter().flatten().all(|v| v.is_finite()));
 }

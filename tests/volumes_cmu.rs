@@ -57,7 +57,7 @@ fn segmentation_finds_the_jumps() {
     for w in ranges.windows(2) {
         assert!(w[0].end <= w[1].start, "{ranges:?}");
     }
-    let pelvis = long.skeleton.bone(BodyPart::Pelvis).unwrap();
+    let pelvis = long.skeleton().bone(BodyPart::Pelvis).unwrap();
     let all = long.all_joint_positions();
     let z = |f: usize| 0.5 * (all[f][pelvis.start].z + all[f][pelvis.end].z);
     for r in &ranges {
@@ -199,11 +199,13 @@ fn moved_right_hand_is_reported_outside() {
     let Some((takes, v)) = jumps() else { return };
     let moved = 2usize;
     let mut copy = takes.clone();
-    let m = &mut copy[moved];
-    let wrist = m.skeleton.bone(BodyPart::RightHand).unwrap().start;
-    let off = m.skeleton.joints[wrist].offset;
+    let m = &copy[moved];
+    let wrist = m.skeleton().bone(BodyPart::RightHand).unwrap().start;
+    let mut skeleton = m.skeleton().clone();
+    let off = skeleton.joints[wrist].offset;
     let len_m = off.norm() * m.metres_per_unit();
-    m.skeleton.joints[wrist].offset = off * ((len_m + 0.10) / len_m);
+    skeleton.joints[wrist].offset = off * ((len_m + 0.10) / len_m);
+    copy[moved] = m.with_skeleton(skeleton).unwrap();
     let options = VolumeOptions {
         outputs: Outputs {
             tubes: false,

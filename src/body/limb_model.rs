@@ -105,10 +105,10 @@ impl BodyModel {
     ) -> Result<Self, MotionError> {
         let rest = motion.rest_positions();
         let bone_length = |bone: &Bone| (rest[bone.end] - rest[bone.start]).norm();
-        let torso = motion.skeleton.bone(BodyPart::Torso).ok();
+        let torso = motion.skeleton().bone(BodyPart::Torso).ok();
         let torso_length = torso.as_ref().map(bone_length);
         let limbs = motion
-            .skeleton
+            .skeleton()
             .bones(parts)?
             .into_iter()
             .map(|bone| {

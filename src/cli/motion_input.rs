@@ -21,10 +21,10 @@ pub fn load_motion(args: &MotionArgs) -> Result<Motion> {
         None => {
             let mut m = default_motion();
             if let Some(unit) = options.unit {
-                m.unit = unit;
+                m = m.with_unit(unit);
             }
             if let Some(up) = options.up {
-                m.up = up;
+                m = m.with_up(up);
             }
             m
         }

@@ -145,7 +145,7 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
             // No limb thinner than the printer's wall at the print's scale, and no gap or
             // neck narrower than two walls: prepare then has little to thicken.
             let (lo, hi) = sculpture_bounds(&motion, &sculpting)
-                .with_context(|| format!("sculpting {}", motion.source))?;
+                .with_context(|| format!("sculpting {}", motion.source()))?;
             let min_radius = min_life_radius(&(hi - lo), &profile, &options);
             sculpting.min_radius = Some(
                 sculpting
@@ -160,9 +160,9 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
                 ));
             }
             let sculpture = sculpt_with(&motion, &sculpting)
-                .with_context(|| format!("sculpting {}", motion.source))?;
+                .with_context(|| format!("sculpting {}", motion.source()))?;
             lap(&mut steps, "sculpt");
-            (sculpture.scene, motion.source.clone())
+            (sculpture.scene, motion.source().to_string())
         }
     };
     if steps.is_empty() {

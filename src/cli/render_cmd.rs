@@ -161,7 +161,7 @@ fn load(args: &RenderArgs, figures: usize) -> Result<Loaded> {
     let motion = load_motion(&args.input)?;
     let n = motion.frame_count();
     if n == 0 {
-        bail!("{}: the motion has no frames", motion.source);
+        bail!("{}: the motion has no frames", motion.source());
     }
     let count = figures.min(n);
     let keyframes: Vec<usize> = if count == 1 {
@@ -173,12 +173,12 @@ fn load(args: &RenderArgs, figures: usize) -> Result<Loaded> {
     };
     let poses: Vec<_> = keyframes
         .iter()
-        .map(|&f| skeleton_segments(&motion.skeleton, &motion.joint_positions(f)))
+        .map(|&f| skeleton_segments(motion.skeleton(), &motion.joint_positions(f)))
         .collect();
     let scene = stick_figures(&poses, &StickFigureOptions::default());
     Ok(Loaded {
         scene,
-        source: motion.source.clone(),
+        source: motion.source().to_string(),
         kind: "motion",
         keyframes,
     })

@@ -92,7 +92,7 @@ pub fn run(args: &SculptArgs) -> Result<()> {
     let motion = load_motion(&args.input)?;
     bar.set_message(format!("sculpting {} frames", motion.frame_count()));
     let sculpture =
-        sculpt_with(&motion, &options).with_context(|| format!("sculpting {}", motion.source))?;
+        sculpt_with(&motion, &options).with_context(|| format!("sculpting {}", motion.source()))?;
     bar.set_message(format!("writing {}", output.display()));
     write_scene(&sculpture.scene, &motion, format, &output)?;
     bar.set_message("rendering the preview");
@@ -147,7 +147,7 @@ fn write_scene(scene: &Scene, motion: &Motion, format: OutputFormat, output: &Pa
             scene,
             output,
             &GlbMetadata {
-                source: motion.source.clone(),
+                source: motion.source().to_string(),
                 ..GlbMetadata::default()
             },
         )?,
@@ -175,7 +175,7 @@ fn summarise(motion: &Motion, sculpture: &Sculpture, output: &Path, seconds: f64
     }
     let size = bounds.map(|b| b.size()).unwrap_or_default();
     SculptSummary {
-        motion: motion.source.clone(),
+        motion: motion.source().to_string(),
         frames: motion.frame_count(),
         frame_rate: motion.frame_rate(),
         duration_s: motion.duration(),

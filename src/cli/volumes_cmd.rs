@@ -88,10 +88,10 @@ pub fn run(args: &VolumesArgs) -> Result<()> {
         let ranges = match &args.takes {
             Some(spec) => parse_take_ranges(spec).with_context(|| format!("--takes {spec}"))?,
             None => segment_repeats(motion, &SegmentOptions::default())
-                .with_context(|| format!("segmenting the repeats of {}", motion.source))?,
+                .with_context(|| format!("segmenting the repeats of {}", motion.source()))?,
         };
         takes_from_ranges(motion, &ranges)
-            .with_context(|| format!("cutting takes from {}", motion.source))?
+            .with_context(|| format!("cutting takes from {}", motion.source()))?
     };
     bar.set_message(format!("motion volumes of {} takes", takes.len()));
     let volumes = motion_volumes(&takes, &options).context("motion volumes")?;

@@ -69,14 +69,7 @@ pub fn parse_bvh(text: &str, source: &str, options: &BvhOptions) -> Result<Motio
     let (frames, frame_time) = parse_motion(&lines, motion_line, &skeleton, source)?;
     let up = options.up.unwrap_or_else(|| detect_up_axis(&skeleton));
     let unit = options.unit.unwrap_or_else(|| detect_unit(&skeleton, up));
-    Ok(Motion {
-        skeleton,
-        frames,
-        frame_time,
-        unit,
-        up,
-        source: source.to_string(),
-    })
+    Motion::new(skeleton, frames, frame_time, unit, up, source)
 }
 
 /// A position in the text, handing out whitespace-separated tokens (`{` and `}` are always

@@ -23,7 +23,7 @@ fn invalid(message: String) -> io::Error {
 /// as BVH (not exactly one root, an end site with children or channels, a frame row of the
 /// wrong length, a value that is not finite).
 pub fn write_bvh(motion: &Motion, w: &mut impl Write) -> io::Result<()> {
-    let joints = &motion.skeleton.joints;
+    let joints = &motion.skeleton().joints;
     let n = joints.len();
     let mut children: Vec<Vec<usize>> = vec![Vec::new(); n];
     let mut roots = Vec::new();
@@ -51,23 +51,6 @@ pub fn write_bvh(motion: &Motion, w: &mut impl Write) -> io::Result<()> {
     for joint in joints {
         first_channel.push(count);
         count += joint.channels.len();
-    }
-    for (f, row) in motion.frames.iter().enumerate() {
-        if row.len() != count {
-            return Err(invalid(format!(
-                "frame {f} has {} channel values, the skeleton declares {count}",
-                row.len()
-            )));
-        }
-        if let Some(v) = row.iter().find(|v| !v.is_finite()) {
-            return Err(invalid(format!("frame {f} holds the value {v}")));
-        }
-    }
-    if !(motion.frame_time.is_finite() && motion.frame_time > 0.0) {
-        return Err(invalid(format!(
-            "frame time {} is not positive",
-            motion.frame_time
-        )));
     }
 
     let mut order = Vec::with_capacity(n);
@@ -118,10 +101,10 @@ pub fn write_bvh(motion: &Motion, w: &mut impl Write) -> io::Result<()> {
         }
     }
     writeln!(w, "MOTION")?;
-    writeln!(w, "Frames: {}", motion.frames.len())?;
-    writeln!(w, "Frame Time: {}", motion.frame_time)?;
+    writeln!(w, "Frames: {}", motion.frames().len())?;
+    writeln!(w, "Frame Time: {}", motion.frame_time())?;
     let mut line = String::new();
-    for row in &motion.frames {
+    for row in motion.frames() {
         line.clear();
         for &j in &order {
             let start = first_channel[j];
@@ -142,7 +125,7 @@ pub fn write_bvh(motion: &Motion, w: &mut impl Write) -> io::Result<()> {
 
 fn depth_of(motion: &Motion, mut j: usize) -> usize {
     let mut d = 0;
-    while let Some(p) = motion.skeleton.joints[j].parent {
+    while let Some(p) = motion.skeleton().joints[j].parent {
         d += 1;
         j = p;
     }

@@ -144,13 +144,13 @@ impl fmt::Display for FrameSpan {
 impl Motion {
     /// Number of frames.
     pub fn frame_count(&self) -> usize {
-        self.frames.len()
+        self.frames().len()
     }
 
     /// Frames per second: `1 / frame_time`, snapped to a whole rate when within 0.01% of one
     /// (see the docs atop `frame_span.rs`).
     pub fn frame_rate(&self) -> f64 {
-        let raw = 1.0 / self.frame_time;
+        let raw = 1.0 / self.frame_time();
         let whole = raw.round();
         if whole >= 1.0 && (raw - whole).abs() <= 1e-4 * raw {
             whole
@@ -183,7 +183,7 @@ impl Motion {
         let n = self.frame_count();
         let out_of_range = || MotionError::SpanOutOfRange {
             spec: span.to_string(),
-            source_name: self.source.clone(),
+            source_name: self.source().to_string(),
             frame_count: n,
             duration: self.duration(),
         };
@@ -211,7 +211,7 @@ impl Motion {
                 spec: span.to_string(),
                 message: format!(
                     "it selects no frames of {} (frames {start}..{end})",
-                    self.source
+                    self.source()
                 ),
             });
         }
@@ -225,40 +225,34 @@ impl Motion {
     /// As [`Motion::span_frames`].
     pub fn slice(&self, span: &FrameSpan) -> Result<Motion, MotionError> {
         let range = self.span_frames(span)?;
-        Ok(Motion {
-            skeleton: self.skeleton.clone(),
-            frames: self.frames[range].to_vec(),
-            frame_time: self.frame_time,
-            unit: self.unit,
-            up: self.up,
-            source: self.source.clone(),
-        })
+        self.with_frames(self.frames()[range].to_vec())
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::motion::{Channel, Joint, LengthUnit, Skeleton, UpAxis};
+    use crate::motion::test_motion::joint;
+    use crate::motion::{Channel, LengthUnit, Skeleton, UpAxis};
     use nalgebra::Vector3;
 
     fn clip(n: usize, frame_time: f64) -> Motion {
-        Motion {
-            skeleton: Skeleton {
-                joints: vec![Joint {
-                    name: "root".into(),
-                    parent: None,
-                    offset: Vector3::zeros(),
-                    channels: vec![Channel::Xposition],
-                    is_end_site: false,
-                }],
-            },
-            frames: (0..n).map(|i| vec![i as f64]).collect(),
+        let joints = vec![joint(
+            "root",
+            None,
+            Vector3::zeros(),
+            vec![Channel::Xposition],
+        )];
+        let frames = (0..n).map(|i| vec![i as f64]).collect();
+        Motion::new(
+            Skeleton { joints },
+            frames,
             frame_time,
-            unit: LengthUnit::Metre,
-            up: UpAxis::Y,
-            source: "clip.bvh".into(),
-        }
+            LengthUnit::Metre,
+            UpAxis::Y,
+            "clip.bvh",
+        )
+        .unwrap()
     }
 
     #[test]
@@ -336,19 +330,19 @@ mod tests {
             .slice(&FrameSpan::parse_frames("240..480").unwrap())
             .unwrap();
         assert_eq!(s.frame_count(), 240);
-        assert_eq!(s.frames[0][0], 240.0);
-        assert_eq!(s.frames[239][0], 479.0);
+        assert_eq!(s.frames()[0][0], 240.0);
+        assert_eq!(s.frames()[239][0], 479.0);
         let t = m.slice(&FrameSpan::parse_time("2s..4s").unwrap()).unwrap();
-        assert_eq!(t.frames, s.frames);
+        assert_eq!(t.frames(), s.frames());
         let tail = m.slice(&FrameSpan::parse_time("4.5s..").unwrap()).unwrap();
-        assert_eq!(tail.frames[0][0], 540.0);
+        assert_eq!(tail.frames()[0][0], 540.0);
         assert_eq!(tail.frame_count(), 60);
         // rounded frame time of the CMU files still lands on whole frames
         let cmu = clip(600, 0.0083333);
         let c = cmu
             .slice(&FrameSpan::parse_time("2s..4s").unwrap())
             .unwrap();
-        assert_eq!(c.frames[0][0], 240.0);
+        assert_eq!(c.frames()[0][0], 240.0);
         assert_eq!(c.frame_count(), 240);
     }
 

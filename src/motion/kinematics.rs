@@ -164,12 +164,12 @@ impl FkPlan {
 impl Motion {
     /// Metres per file length unit.
     pub fn metres_per_unit(&self) -> f64 {
-        self.unit.metres()
+        self.unit().metres()
     }
 
     /// The forward-kinematics recipe of this motion (build once, evaluate many rows).
     pub fn fk_plan(&self) -> FkPlan {
-        FkPlan::new(&self.skeleton, self.metres_per_unit(), self.up)
+        FkPlan::new(self.skeleton(), self.metres_per_unit(), self.up())
     }
 
     /// World transforms of every joint at `frame` (see the docs atop `kinematics.rs`).
@@ -177,7 +177,7 @@ impl Motion {
     /// # Panics
     /// If `frame >= self.frame_count()`.
     pub fn joint_transforms(&self, frame: usize) -> Pose {
-        self.fk_plan().transforms(&self.frames[frame])
+        self.fk_plan().transforms(&self.frames()[frame])
     }
 
     /// World positions of every joint at `frame`, in metres, +Z up.
@@ -185,15 +185,15 @@ impl Motion {
     /// # Panics
     /// If `frame >= self.frame_count()`.
     pub fn joint_positions(&self, frame: usize) -> JointPositions {
-        self.fk_plan().positions(&self.frames[frame])
+        self.fk_plan().positions(&self.frames()[frame])
     }
 
     /// World positions of every joint at every frame (in parallel over frames; the result is
     /// the same as calling [`Motion::joint_positions`] for each frame).
     pub fn all_joint_positions(&self) -> Vec<JointPositions> {
         let plan = self.fk_plan();
-        let n = self.skeleton.joints.len();
-        self.frames
+        let n = self.skeleton().joints.len();
+        self.frames()
             .par_iter()
             .map_init(
                 || (vec![Matrix3::identity(); n], vec![Vector3::zeros(); n]),
@@ -210,7 +210,7 @@ impl Motion {
     /// World transforms of every joint at every frame (in parallel over frames).
     pub fn all_joint_transforms(&self) -> Vec<Pose> {
         let plan = self.fk_plan();
-        self.frames
+        self.frames()
             .par_iter()
             .map(|row| plan.transforms(row))
             .collect()
@@ -226,34 +226,11 @@ impl Motion {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::motion::{Channel, Joint, LengthUnit};
+    use crate::motion::test_motion::root_and_tip;
+    use crate::motion::{Channel, LengthUnit};
 
     fn two_joint(channels: Vec<Channel>, row: Vec<f64>, up: UpAxis) -> Motion {
-        Motion {
-            skeleton: Skeleton {
-                joints: vec![
-                    Joint {
-                        name: "root".into(),
-                        parent: None,
-                        offset: Vector3::new(0.0, 0.0, 0.0),
-                        channels,
-                        is_end_site: false,
-                    },
-                    Joint {
-                        name: "tip".into(),
-                        parent: Some(0),
-                        offset: Vector3::new(1.0, 0.0, 0.0),
-                        channels: vec![],
-                        is_end_site: true,
-                    },
-                ],
-            },
-            frames: vec![row],
-            frame_time: 0.01,
-            unit: LengthUnit::Metre,
-            up,
-            source: "test".into(),
-        }
+        root_and_tip(channels, Vector3::x(), vec![row], 0.01, up, "test")
     }
 
     #[test]
@@ -311,8 +288,8 @@ mod tests {
 
     #[test]
     fn scale_applies_to_offsets_and_positions() {
-        let mut m = two_joint(vec![Channel::Xposition], vec![100.0], UpAxis::Z);
-        m.unit = LengthUnit::Centimetre;
+        let m = two_joint(vec![Channel::Xposition], vec![100.0], UpAxis::Z)
+            .with_unit(LengthUnit::Centimetre);
         let p = m.joint_positions(0);
         assert!((p[0] - Point3::new(1.0, 0.0, 0.0)).norm() < 1e-12);
         assert!((p[1] - Point3::new(1.01, 0.0, 0.0)).norm() < 1e-12);

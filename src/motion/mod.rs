@@ -5,7 +5,7 @@
 //! and converts at the edge: [`Motion::joint_transforms`] and [`Motion::joint_positions`] give
 //! world poses in metres with +Z up (see the crate conventions).
 //!
-//! This module imports no other module of the crate.
+//! This module imports no other module of the crate but the ground-floor `units`.
 
 use nalgebra::{Isometry3, Point3, Vector3};
 
@@ -87,25 +87,6 @@ impl LengthUnit {
     }
 }
 
-/// A skeletal motion: a skeleton, one row of channel values per frame, and how the file's
-/// units and axes map to the world.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Motion {
-    /// The joint hierarchy.
-    pub skeleton: Skeleton,
-    /// Channel values, one `Vec` per frame, in the order the joints and their channels appear.
-    /// Positions in file units, rotations in degrees, exactly as read.
-    pub frames: Vec<Vec<f64>>,
-    /// Seconds between frames (BVH `Frame Time`); always finite and positive.
-    pub frame_time: f64,
-    /// The file's length unit.
-    pub unit: LengthUnit,
-    /// The file's up axis.
-    pub up: UpAxis,
-    /// Where the motion came from (file name, or a description), for messages and metadata.
-    pub source: String,
-}
-
 /// World pose of one frame: one rigid transform per joint (metres, +Z up).
 pub type Pose = Vec<Isometry3<f64>>;
 
@@ -115,11 +96,14 @@ pub type JointPositions = Vec<Point3<f64>>;
 mod body_parts;
 mod bvh_read;
 mod bvh_write;
+mod checked_motion;
 mod error;
 mod frame_span;
 mod kinematics;
 mod resample;
 pub mod rotation;
+#[cfg(test)]
+mod test_motion;
 pub mod units;
 
 pub use body_parts::{
@@ -127,6 +111,7 @@ pub use body_parts::{
 };
 pub use bvh_read::{parse_bvh, read_bvh, read_bvh_with, BvhOptions};
 pub use bvh_write::{write_bvh, write_bvh_file};
+pub use checked_motion::Motion;
 pub use error::MotionError;
 pub use frame_span::FrameSpan;
 pub use kinematics::FkPlan;

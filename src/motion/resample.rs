@@ -15,6 +15,7 @@ use rayon::prelude::*;
 
 use super::rotation::{matrix_to_euler, wrap_degrees, Axis};
 use super::{Motion, MotionError};
+use crate::units::is_positive_finite;
 
 /// Where one joint's channels sit in a frame row.
 struct JointChannels {
@@ -62,16 +63,14 @@ impl Motion {
     /// The motion resampled to `fps` frames per second (see the docs atop `resample.rs`).
     ///
     /// # Errors
-    /// [`MotionError::BadRate`] when `fps` is not finite and positive;
-    /// [`MotionError::InvalidMotion`] when the motion has no frames or a frame row has the wrong
-    /// number of values.
+    /// [`MotionError::BadRate`] when `fps` is not finite and positive.
     pub fn resample(&self, fps: f64) -> Result<Motion, MotionError> {
-        if !(fps.is_finite() && fps > 0.0) {
+        if !is_positive_finite(fps) {
             return Err(MotionError::BadRate { fps });
         }
-        let mut layout = Vec::with_capacity(self.skeleton.joints.len());
+        let mut layout = Vec::with_capacity(self.skeleton().joints.len());
         let mut next = 0;
-        for joint in &self.skeleton.joints {
+        for joint in &self.skeleton().joints {
             let mut jc = JointChannels {
                 positions: Vec::new(),
                 rotations: Vec::new(),
@@ -86,27 +85,7 @@ impl Motion {
             }
             layout.push(jc);
         }
-        if let Some((f, row)) = self
-            .frames
-            .iter()
-            .enumerate()
-            .find(|(_, r)| r.len() != next)
-        {
-            return Err(MotionError::InvalidMotion {
-                source_name: self.source.clone(),
-                message: format!(
-                    "frame {f} has {} channel values, the skeleton declares {next}",
-                    row.len()
-                ),
-            });
-        }
         let n = self.frame_count();
-        if n == 0 {
-            return Err(MotionError::InvalidMotion {
-                source_name: self.source.clone(),
-                message: "it has no frames to resample".into(),
-            });
-        }
         let step = self.frame_rate() / fps; // source frames per output frame
         let count = (((n - 1) as f64) / step + 1e-9).floor() as usize + 1;
 
@@ -117,12 +96,12 @@ impl Motion {
                 let i = (u.floor() as usize).min(n - 1);
                 let t = u - i as f64;
                 if t < 1e-9 || i + 1 >= n {
-                    return self.frames[i].clone();
+                    return self.frames()[i].clone();
                 }
                 if 1.0 - t < 1e-9 {
-                    return self.frames[i + 1].clone();
+                    return self.frames()[i + 1].clone();
                 }
-                let (a, b) = (&self.frames[i], &self.frames[i + 1]);
+                let (a, b) = (&self.frames()[i], &self.frames()[i + 1]);
                 let mut row = a.clone();
                 for jc in &layout {
                     for &p in &jc.positions {
@@ -152,56 +131,38 @@ impl Motion {
                 row
             })
             .collect();
-        Ok(Motion {
-            skeleton: self.skeleton.clone(),
+        let mut out = Motion::new(
+            self.skeleton().clone(),
             frames,
-            frame_time: 1.0 / fps,
-            unit: self.unit,
-            up: self.up,
-            source: self.source.clone(),
-        })
+            1.0 / fps,
+            self.unit(),
+            self.up(),
+            self.source(),
+        )?;
+        for w in self.warnings() {
+            out = out.with_warning(w.clone());
+        }
+        Ok(out)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::motion::{Channel, Joint, LengthUnit, Skeleton, UpAxis};
+    use crate::motion::test_motion::root_and_tip;
+    use crate::motion::{Channel, UpAxis};
     use nalgebra::Point3;
 
     fn arm(rows: Vec<Vec<f64>>, frame_time: f64) -> Motion {
-        Motion {
-            skeleton: Skeleton {
-                joints: vec![
-                    Joint {
-                        name: "root".into(),
-                        parent: None,
-                        offset: Vector3::zeros(),
-                        channels: vec![
-                            Channel::Xposition,
-                            Channel::Yposition,
-                            Channel::Zposition,
-                            Channel::Zrotation,
-                            Channel::Xrotation,
-                            Channel::Yrotation,
-                        ],
-                        is_end_site: false,
-                    },
-                    Joint {
-                        name: "tip".into(),
-                        parent: Some(0),
-                        offset: Vector3::new(0.0, 1.0, 0.0),
-                        channels: vec![],
-                        is_end_site: true,
-                    },
-                ],
-            },
-            frames: rows,
-            frame_time,
-            unit: LengthUnit::Metre,
-            up: UpAxis::Y,
-            source: "arm".into(),
-        }
+        let channels = vec![
+            Channel::Xposition,
+            Channel::Yposition,
+            Channel::Zposition,
+            Channel::Zrotation,
+            Channel::Xrotation,
+            Channel::Yrotation,
+        ];
+        root_and_tip(channels, Vector3::y(), rows, frame_time, UpAxis::Y, "arm")
     }
 
     #[test]
@@ -221,7 +182,7 @@ mod tests {
         // root at x = 1; tip offset (0,1,0) turned 45 deg about Z -> (-h, h, 0) in file axes
         let expect = Point3::new(1.0 - h, 0.0, h);
         assert!((p[1] - expect).norm() < 1e-12, "{p:?}");
-        assert!((r.frames[1][3] - 45.0).abs() < 1e-9);
+        assert!((r.frames()[1][3] - 45.0).abs() < 1e-9);
     }
 
     #[test]
@@ -261,7 +222,7 @@ mod tests {
             let got = r.joint_positions(k)[1];
             let want = Point3::new(tip.x, -tip.z, tip.y);
             assert!((got - want).norm() < 1e-9, "t = {t}: {got:?} vs {want:?}");
-            let angles = &r.frames[k][3..6];
+            let angles = &r.frames()[k][3..6];
             assert!(angles.iter().all(|v| v.is_finite()));
             // the full rotation, not just the tip, matches
             let got_q = q([angles[0], angles[1], angles[2]]);

@@ -99,7 +99,7 @@ pub fn sculpt(motion: &Motion) -> Result<Sculpture, SculptError> {
 pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture, SculptError> {
     validate(options)?;
     if motion.frame_count() == 0 {
-        return Err(SculptError::EmptyMotion(motion.source.clone()));
+        return Err(SculptError::EmptyMotion(motion.source().to_string()));
     }
     let body = body_model(motion, options)?;
     let frames = motion.all_joint_positions();
@@ -109,7 +109,7 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
     let voxel = options
         .voxel
         .unwrap_or_else(|| (hi - lo).max() / DEFAULT_VOXELS_ALONG_LONGEST_SIDE);
-    let duration = (motion.frame_count() - 1) as f64 * motion.frame_time;
+    let duration = (motion.frame_count() - 1) as f64 * motion.frame_time();
     let relative = |t: f64| if duration > 0.0 { t / duration } else { 0.0 };
     // Each limb is sampled on its own: a slow torso needs far fewer poses than a fast hand.
     let limb_samples: Vec<Vec<TimeSample>> = body
@@ -118,7 +118,7 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
         .map(|limb| {
             sample_poses(
                 &frames,
-                motion.frame_time,
+                motion.frame_time(),
                 &[limb.bone.start, limb.bone.end],
                 voxel,
             )
@@ -166,7 +166,7 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
         .into_iter()
         .enumerate()
     {
-        let time = frame as f64 * motion.frame_time;
+        let time = frame as f64 * motion.frame_time();
         let cones: Vec<_> = body
             .shapes(&frames[frame])
             .enumerate()
@@ -209,7 +209,7 @@ pub fn sculpture_bounds(
 ) -> Result<(Point3<f64>, Point3<f64>), SculptError> {
     validate(options)?;
     if motion.frame_count() == 0 {
-        return Err(SculptError::EmptyMotion(motion.source.clone()));
+        return Err(SculptError::EmptyMotion(motion.source().to_string()));
     }
     let body = body_model(motion, options)?;
     let frames = motion.all_joint_positions();
@@ -383,7 +383,7 @@ fn ribbon_strips(
 
 /// The body's forward direction at one pose, from its hips (left to right, turned about +Z).
 fn facing(motion: &Motion, joints: &[Point3<f64>]) -> Option<Vector3<f64>> {
-    let pelvis = motion.skeleton.bone(BodyPart::Pelvis).ok()?;
+    let pelvis = motion.skeleton().bone(BodyPart::Pelvis).ok()?;
     let right = joints[pelvis.end] - joints[pelvis.start];
     Vector3::z().cross(&right).try_normalize(1e-9)
 }

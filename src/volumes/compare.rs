@@ -221,7 +221,7 @@ pub fn compare(
     if set.keys[0].len() != ref_keys {
         return Err(VolumeError::BadKeys {
             take: 0,
-            source_name: other[0].source.clone(),
+            source_name: other[0].source().to_string(),
             message: format!(
                 "{} key timings, but the reference has {ref_keys}",
                 set.keys[0].len()
@@ -269,7 +269,7 @@ pub fn compare(
         .collect();
     let report = ComparisonReport {
         reference_takes: reference.take_names.clone(),
-        takes: other.iter().map(|m| m.source.clone()).collect(),
+        takes: other.iter().map(|m| m.source().to_string()).collect(),
         keys: set.keys.clone(),
         radius,
         voxel: reference.options.voxel,

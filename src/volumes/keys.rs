@@ -93,7 +93,7 @@ pub fn detect_keys(motion: &Motion, options: &KeyOptions) -> Result<Vec<usize>, 
     detect_keys_in(&points, motion.frame_rate(), options).map_err(|e| match e {
         VolumeError::BadKeys { take, message, .. } => VolumeError::BadKeys {
             take,
-            source_name: motion.source.clone(),
+            source_name: motion.source().to_string(),
             message,
         },
         other => other,

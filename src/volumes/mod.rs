@@ -433,7 +433,7 @@ pub(crate) fn place_set(
         if k.len() != takes.len() {
             return Err(VolumeError::BadKeys {
                 take: 0,
-                source_name: takes[0].source.clone(),
+                source_name: takes[0].source().to_string(),
                 message: format!("{} key lists given for {} takes", k.len(), takes.len()),
             });
         }
@@ -464,7 +464,7 @@ pub(crate) fn place_set(
     {
         return Err(VolumeError::BadKeys {
             take: i,
-            source_name: takes[i].source.clone(),
+            source_name: takes[i].source().to_string(),
             message: format!("{} keys, but take 0 has {count}", t.keys.len()),
         });
     }
@@ -704,7 +704,7 @@ pub fn motion_volumes(
     }
     Ok(MotionVolumes {
         scene,
-        take_names: takes.iter().map(|m| m.source.clone()).collect(),
+        take_names: takes.iter().map(|m| m.source().to_string()).collect(),
         keys: set.keys,
         keyposes,
         pose_distances,
@@ -867,11 +867,9 @@ mod tests {
     #[test]
     fn a_set_matches_itself() {
         let base = default_motion();
-        let mut other = base.clone();
-        let s = 1.0 / other.metres_per_unit();
-        for row in &mut other.frames {
-            row[2] += 0.3 * s; // a different start place; the alignment removes it
-        }
+        let s = 1.0 / base.metres_per_unit();
+        // a different start place; the alignment removes it
+        let other = base.map_rows(|row| row[2] += 0.3 * s).unwrap();
         let o = VolumeOptions {
             outputs: Outputs {
                 volumes: true,
@@ -899,13 +897,14 @@ mod tests {
         let base = default_motion();
         let mut takes = vec![base.clone()];
         for (dx, dz) in [(0.08, 0.0), (-0.05, 0.03)] {
-            let mut m = base.clone();
             // Root position channels are the first three values of a CMU row (file units).
-            let s = 1.0 / m.metres_per_unit();
-            for row in &mut m.frames {
-                row[0] += dx * s;
-                row[1] += dz * s;
-            }
+            let s = 1.0 / base.metres_per_unit();
+            let m = base
+                .map_rows(|row| {
+                    row[0] += dx * s;
+                    row[1] += dz * s;
+                })
+                .unwrap();
             takes.push(m);
         }
         let o = VolumeOptions {

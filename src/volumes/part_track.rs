@@ -132,7 +132,7 @@ pub(crate) fn part_points(
     motion: &Motion,
     part: BodyPart,
 ) -> Result<Vec<Point3<f64>>, MotionError> {
-    let rig = PartRig::new(&motion.skeleton, part)?;
+    let rig = PartRig::new(motion.skeleton(), part)?;
     Ok(motion
         .all_joint_positions()
         .iter()
@@ -145,7 +145,7 @@ pub(crate) fn part_points(
 pub(crate) fn rest_axes(motion: &Motion) -> Result<(Vector3<f64>, Vector3<f64>), MotionError> {
     Ok(rest_axes_of(
         motion,
-        &motion.skeleton.bone(BodyPart::Pelvis)?,
+        &motion.skeleton().bone(BodyPart::Pelvis)?,
     ))
 }
 
@@ -243,17 +243,17 @@ pub(crate) fn take_tracks(
     key_source: &KeySource,
     anchor: Option<&Anchor>,
 ) -> Result<(TakeTracks, Anchor), VolumeError> {
-    let skel = &motion.skeleton;
+    let skel = motion.skeleton();
     let part_err = |source: MotionError| VolumeError::Part { take, source };
     let keys_err = |message: String| VolumeError::BadKeys {
         take,
-        source_name: motion.source.clone(),
+        source_name: motion.source().to_string(),
         message,
     };
     if motion.frame_count() < 2 {
         return Err(VolumeError::BadTake {
             take,
-            source_name: motion.source.clone(),
+            source_name: motion.source().to_string(),
             message: format!("{} frames; a take needs at least 2", motion.frame_count()),
         });
     }
@@ -368,7 +368,7 @@ mod tests {
     #[test]
     fn cmu_part_rigs_use_the_documented_joints() {
         let m = default_motion();
-        let s = &m.skeleton;
+        let s = m.skeleton();
         let name = |j: usize| s.joints[j].name.as_str();
         let pelvis = PartRig::new(s, BodyPart::Pelvis).unwrap();
         assert_eq!(name(pelvis.orient), "Hips");
@@ -403,7 +403,7 @@ mod tests {
             Some(&anchor),
         )
         .unwrap();
-        let pelvis = PartRig::new(&m.skeleton, BodyPart::Pelvis).unwrap();
+        let pelvis = PartRig::new(m.skeleton(), BodyPart::Pelvis).unwrap();
         let (p, h) = stance(&t.joints[40], &pelvis);
         assert!((p.x - 1.0).abs() < 1e-9 && (p.y - 2.0).abs() < 1e-9);
         assert!((p.z - own.position.z).abs() < 1e-9, "height kept");

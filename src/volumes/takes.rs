@@ -43,18 +43,14 @@ pub fn takes_from_ranges(
                     take,
                     start: r.start,
                     end: r.end,
-                    source_name: motion.source.clone(),
+                    source_name: motion.source().to_string(),
                     frame_count: n,
                 });
             }
-            Ok(Motion {
-                skeleton: motion.skeleton.clone(),
-                frames: motion.frames[r.clone()].to_vec(),
-                frame_time: motion.frame_time,
-                unit: motion.unit,
-                up: motion.up,
-                source: format!("{}[{}..{}]", motion.source, r.start, r.end),
-            })
+            let take = motion
+                .with_frames(motion.frames()[r.clone()].to_vec())
+                .map_err(|source| VolumeError::Part { take, source })?;
+            Ok(take.with_source(format!("{}[{}..{}]", motion.source(), r.start, r.end)))
         })
         .collect()
 }
@@ -247,11 +243,10 @@ mod tests {
     fn segments_a_clip_of_three_jumps() {
         // The bundled jump three times over: three takes, one jump each, in order.
         let one = crate::motion::default_motion();
-        let mut m = one.clone();
         let n = one.frame_count();
-        for _ in 0..2 {
-            m.frames.extend(one.frames.iter().cloned());
-        }
+        let m = one
+            .with_frames(one.frames().iter().cycle().take(3 * n).cloned().collect())
+            .unwrap();
         let ranges = segment_repeats(&m, &SegmentOptions::default()).unwrap();
         assert_eq!(ranges.len(), 3, "{ranges:?}");
         let z: Vec<f64> = part_points(&m, BodyPart::Pelvis)
@@ -269,8 +264,7 @@ mod tests {
         }
         assert!(ranges.windows(2).all(|w| w[0].end <= w[1].start));
         // A still clip has no repeats.
-        let mut still = one.clone();
-        still.frames = vec![one.frames[0].clone(); 200];
+        let still = one.with_frames(vec![one.frames()[0].clone(); 200]).unwrap();
         assert!(segment_repeats(&still, &SegmentOptions::default())
             .unwrap()
             .is_empty());
@@ -281,8 +275,8 @@ mod tests {
         let m = crate::motion::default_motion();
         let takes = takes_from_ranges(&m, &[0..10, 100..150]).unwrap();
         assert_eq!(takes[0].frame_count(), 10);
-        assert_eq!(takes[1].frames[0], m.frames[100]);
-        assert!(takes[1].source.ends_with("[100..150]"));
+        assert_eq!(takes[1].frames()[0], m.frames()[100]);
+        assert!(takes[1].source().ends_with("[100..150]"));
         let n = m.frame_count();
         assert!(matches!(
             takes_from_ranges(&m, &[0..10, 0..n + 1]),
