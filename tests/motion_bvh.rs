@@ -402,18 +402,20 @@ fn hand_written_skeletons_detect_unit_and_up() {
 
 #[test]
 fn boxing_file_frame_count_off_by_one_is_reported() {
-    // A real exporter's file: 'Frames: 3069' but 3070 frame lines. That is an error naming the
-    // first extra line; with the count corrected the file reads, in centimetres.
+    // A real exporter's file: 'Frames: 3069' but 3070 frame lines. All are read, with a
+    // warning naming the first extra line; with the count corrected there is no warning.
     let Some(path) = cmu_path("Boxing_Toes.bvh") else {
         return;
     };
-    let msg = read_bvh(&path).unwrap_err().to_string();
+    let lenient = read_bvh(&path).unwrap();
+    assert_eq!(lenient.frame_count(), 3070);
+    let msg = lenient.warnings().join("\n");
     assert!(
         msg.starts_with(&format!("{}:3199: ", path.display())),
         "{msg}"
     );
     assert!(
-        msg.contains("more frame lines than the 3069 declared by 'Frames:' on line 128"),
+        msg.contains("3070 frame lines, more than the 3069 declared by 'Frames:' on line 128"),
         "{msg}"
     );
     let text =
@@ -424,6 +426,8 @@ fn boxing_file_frame_count_off_by_one_is_reported() {
     assert_eq!((m.unit(), m.up()), (LengthUnit::Centimetre, UpAxis::Y));
     assert_eq!(m.frame_count(), 3070);
     assert_eq!(m.frame_rate(), 100.0);
+    assert!(m.warnings().is_empty(), "{:?}", m.warnings());
+    assert_eq!(m.frames(), lenient.frames());
 }
 
 #[test]

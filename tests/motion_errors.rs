@@ -136,13 +136,25 @@ fn zero_frames_is_an_empty_motion() {
 
 #[test]
 fn frames_count_disagrees_with_the_data() {
-    // more lines than declared: the first extra line is named
+    // more lines than declared: all are read, with a warning naming the first extra line
     let text = GOOD.replace("Frames: 2", "Frames: 1");
-    parse_error_at(
-        &text,
-        20,
-        "more frame lines than the 1 declared by 'Frames:' on line 17",
+    let m = parse_bvh(&text, "bad.bvh", &BvhOptions::default()).unwrap();
+    assert_eq!(m.frame_count(), 2);
+    assert_eq!(
+        m.warnings(),
+        [
+            "bad.bvh:20: 2 frame lines, more than the 1 declared by 'Frames:' on line 17; \
+          all 2 are read"
+        ]
     );
+    // a bad extra line is still an error
+    let text = format!("{text}0 1 0 x 0 0 0 0 0\n");
+    parse_error_at(&text, 21, "expected a number, found 'x'");
+    // as many lines as declared: no warning
+    assert!(parse_bvh(GOOD, "good.bvh", &BvhOptions::default())
+        .unwrap()
+        .warnings()
+        .is_empty());
     // fewer lines than declared: the end of the file is named
     let text = GOOD.replace("Frames: 2", "Frames: 5");
     parse_error_at(

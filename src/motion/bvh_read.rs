@@ -4,16 +4,20 @@
 //!
 //! Every error names the source and the 1-based line. The checks: each `CHANNELS n` lists
 //! exactly `n` known channels without repeats, every frame line holds exactly as many values
-//! as the hierarchy declares channels, every value is a finite number, the number of frame
-//! lines equals `Frames:`, `Frame Time:` is positive, and `Frames: 0` is an empty motion.
+//! as the hierarchy declares channels, every value is a finite number, there are at least as
+//! many frame lines as `Frames:` declares (fewer means the file is cut short), `Frame Time:` is
+//! positive, and `Frames: 0` is an empty motion. More frame lines than declared are all read,
+//! with a warning in [`Motion::warnings`] (as Blender reads them).
 
 use std::path::Path;
 
 use nalgebra::Vector3;
 use rayon::prelude::*;
 
+use super::bvh_tokens::{parse_error, parse_finite, Cursor};
 use super::units::{detect_unit, detect_up_axis};
 use super::{Channel, Joint, LengthUnit, Motion, MotionError, Skeleton, UpAxis};
+use crate::units::is_positive_finite;
 
 /// How to interpret a BVH file's lengths and axes.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -66,108 +70,21 @@ pub fn parse_bvh(text: &str, source: &str, options: &BvhOptions) -> Result<Motio
         source,
     };
     let (skeleton, motion_line) = parse_hierarchy(&mut cur)?;
-    let (frames, frame_time) = parse_motion(&lines, motion_line, &skeleton, source)?;
+    let section = parse_motion(&lines, motion_line, &skeleton, source)?;
     let up = options.up.unwrap_or_else(|| detect_up_axis(&skeleton));
     let unit = options.unit.unwrap_or_else(|| detect_unit(&skeleton, up));
-    Motion::new(skeleton, frames, frame_time, unit, up, source)
-}
-
-/// A position in the text, handing out whitespace-separated tokens (`{` and `}` are always
-/// tokens of their own) with their line numbers.
-struct Cursor<'a> {
-    lines: &'a [&'a str],
-    /// 0-based line index.
-    line: usize,
-    /// Byte position within the current line.
-    pos: usize,
-    source: &'a str,
-}
-
-impl<'a> Cursor<'a> {
-    fn err(&self, line: usize, message: impl Into<String>) -> MotionError {
-        MotionError::Parse {
-            source_name: self.source.to_string(),
-            line,
-            message: message.into(),
-        }
+    let mut motion = Motion::new(
+        skeleton,
+        section.frames,
+        section.frame_time,
+        unit,
+        up,
+        source,
+    )?;
+    for w in section.warnings {
+        motion = motion.with_warning(w);
     }
-
-    /// 1-based number of the last line that holds any text (for end-of-file errors).
-    fn last_line(&self) -> usize {
-        self.lines
-            .iter()
-            .rposition(|l| !l.trim().is_empty())
-            .map_or(1, |i| i + 1)
-    }
-
-    /// The next token and its 1-based line, or `None` at the end of the text.
-    fn next(&mut self) -> Option<(&'a str, usize)> {
-        loop {
-            let line = *self.lines.get(self.line)?;
-            let rest = &line[self.pos..];
-            let trimmed = rest.trim_start();
-            if trimmed.is_empty() {
-                self.line += 1;
-                self.pos = 0;
-                continue;
-            }
-            let start = self.pos + (rest.len() - trimmed.len());
-            let first = trimmed.as_bytes()[0];
-            let len = if first == b'{' || first == b'}' {
-                1
-            } else {
-                trimmed
-                    .find(|c: char| c.is_whitespace() || c == '{' || c == '}')
-                    .unwrap_or(trimmed.len())
-            };
-            self.pos = start + len;
-            return Some((&line[start..start + len], self.line + 1));
-        }
-    }
-
-    /// Like [`Cursor::next`], but the end of the text is an error saying what was expected.
-    fn expect_any(&mut self, what: &str) -> Result<(&'a str, usize), MotionError> {
-        match self.next() {
-            Some(t) => Ok(t),
-            None => Err(self.err(
-                self.last_line(),
-                format!("unexpected end of file: expected {what}"),
-            )),
-        }
-    }
-
-    /// Consumes the rest of the current line and returns it trimmed.
-    fn rest_of_line(&mut self) -> &'a str {
-        let Some(line) = self.lines.get(self.line) else {
-            return "";
-        };
-        let rest = &line[self.pos..];
-        self.pos = line.len();
-        rest.trim()
-    }
-
-    fn expect_open(&mut self, owner: &str) -> Result<(), MotionError> {
-        let (tok, line) = self.expect_any(&format!("'{{' after {owner}"))?;
-        if tok == "{" {
-            Ok(())
-        } else {
-            Err(self.err(line, format!("expected '{{' after {owner}, found '{tok}'")))
-        }
-    }
-
-    fn number(&mut self, what: &str) -> Result<f64, MotionError> {
-        let (tok, line) = self.expect_any(what)?;
-        parse_finite(tok).map_err(|m| self.err(line, m))
-    }
-}
-
-/// Parses a finite number, or says why not.
-fn parse_finite(tok: &str) -> Result<f64, String> {
-    match tok.parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        Ok(_) => Err(format!("value '{tok}' is not a finite number")),
-        Err(_) => Err(format!("expected a number, found '{tok}'")),
-    }
+    Ok(motion)
 }
 
 /// What is open on the hierarchy stack.
@@ -176,6 +93,13 @@ struct Open {
     line: usize,
     has_offset: bool,
     has_channels: bool,
+}
+
+/// The hierarchy read so far: the joints and the blocks still open.
+#[derive(Default)]
+struct Hierarchy {
+    joints: Vec<Joint>,
+    stack: Vec<Open>,
 }
 
 /// Parses from `HIERARCHY` up to and including the `MOTION` keyword; returns the skeleton and
@@ -188,198 +112,235 @@ fn parse_hierarchy(cur: &mut Cursor<'_>) -> Result<(Skeleton, usize), MotionErro
     if !tok.eq_ignore_ascii_case("HIERARCHY") {
         return Err(cur.err(line, format!("expected 'HIERARCHY', found '{tok}'")));
     }
-    let mut joints: Vec<Joint> = Vec::new();
-    let mut stack: Vec<Open> = Vec::new();
+    let mut h = Hierarchy::default();
     loop {
         let Some((tok, line)) = cur.next() else {
-            let msg = match stack.last() {
-                Some(open) => format!(
-                    "unexpected end of file: joint '{}' opened on line {} is not closed",
-                    joints[open.joint].name, open.line
-                ),
-                None if joints.is_empty() => "unexpected end of file: expected 'ROOT'".into(),
-                None => "unexpected end of file: expected 'MOTION'".into(),
-            };
-            return Err(cur.err(cur.last_line(), msg));
+            return Err(cur.err(cur.last_line(), h.end_of_file_message()));
         };
         let upper = tok.to_ascii_uppercase();
         match upper.as_str() {
-            "ROOT" | "JOINT" => {
-                if upper == "ROOT" && !stack.is_empty() {
-                    return Err(cur.err(line, "'ROOT' inside a joint (expected 'JOINT')"));
-                }
-                if upper == "ROOT" && !joints.is_empty() {
-                    return Err(cur.err(
-                        line,
-                        "a second 'ROOT': only one skeleton per file is supported",
-                    ));
-                }
-                if upper == "JOINT" && stack.is_empty() {
-                    return Err(cur.err(
-                        line,
-                        "'JOINT' outside any joint (expected 'ROOT' or 'MOTION')",
-                    ));
-                }
-                let parent = stack.last().map(|o| o.joint);
-                if let Some(p) = parent {
-                    if joints[p].is_end_site {
-                        return Err(cur.err(line, "an End Site cannot have child joints"));
-                    }
-                }
-                let raw = cur.rest_of_line();
-                let (name, brace) = match raw.strip_suffix('{') {
-                    Some(n) => (n.trim(), true),
-                    None => (raw, false),
-                };
-                if name.is_empty() || name.contains(['{', '}']) {
-                    return Err(cur.err(line, format!("'{tok}' needs a joint name")));
-                }
-                if !brace {
-                    cur.expect_open(&format!("joint '{name}'"))?;
-                }
-                joints.push(Joint {
-                    name: name.to_string(),
-                    parent,
-                    offset: Vector3::zeros(),
-                    channels: Vec::new(),
-                    is_end_site: false,
-                });
-                stack.push(Open {
-                    joint: joints.len() - 1,
-                    line,
-                    has_offset: false,
-                    has_channels: false,
-                });
-            }
-            "END" => {
-                let Some(top) = stack.last() else {
-                    return Err(cur.err(line, "'End Site' outside any joint"));
-                };
-                let parent = top.joint;
-                if joints[parent].is_end_site {
-                    return Err(cur.err(line, "an End Site cannot hold another End Site"));
-                }
-                let raw = cur.rest_of_line();
-                let rest = raw.strip_suffix('{').map(str::trim);
-                let word = rest.unwrap_or(raw);
-                if !word.eq_ignore_ascii_case("Site") {
-                    return Err(cur.err(line, format!("expected 'End Site', found 'End {word}'")));
-                }
-                if rest.is_none() {
-                    cur.expect_open("'End Site'")?;
-                }
-                joints.push(Joint {
-                    name: format!("{} End", joints[parent].name),
-                    parent: Some(parent),
-                    offset: Vector3::zeros(),
-                    channels: Vec::new(),
-                    is_end_site: true,
-                });
-                stack.push(Open {
-                    joint: joints.len() - 1,
-                    line,
-                    has_offset: false,
-                    has_channels: false,
-                });
-            }
-            "OFFSET" => {
-                let Some(top) = stack.last_mut() else {
-                    return Err(cur.err(line, "'OFFSET' outside any joint"));
-                };
-                if top.has_offset {
-                    let name = &joints[top.joint].name;
-                    return Err(cur.err(line, format!("a second OFFSET in joint '{name}'")));
-                }
-                top.has_offset = true;
-                let j = top.joint;
-                let x = cur.number("3 OFFSET values")?;
-                let y = cur.number("3 OFFSET values")?;
-                let z = cur.number("3 OFFSET values")?;
-                joints[j].offset = Vector3::new(x, y, z);
-            }
-            "CHANNELS" => {
-                let Some(top) = stack.last_mut() else {
-                    return Err(cur.err(line, "'CHANNELS' outside any joint"));
-                };
-                let j = top.joint;
-                if joints[j].is_end_site {
-                    return Err(cur.err(line, "an End Site cannot have CHANNELS"));
-                }
-                if top.has_channels {
-                    let name = &joints[j].name;
-                    return Err(cur.err(line, format!("a second CHANNELS in joint '{name}'")));
-                }
-                top.has_channels = true;
-                let (count_tok, count_line) = cur.expect_any("the channel count")?;
-                let count: usize = count_tok.parse().map_err(|_| {
-                    cur.err(
-                        count_line,
-                        format!("expected a channel count, found '{count_tok}'"),
-                    )
-                })?;
-                // the channel names are the rest of the CHANNELS line
-                let names: Vec<&str> = cur.rest_of_line().split_whitespace().collect();
-                let mut channels = Vec::with_capacity(names.len());
-                for name in &names {
-                    let Some(ch) = Channel::from_bvh_name(name) else {
-                        return Err(cur.err(
-                            line,
-                            format!(
-                                "unknown channel '{name}' (expected Xposition, Yposition, \
-                                 Zposition, Xrotation, Yrotation or Zrotation)"
-                            ),
-                        ));
-                    };
-                    if channels.contains(&ch) {
-                        return Err(cur.err(line, format!("channel '{name}' listed twice")));
-                    }
-                    channels.push(ch);
-                }
-                if channels.len() != count {
-                    return Err(cur.err(
-                        line,
-                        format!(
-                            "CHANNELS declares {count} channels but lists {} ({})",
-                            channels.len(),
-                            names.join(" ")
-                        ),
-                    ));
-                }
-                joints[j].channels = channels;
-            }
-            "}" => {
-                let Some(open) = stack.pop() else {
-                    return Err(cur.err(line, "'}' without a matching '{'"));
-                };
-                if !open.has_offset {
-                    let name = &joints[open.joint].name;
-                    return Err(cur.err(line, format!("joint '{name}' has no OFFSET")));
-                }
-            }
-            "MOTION" if stack.is_empty() => {
-                if joints.is_empty() {
+            "ROOT" | "JOINT" => h.open_joint(cur, tok, line)?,
+            "END" => h.open_end_site(cur, line)?,
+            "OFFSET" => h.offset(cur, line)?,
+            "CHANNELS" => h.channels(cur, line)?,
+            "}" => h.close(cur, line)?,
+            "MOTION" if h.stack.is_empty() => {
+                if h.joints.is_empty() {
                     return Err(cur.err(line, "'MOTION' before any 'ROOT'"));
                 }
                 let rest = cur.rest_of_line();
                 if !rest.is_empty() {
                     return Err(cur.err(line, format!("unexpected '{rest}' after 'MOTION'")));
                 }
+                let joints = h.joints;
                 return Ok((Skeleton { joints }, cur.line + 1));
             }
-            _ => {
-                let msg = match stack.last() {
-                    Some(open) => format!(
-                        "unexpected '{tok}' in joint '{}' (expected OFFSET, CHANNELS, JOINT, \
-                         End Site or '}}')",
-                        joints[open.joint].name
-                    ),
-                    None if joints.is_empty() => format!("expected 'ROOT', found '{tok}'"),
-                    None => format!("expected 'MOTION', found '{tok}'"),
-                };
-                return Err(cur.err(line, msg));
-            }
+            _ => return Err(cur.err(line, h.unexpected_message(tok))),
         }
     }
+}
+
+impl Hierarchy {
+    /// What the end of the text interrupted.
+    fn end_of_file_message(&self) -> String {
+        match self.stack.last() {
+            Some(open) => format!(
+                "unexpected end of file: joint '{}' opened on line {} is not closed",
+                self.joints[open.joint].name, open.line
+            ),
+            None if self.joints.is_empty() => "unexpected end of file: expected 'ROOT'".into(),
+            None => "unexpected end of file: expected 'MOTION'".into(),
+        }
+    }
+
+    /// Why `tok` does not belong where it stands.
+    fn unexpected_message(&self, tok: &str) -> String {
+        match self.stack.last() {
+            Some(open) => format!(
+                "unexpected '{tok}' in joint '{}' (expected OFFSET, CHANNELS, JOINT, \
+                 End Site or '}}')",
+                self.joints[open.joint].name
+            ),
+            None if self.joints.is_empty() => format!("expected 'ROOT', found '{tok}'"),
+            None => format!("expected 'MOTION', found '{tok}'"),
+        }
+    }
+
+    /// Adds a joint under the innermost open block and opens its block.
+    fn push(&mut self, name: String, line: usize, is_end_site: bool) {
+        self.joints.push(Joint {
+            name,
+            parent: self.stack.last().map(|o| o.joint),
+            offset: Vector3::zeros(),
+            channels: Vec::new(),
+            is_end_site,
+        });
+        self.stack.push(Open {
+            joint: self.joints.len() - 1,
+            line,
+            has_offset: false,
+            has_channels: false,
+        });
+    }
+
+    /// `ROOT name {` or `JOINT name {` (`tok` is the keyword as written, on line `line`).
+    fn open_joint(
+        &mut self,
+        cur: &mut Cursor<'_>,
+        tok: &str,
+        line: usize,
+    ) -> Result<(), MotionError> {
+        let is_root = tok.eq_ignore_ascii_case("ROOT");
+        if is_root && !self.stack.is_empty() {
+            return Err(cur.err(line, "'ROOT' inside a joint (expected 'JOINT')"));
+        }
+        if is_root && !self.joints.is_empty() {
+            return Err(cur.err(
+                line,
+                "a second 'ROOT': only one skeleton per file is supported",
+            ));
+        }
+        if !is_root && self.stack.is_empty() {
+            return Err(cur.err(
+                line,
+                "'JOINT' outside any joint (expected 'ROOT' or 'MOTION')",
+            ));
+        }
+        if let Some(open) = self.stack.last() {
+            if self.joints[open.joint].is_end_site {
+                return Err(cur.err(line, "an End Site cannot have child joints"));
+            }
+        }
+        let raw = cur.rest_of_line();
+        let (name, brace) = match raw.strip_suffix('{') {
+            Some(n) => (n.trim(), true),
+            None => (raw, false),
+        };
+        if name.is_empty() || name.contains(['{', '}']) {
+            return Err(cur.err(line, format!("'{tok}' needs a joint name")));
+        }
+        if !brace {
+            cur.expect_open(&format!("joint '{name}'"))?;
+        }
+        self.push(name.to_string(), line, false);
+        Ok(())
+    }
+
+    /// `End Site {` on line `line`.
+    fn open_end_site(&mut self, cur: &mut Cursor<'_>, line: usize) -> Result<(), MotionError> {
+        let Some(top) = self.stack.last() else {
+            return Err(cur.err(line, "'End Site' outside any joint"));
+        };
+        let parent = top.joint;
+        if self.joints[parent].is_end_site {
+            return Err(cur.err(line, "an End Site cannot hold another End Site"));
+        }
+        let raw = cur.rest_of_line();
+        let rest = raw.strip_suffix('{').map(str::trim);
+        let word = rest.unwrap_or(raw);
+        if !word.eq_ignore_ascii_case("Site") {
+            return Err(cur.err(line, format!("expected 'End Site', found 'End {word}'")));
+        }
+        if rest.is_none() {
+            cur.expect_open("'End Site'")?;
+        }
+        let name = format!("{} End", self.joints[parent].name);
+        self.push(name, line, true);
+        Ok(())
+    }
+
+    /// `OFFSET x y z` on line `line`.
+    fn offset(&mut self, cur: &mut Cursor<'_>, line: usize) -> Result<(), MotionError> {
+        let Some(top) = self.stack.last_mut() else {
+            return Err(cur.err(line, "'OFFSET' outside any joint"));
+        };
+        if top.has_offset {
+            let name = &self.joints[top.joint].name;
+            return Err(cur.err(line, format!("a second OFFSET in joint '{name}'")));
+        }
+        top.has_offset = true;
+        let j = top.joint;
+        let x = cur.number("3 OFFSET values")?;
+        let y = cur.number("3 OFFSET values")?;
+        let z = cur.number("3 OFFSET values")?;
+        self.joints[j].offset = Vector3::new(x, y, z);
+        Ok(())
+    }
+
+    /// `CHANNELS n name...` on line `line`.
+    fn channels(&mut self, cur: &mut Cursor<'_>, line: usize) -> Result<(), MotionError> {
+        let Some(top) = self.stack.last_mut() else {
+            return Err(cur.err(line, "'CHANNELS' outside any joint"));
+        };
+        let j = top.joint;
+        if self.joints[j].is_end_site {
+            return Err(cur.err(line, "an End Site cannot have CHANNELS"));
+        }
+        if top.has_channels {
+            let name = &self.joints[j].name;
+            return Err(cur.err(line, format!("a second CHANNELS in joint '{name}'")));
+        }
+        top.has_channels = true;
+        let (count_tok, count_line) = cur.expect_any("the channel count")?;
+        let count: usize = count_tok.parse().map_err(|_| {
+            cur.err(
+                count_line,
+                format!("expected a channel count, found '{count_tok}'"),
+            )
+        })?;
+        // the channel names are the rest of the CHANNELS line
+        let names: Vec<&str> = cur.rest_of_line().split_whitespace().collect();
+        let channels = channel_list(cur, line, &names)?;
+        if channels.len() != count {
+            return Err(cur.err(
+                line,
+                format!(
+                    "CHANNELS declares {count} channels but lists {} ({})",
+                    channels.len(),
+                    names.join(" ")
+                ),
+            ));
+        }
+        self.joints[j].channels = channels;
+        Ok(())
+    }
+
+    /// `}` on line `line`: closes the innermost block, which must have had an OFFSET.
+    fn close(&mut self, cur: &Cursor<'_>, line: usize) -> Result<(), MotionError> {
+        let Some(open) = self.stack.pop() else {
+            return Err(cur.err(line, "'}' without a matching '{'"));
+        };
+        if !open.has_offset {
+            let name = &self.joints[open.joint].name;
+            return Err(cur.err(line, format!("joint '{name}' has no OFFSET")));
+        }
+        Ok(())
+    }
+}
+
+/// The channels named on a `CHANNELS` line (line `line`): known names, none twice.
+fn channel_list(
+    cur: &Cursor<'_>,
+    line: usize,
+    names: &[&str],
+) -> Result<Vec<Channel>, MotionError> {
+    let mut channels = Vec::with_capacity(names.len());
+    for name in names {
+        let Some(ch) = Channel::from_bvh_name(name) else {
+            return Err(cur.err(
+                line,
+                format!(
+                    "unknown channel '{name}' (expected Xposition, Yposition, \
+                     Zposition, Xrotation, Yrotation or Zrotation)"
+                ),
+            ));
+        };
+        if channels.contains(&ch) {
+            return Err(cur.err(line, format!("channel '{name}' listed twice")));
+        }
+        channels.push(ch);
+    }
+    Ok(channels)
 }
 
 /// Finds the next line with text at or after `from` (0-based); returns its index.
@@ -402,23 +363,92 @@ fn header_value<'a>(line: &'a str, keyword: &[&str]) -> Option<&'a str> {
     Some(rest.trim())
 }
 
+/// What the MOTION section yields: the frame rows, the frame time and what to warn about.
+struct MotionSection {
+    frames: Vec<Vec<f64>>,
+    frame_time: f64,
+    warnings: Vec<String>,
+}
+
+/// The two header lines of the MOTION section.
+struct MotionHeader {
+    /// The frame count `Frames:` declares.
+    declared: usize,
+    /// 1-based line of `Frames:`.
+    frames_line: usize,
+    /// The `Frame Time:` value, seconds.
+    frame_time: f64,
+    /// 0-based index of the line after `Frame Time:`.
+    data_start: usize,
+}
+
 /// Parses the MOTION section; `start` is the 0-based index of the first line after `MOTION`.
+///
+/// More frame lines than `Frames:` declares are all read, with a warning (Blender and other
+/// readers do the same); fewer are an error, since the file is then cut short.
 fn parse_motion(
     lines: &[&str],
     start: usize,
     skeleton: &Skeleton,
     source: &str,
-) -> Result<(Vec<Vec<f64>>, f64), MotionError> {
-    let err = |line: usize, message: String| MotionError::Parse {
-        source_name: source.to_string(),
-        line,
-        message,
-    };
+) -> Result<MotionSection, MotionError> {
+    let err = |line: usize, message: String| parse_error(source, line, message);
     let last_text = lines
         .iter()
         .rposition(|l| !l.trim().is_empty())
         .map_or(1, |i| i + 1);
+    let header = parse_motion_header(lines, start, source, last_text)?;
+    let (declared, frames_line) = (header.declared, header.frames_line);
 
+    let channel_count = skeleton.channel_count();
+    if channel_count == 0 {
+        return Err(err(
+            frames_line,
+            "the hierarchy declares no channels".into(),
+        ));
+    }
+
+    let data: Vec<(usize, &str)> = (header.data_start..lines.len())
+        .filter(|&i| !lines[i].trim().is_empty())
+        .map(|i| (i + 1, lines[i]))
+        .collect();
+    if data.len() < declared {
+        return Err(err(
+            last_text,
+            format!(
+                "unexpected end of file: {} frame lines found but 'Frames:' on line {frames_line} \
+                 declares {declared}",
+                data.len()
+            ),
+        ));
+    }
+    let mut warnings = Vec::new();
+    if data.len() > declared {
+        let (extra, _) = data[declared];
+        warnings.push(format!(
+            "{source}:{extra}: {} frame lines, more than the {declared} declared by 'Frames:' on \
+             line {frames_line}; all {} are read",
+            data.len(),
+            data.len()
+        ));
+    }
+    let frames = parse_frame_rows(&data, channel_count, source)?;
+    Ok(MotionSection {
+        frames,
+        frame_time: header.frame_time,
+        warnings,
+    })
+}
+
+/// Parses the `Frames:` and `Frame Time:` lines, the first text lines at or after `start`
+/// (0-based); `last_text` is the 1-based last line with text, for end-of-file errors.
+fn parse_motion_header(
+    lines: &[&str],
+    start: usize,
+    source: &str,
+    last_text: usize,
+) -> Result<MotionHeader, MotionError> {
+    let err = |line: usize, message: String| parse_error(source, line, message);
     let Some(fl) = next_text_line(lines, start) else {
         return Err(err(
             last_text,
@@ -458,7 +488,7 @@ fn parse_motion(
         ));
     };
     let frame_time = match value.parse::<f64>() {
-        Ok(t) if t.is_finite() && t > 0.0 => t,
+        Ok(t) if is_positive_finite(t) => t,
         _ => {
             return Err(err(
                 tl + 1,
@@ -466,39 +496,22 @@ fn parse_motion(
             ))
         }
     };
+    Ok(MotionHeader {
+        declared,
+        frames_line,
+        frame_time,
+        data_start: tl + 1,
+    })
+}
 
-    let channel_count: usize = skeleton.joints.iter().map(|j| j.channels.len()).sum();
-    if channel_count == 0 {
-        return Err(err(
-            frames_line,
-            "the hierarchy declares no channels".into(),
-        ));
-    }
-
-    let data: Vec<(usize, &str)> = (tl + 1..lines.len())
-        .filter(|&i| !lines[i].trim().is_empty())
-        .map(|i| (i + 1, lines[i]))
-        .collect();
-    if data.len() < declared {
-        return Err(err(
-            last_text,
-            format!(
-                "unexpected end of file: {} frame lines found but 'Frames:' on line {frames_line} \
-                 declares {declared}",
-                data.len()
-            ),
-        ));
-    }
-    if data.len() > declared {
-        let (extra, _) = data[declared];
-        return Err(err(
-            extra,
-            format!(
-                "more frame lines than the {declared} declared by 'Frames:' on line {frames_line}"
-            ),
-        ));
-    }
-
+/// Parses the frame lines (1-based line number and text each), in parallel: each must hold
+/// exactly `channel_count` finite numbers.
+fn parse_frame_rows(
+    data: &[(usize, &str)],
+    channel_count: usize,
+    source: &str,
+) -> Result<Vec<Vec<f64>>, MotionError> {
+    let err = |line: usize, message: String| parse_error(source, line, message);
     let parsed: Vec<Result<Vec<f64>, MotionError>> = data
         .par_iter()
         .map(|&(line_no, text)| {
@@ -525,6 +538,5 @@ fn parse_motion(
             Ok(row)
         })
         .collect();
-    let frames = parsed.into_iter().collect::<Result<Vec<_>, _>>()?;
-    Ok((frames, frame_time))
+    parsed.into_iter().collect()
 }

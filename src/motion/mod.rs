@@ -95,6 +95,7 @@ pub type JointPositions = Vec<Point3<f64>>;
 
 mod body_parts;
 mod bvh_read;
+mod bvh_tokens;
 mod bvh_write;
 mod checked_motion;
 mod error;
