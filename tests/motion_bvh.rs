@@ -102,8 +102,8 @@ fn forward_kinematics_closed_form_every_rotation_order() {
 #[test]
 fn z_up_option_keeps_file_axes() {
     let opts = BvhOptions {
-        unit: None,
         up: Some(UpAxis::Z),
+        ..BvhOptions::default()
     };
     let m = read_bvh_with(&fixture("fk_zyx.bvh"), &opts).unwrap();
     assert_eq!(m.up(), UpAxis::Z);
@@ -120,7 +120,7 @@ fn z_up_option_keeps_file_axes() {
 fn unit_option_scales_everything() {
     let opts = BvhOptions {
         unit: Some(LengthUnit::Centimetre),
-        up: None,
+        ..BvhOptions::default()
     };
     let m = read_bvh_with(&fixture("fk_zyx.bvh"), &opts).unwrap();
     assert_eq!(m.metres_per_unit(), 0.01);
@@ -238,7 +238,11 @@ fn cmu_frame_counts_and_hips_height() {
     let Some(path) = cmu_path("01_01.bvh") else {
         return;
     };
-    let m = read_bvh(&path).unwrap();
+    let keep = BvhOptions {
+        keep_reference_frame: true,
+        ..BvhOptions::default()
+    };
+    let m = read_bvh_with(&path, &keep).unwrap();
     assert_eq!(m.frame_count(), 2752);
     assert!((m.duration() - 2752.0 / 120.0).abs() < 1e-9);
     // first frame: hips at file (9.3722, 17.8693, -17.3198) CMU units
@@ -503,8 +507,86 @@ fn default_motion_is_one_cmu_jump() {
     assert!((hips[hips.len() - 1] - stand).abs() < 0.1);
     // cut from the real file unchanged
     if let Some(path) = cmu_path("01_01.bvh") {
+        // the file's frames 20..380; frame 0 of the file is a reference pose, left out
         let full = read_bvh(&path).unwrap();
-        assert_eq!(m.frames()[..], full.frames()[20..380]);
+        assert_eq!(m.frames()[..], full.frames()[19..379]);
+        assert!(m.warnings().is_empty(), "{:?}", m.warnings());
         assert_eq!(m.skeleton(), full.skeleton());
+    }
+}
+
+#[test]
+fn a_leading_reference_frame_is_left_out_with_a_note() {
+    // the first 40 frames of CMU 01_01: a T-pose frame, then the take
+    let with = read_bvh(&fixture("cmu_reference_frame.bvh")).unwrap();
+    assert_eq!(with.frame_count(), 39);
+    assert_eq!(with.warnings().len(), 1, "{:?}", with.warnings());
+    let note = &with.warnings()[0];
+    assert!(
+        note.contains("cmu_reference_frame.bvh: frame 0 is a reference pose")
+            && note.contains("--keep-reference-frame"),
+        "{note}"
+    );
+    let keep = BvhOptions {
+        keep_reference_frame: true,
+        ..BvhOptions::default()
+    };
+    let kept = read_bvh_with(&fixture("cmu_reference_frame.bvh"), &keep).unwrap();
+    assert_eq!(kept.frame_count(), 40);
+    assert!(kept.warnings().is_empty());
+    assert_eq!(kept.frames()[1..], with.frames()[..]);
+    let check = kept.reference_frame_check().unwrap();
+    assert!(check.is_reference(), "{check:?}");
+    // the same take without its reference frame loses no frame
+    let without = read_bvh(&fixture("cmu_no_reference_frame.bvh")).unwrap();
+    assert_eq!(without.frame_count(), 39);
+    assert!(without.warnings().is_empty(), "{:?}", without.warnings());
+    assert_eq!(without.frames(), with.frames());
+}
+
+#[test]
+fn takes_without_a_reference_frame_lose_no_frame() {
+    let m = default_motion();
+    assert_eq!(m.frame_count(), 360);
+    assert!(m.warnings().is_empty(), "{:?}", m.warnings());
+    for name in [
+        "fk_xyz.bvh",
+        "fk_zyx.bvh",
+        "crlf_tabs.bvh",
+        "mixamo_tpose.bvh",
+    ] {
+        let m = read_bvh(&fixture(name)).unwrap();
+        let text = std::fs::read_to_string(fixture(name)).unwrap();
+        let declared: usize = text
+            .lines()
+            .find_map(|l| l.trim().strip_prefix("Frames:"))
+            .unwrap()
+            .trim()
+            .parse()
+            .unwrap();
+        assert_eq!(m.frame_count(), declared, "{name}");
+        assert!(m.warnings().is_empty(), "{name}: {:?}", m.warnings());
+    }
+}
+
+#[test]
+fn full_cmu_clips_start_at_the_first_real_frame() {
+    for (name, declared) in [("01_01.bvh", 2752), ("01_03.bvh", 4511)] {
+        let Some(path) = cmu_path(name) else { continue };
+        let m = read_bvh(&path).unwrap();
+        assert_eq!(m.frame_count(), declared - 1, "{name}");
+        assert_eq!(m.warnings().len(), 1, "{name}: {:?}", m.warnings());
+        let keep = BvhOptions {
+            keep_reference_frame: true,
+            ..BvhOptions::default()
+        };
+        let kept = read_bvh_with(&path, &keep).unwrap();
+        assert_eq!(kept.frame_count(), declared, "{name}");
+        assert_eq!(kept.frames()[1..], m.frames()[..], "{name}");
+        let check = kept.reference_frame_check().unwrap();
+        eprintln!("{name}: {check:?}");
+        assert!(check.is_reference(), "{name}: {check:?}");
+        // the take proper has no second reference frame
+        assert!(!m.reference_frame_check().unwrap().is_reference(), "{name}");
     }
 }

@@ -16,6 +16,7 @@ fn max_gap(a: &[Vec<nalgebra::Point3<f64>>], b: &[Vec<nalgebra::Point3<f64>>]) -
 
 #[test]
 fn frames_and_time_ranges_agree_on_cmu() {
+    // 2751 frames: the file's 2752 less its leading reference pose
     let Some(m) = cmu_motion("01_01.bvh") else {
         return;
     };
@@ -30,13 +31,13 @@ fn frames_and_time_ranges_agree_on_cmu() {
     let tail = m
         .slice(&FrameSpan::parse_frames("2700..").unwrap())
         .unwrap();
-    assert_eq!(tail.frame_count(), 52);
+    assert_eq!(tail.frame_count(), 51);
     let err = m
         .slice(&FrameSpan::parse_frames("2700..2800").unwrap())
         .unwrap_err()
         .to_string();
     assert!(
-        err.contains("2752 frames") && err.contains("22.933 s"),
+        err.contains("2751 frames") && err.contains("22.925 s"),
         "{err}"
     );
     let err = m

@@ -284,6 +284,10 @@ pub struct VolumesArgs {
     /// Length unit of the BVH files (m, cm, mm, in, cmu). Default: detected.
     #[arg(long, value_name = "UNIT")]
     pub units: Option<String>,
+    /// Keep a leading reference frame of each file (a rest pose before the take, as in the
+    /// CMU files), which is otherwise left out with a note.
+    #[arg(long)]
+    pub keep_reference_frame: bool,
     /// Output GLB. Default: the first take's name with _volumes.glb.
     #[arg(short, long, value_name = "FILE")]
     pub output: Option<PathBuf>,
@@ -415,6 +419,10 @@ pub struct MotionArgs {
     /// Resample the motion to this frame rate (frames per second) before use.
     #[arg(long, value_name = "FPS")]
     pub fps: Option<f64>,
+    /// Keep a leading reference frame (a rest pose before the take, as in the CMU files),
+    /// which is otherwise left out with a note.
+    #[arg(long)]
+    pub keep_reference_frame: bool,
 }
 
 /// Sculpture style.

@@ -1,5 +1,6 @@
 //! Reading the motion a command works on: the file or the bundled default, its units and
-//! axes, the frame span and the frame rate.
+//! axes, the frame span and the frame rate. What the reader warns about (more frame lines than
+//! declared, a reference frame left out) goes to stderr.
 
 use std::path::Path;
 
@@ -9,12 +10,14 @@ use super::args::MotionArgs;
 use crate::motion::{
     default_motion, read_bvh_with, BvhOptions, FrameSpan, LengthUnit, Motion, UpAxis,
 };
+use crate::units::is_positive_finite;
 
 /// Reads and trims the motion `args` name.
 pub fn load_motion(args: &MotionArgs) -> Result<Motion> {
     let options = BvhOptions {
         unit: args.units.as_deref().map(parse_unit).transpose()?,
         up: args.up.as_deref().map(parse_up).transpose()?,
+        keep_reference_frame: args.keep_reference_frame,
     };
     let mut motion = match &args.motion {
         Some(path) => read_bvh_with(path, &options)?,
@@ -29,6 +32,9 @@ pub fn load_motion(args: &MotionArgs) -> Result<Motion> {
             m
         }
     };
+    for warning in motion.warnings() {
+        eprintln!("warning: {warning}");
+    }
     if let Some(spec) = &args.frames {
         let span = FrameSpan::parse_frames(spec).with_context(|| format!("--frames {spec}"))?;
         motion = motion
@@ -42,7 +48,7 @@ pub fn load_motion(args: &MotionArgs) -> Result<Motion> {
             .with_context(|| format!("--time {spec}"))?;
     }
     if let Some(fps) = args.fps {
-        if !(fps.is_finite() && fps > 0.0) {
+        if !is_positive_finite(fps) {
             bail!("--fps {fps}: must be a positive number of frames per second");
         }
         motion = motion

@@ -34,7 +34,11 @@ pub fn run(args: &VolumesArgs) -> Result<()> {
                 .map_err(|e| anyhow::anyhow!("--units {u}: {e}"))
         })
         .transpose()?;
-    let bvh = BvhOptions { unit, up: None };
+    let bvh = BvhOptions {
+        unit,
+        up: None,
+        keep_reference_frame: args.keep_reference_frame,
+    };
     let mut options = VolumeOptions {
         voxel: args.voxel / 1000.0,
         radius: args.radius / 1000.0,

@@ -28,6 +28,10 @@ pub struct BvhOptions {
     /// Up axis of the file; `None` (default) detects it (Y unless the rest skeleton clearly
     /// extends along Z).
     pub up: Option<UpAxis>,
+    /// Keep a leading reference frame (a rest pose before the take, as the CMU conversions
+    /// have); `false` (default) leaves it out with a note (see
+    /// [`Motion::without_reference_frame`]).
+    pub keep_reference_frame: bool,
 }
 
 /// Reads a BVH file, detecting its unit and up axis.
@@ -53,6 +57,9 @@ pub fn read_bvh_with(path: &Path, options: &BvhOptions) -> Result<Motion, Motion
 }
 
 /// Parses BVH text. `source` names the text in messages and becomes [`Motion::source`].
+/// A leading reference frame is left out (with a note in [`Motion::warnings`]) unless
+/// `options.keep_reference_frame` is set; more frame lines than declared are read with a
+/// warning.
 ///
 /// # Errors
 /// [`MotionError::Parse`] with the line for malformed text, [`MotionError::EmptyMotion`] for a
@@ -83,6 +90,9 @@ pub fn parse_bvh(text: &str, source: &str, options: &BvhOptions) -> Result<Motio
     )?;
     for w in section.warnings {
         motion = motion.with_warning(w);
+    }
+    if !options.keep_reference_frame {
+        motion = motion.without_reference_frame();
     }
     Ok(motion)
 }

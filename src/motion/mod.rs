@@ -101,6 +101,7 @@ mod checked_motion;
 mod error;
 mod frame_span;
 mod kinematics;
+mod reference_frame;
 mod resample;
 pub mod rotation;
 #[cfg(test)]
@@ -116,6 +117,7 @@ pub use checked_motion::Motion;
 pub use error::MotionError;
 pub use frame_span::FrameSpan;
 pub use kinematics::FkPlan;
+pub use reference_frame::{ReferenceCheck, JUMP_FACTOR};
 
 /// The bundled default motion: about three seconds of CMU subject 1, trial 1 (one forward
 /// jump and landing), as BVH text. See `assets/SOURCE.md`.
