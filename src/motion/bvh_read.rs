@@ -259,17 +259,31 @@ impl Hierarchy {
         Ok(())
     }
 
+    /// The joint of the innermost open block, for a `keyword` on line `line` that a block may
+    /// hold once; `seen` picks the block's flag for it, which is then set.
+    fn once_per_block(
+        &mut self,
+        cur: &Cursor<'_>,
+        line: usize,
+        keyword: &str,
+        seen: fn(&mut Open) -> &mut bool,
+    ) -> Result<usize, MotionError> {
+        let Some(top) = self.stack.last_mut() else {
+            return Err(cur.err(line, format!("'{keyword}' outside any joint")));
+        };
+        let joint = top.joint;
+        let flag = seen(top);
+        if *flag {
+            let name = &self.joints[joint].name;
+            return Err(cur.err(line, format!("a second {keyword} in joint '{name}'")));
+        }
+        *flag = true;
+        Ok(joint)
+    }
+
     /// `OFFSET x y z` on line `line`.
     fn offset(&mut self, cur: &mut Cursor<'_>, line: usize) -> Result<(), MotionError> {
-        let Some(top) = self.stack.last_mut() else {
-            return Err(cur.err(line, "'OFFSET' outside any joint"));
-        };
-        if top.has_offset {
-            let name = &self.joints[top.joint].name;
-            return Err(cur.err(line, format!("a second OFFSET in joint '{name}'")));
-        }
-        top.has_offset = true;
-        let j = top.joint;
+        let j = self.once_per_block(cur, line, "OFFSET", |o| &mut o.has_offset)?;
         let x = cur.number("3 OFFSET values")?;
         let y = cur.number("3 OFFSET values")?;
         let z = cur.number("3 OFFSET values")?;
@@ -279,18 +293,10 @@ impl Hierarchy {
 
     /// `CHANNELS n name...` on line `line`.
     fn channels(&mut self, cur: &mut Cursor<'_>, line: usize) -> Result<(), MotionError> {
-        let Some(top) = self.stack.last_mut() else {
-            return Err(cur.err(line, "'CHANNELS' outside any joint"));
-        };
-        let j = top.joint;
+        let j = self.once_per_block(cur, line, "CHANNELS", |o| &mut o.has_channels)?;
         if self.joints[j].is_end_site {
             return Err(cur.err(line, "an End Site cannot have CHANNELS"));
         }
-        if top.has_channels {
-            let name = &self.joints[j].name;
-            return Err(cur.err(line, format!("a second CHANNELS in joint '{name}'")));
-        }
-        top.has_channels = true;
         let (count_tok, count_line) = cur.expect_any("the channel count")?;
         let count: usize = count_tok.parse().map_err(|_| {
             cur.err(

@@ -70,16 +70,7 @@ impl Motion {
     /// # Errors
     /// As [`Motion::new`].
     pub fn with_frames(&self, frames: Vec<Vec<f64>>) -> Result<Motion, MotionError> {
-        let mut m = Motion::new(
-            self.skeleton.clone(),
-            frames,
-            self.frame_time,
-            self.unit,
-            self.up,
-            self.source.clone(),
-        )?;
-        m.warnings = self.warnings.clone();
-        Ok(m)
+        self.rebuilt(self.skeleton.clone(), frames)
     }
 
     /// The same motion on another skeleton (same frames, timing, unit, axes, source and
@@ -88,9 +79,15 @@ impl Motion {
     /// # Errors
     /// As [`Motion::new`], for example when the frame rows do not fit the new skeleton.
     pub fn with_skeleton(&self, skeleton: Skeleton) -> Result<Motion, MotionError> {
+        self.rebuilt(skeleton, self.frames.clone())
+    }
+
+    /// A checked motion of `skeleton` and `frames` with this one's timing, unit, axes, source
+    /// and warnings.
+    fn rebuilt(&self, skeleton: Skeleton, frames: Vec<Vec<f64>>) -> Result<Motion, MotionError> {
         let mut m = Motion::new(
             skeleton,
-            self.frames.clone(),
+            frames,
             self.frame_time,
             self.unit,
             self.up,
@@ -234,15 +231,8 @@ mod tests {
     }
 
     fn make(joints: Vec<Joint>, frames: Vec<Vec<f64>>, frame_time: f64) -> Result<Motion, String> {
-        Motion::new(
-            Skeleton { joints },
-            frames,
-            frame_time,
-            LengthUnit::Metre,
-            UpAxis::Y,
-            "test.bvh",
-        )
-        .map_err(|e| e.to_string())
+        test_motion::metre_motion(joints, frames, frame_time, UpAxis::Y, "test.bvh")
+            .map_err(|e| e.to_string())
     }
 
     #[test]

@@ -42,31 +42,13 @@ impl FrameSpan {
     /// # Errors
     /// [`MotionError::BadSpan`] naming the value when it is not of that form or `start >= end`.
     pub fn parse_frames(spec: &str) -> Result<FrameSpan, MotionError> {
-        let bad = |message: &str| MotionError::BadSpan {
-            spec: spec.to_string(),
-            message: message.to_string(),
-        };
-        let (a, b) = split_range(spec).ok_or_else(|| {
-            bad("expected START..END in frames, e.g. 240..480 (either end may be left out)")
-        })?;
-        let parse = |s: &str| -> Result<Option<usize>, MotionError> {
-            if s.is_empty() {
-                return Ok(None);
-            }
-            s.parse::<usize>().map(Some).map_err(|_| {
-                bad(&format!(
-                    "'{s}' is not a frame number (a whole number from 0)"
-                ))
-            })
-        };
-        let (start, end) = (parse(a)?, parse(b)?);
-        if let (Some(s), Some(e)) = (start, end) {
-            if s >= e {
-                return Err(bad(
-                    "the start must be below the end (the end frame is excluded)",
-                ));
-            }
-        }
+        let (start, end) = parse_bounds(
+            spec,
+            "expected START..END in frames, e.g. 240..480 (either end may be left out)",
+            "the start must be below the end (the end frame is excluded)",
+            |s| s.parse::<usize>().ok(),
+            |s| format!("'{s}' is not a frame number (a whole number from 0)"),
+        )?;
         Ok(FrameSpan::Frames { start, end })
     }
 
@@ -76,33 +58,50 @@ impl FrameSpan {
     /// [`MotionError::BadSpan`] naming the value when it is not of that form, a time is negative
     /// or not finite, or `start >= end`.
     pub fn parse_time(spec: &str) -> Result<FrameSpan, MotionError> {
-        let bad = |message: &str| MotionError::BadSpan {
-            spec: spec.to_string(),
-            message: message.to_string(),
-        };
-        let (a, b) = split_range(spec).ok_or_else(|| {
-            bad("expected START..END in seconds, e.g. 2s..4s (either end may be left out)")
-        })?;
-        let parse = |s: &str| -> Result<Option<f64>, MotionError> {
-            if s.is_empty() {
-                return Ok(None);
-            }
-            let num = s.strip_suffix(['s', 'S']).unwrap_or(s).trim();
-            match num.parse::<f64>() {
-                Ok(t) if t.is_finite() && t >= 0.0 => Ok(Some(t)),
-                _ => Err(bad(&format!(
-                    "'{s}' is not a time in seconds (a number from 0)"
-                ))),
-            }
-        };
-        let (start, end) = (parse(a)?, parse(b)?);
-        if let (Some(s), Some(e)) = (start, end) {
-            if s >= e {
-                return Err(bad("the start must be below the end"));
-            }
-        }
+        let (start, end) = parse_bounds(
+            spec,
+            "expected START..END in seconds, e.g. 2s..4s (either end may be left out)",
+            "the start must be below the end",
+            |s| {
+                let num = s.strip_suffix(['s', 'S']).unwrap_or(s).trim();
+                num.parse::<f64>()
+                    .ok()
+                    .filter(|t| t.is_finite() && *t >= 0.0)
+            },
+            |s| format!("'{s}' is not a time in seconds (a number from 0)"),
+        )?;
         Ok(FrameSpan::Seconds { start, end })
     }
+}
+
+/// Parses `START..END` (either end may be empty) with `bound` for each end given: `form` says
+/// what was expected when the shape is wrong, `bad_bound` what is wrong with an end `bound`
+/// refuses, and `order` what is wrong when the start is not below the end.
+fn parse_bounds<T: PartialOrd + Copy>(
+    spec: &str,
+    form: &str,
+    order: &str,
+    bound: impl Fn(&str) -> Option<T>,
+    bad_bound: impl Fn(&str) -> String,
+) -> Result<(Option<T>, Option<T>), MotionError> {
+    let bad = |message: &str| MotionError::BadSpan {
+        spec: spec.to_string(),
+        message: message.to_string(),
+    };
+    let (a, b) = split_range(spec).ok_or_else(|| bad(form))?;
+    let parse = |s: &str| -> Result<Option<T>, MotionError> {
+        if s.is_empty() {
+            return Ok(None);
+        }
+        bound(s).map(Some).ok_or_else(|| bad(&bad_bound(s)))
+    };
+    let (start, end) = (parse(a)?, parse(b)?);
+    if let (Some(s), Some(e)) = (start, end) {
+        if s >= e {
+            return Err(bad(order));
+        }
+    }
+    Ok((start, end))
 }
 
 /// Splits `a..b` into trimmed `a` and `b`; `None` without exactly one `..`.
@@ -117,28 +116,27 @@ fn split_range(spec: &str) -> Option<(&str, &str)> {
 impl fmt::Display for FrameSpan {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
-            FrameSpan::Frames { start, end } => {
-                if let Some(s) = start {
-                    write!(f, "{s}")?;
-                }
-                f.write_str("..")?;
-                if let Some(e) = end {
-                    write!(f, "{e}")?;
-                }
-                Ok(())
-            }
-            FrameSpan::Seconds { start, end } => {
-                if let Some(s) = start {
-                    write!(f, "{s}s")?;
-                }
-                f.write_str("..")?;
-                if let Some(e) = end {
-                    write!(f, "{e}s")?;
-                }
-                Ok(())
-            }
+            FrameSpan::Frames { start, end } => write_range(f, start, end, ""),
+            FrameSpan::Seconds { start, end } => write_range(f, start, end, "s"),
         }
     }
+}
+
+/// Writes `start..end` with `unit` after each bound given (a range as the user writes it).
+fn write_range<T: fmt::Display>(
+    f: &mut fmt::Formatter<'_>,
+    start: Option<T>,
+    end: Option<T>,
+    unit: &str,
+) -> fmt::Result {
+    if let Some(s) = start {
+        write!(f, "{s}{unit}")?;
+    }
+    f.write_str("..")?;
+    if let Some(e) = end {
+        write!(f, "{e}{unit}")?;
+    }
+    Ok(())
 }
 
 impl Motion {
@@ -232,8 +230,8 @@ impl Motion {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::motion::test_motion::joint;
-    use crate::motion::{Channel, LengthUnit, Skeleton, UpAxis};
+    use crate::motion::test_motion::{joint, metre_motion};
+    use crate::motion::{Channel, UpAxis};
     use nalgebra::Vector3;
 
     fn clip(n: usize, frame_time: f64) -> Motion {
@@ -244,15 +242,7 @@ mod tests {
             vec![Channel::Xposition],
         )];
         let frames = (0..n).map(|i| vec![i as f64]).collect();
-        Motion::new(
-            Skeleton { joints },
-            frames,
-            frame_time,
-            LengthUnit::Metre,
-            UpAxis::Y,
-            "clip.bvh",
-        )
-        .unwrap()
+        metre_motion(joints, frames, frame_time, UpAxis::Y, "clip.bvh").unwrap()
     }
 
     #[test]

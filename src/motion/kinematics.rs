@@ -131,23 +131,29 @@ impl FkPlan {
         }
     }
 
-    /// World joint positions (metres, +Z up) of one frame row.
-    pub fn positions(&self, row: &[f64]) -> JointPositions {
+    /// [`FkPlan::eval_file`] into new buffers: world rotations and translations (file units).
+    fn eval_new(&self, row: &[f64]) -> (Vec<Matrix3<f64>>, Vec<Vector3<f64>>) {
         let n = self.joints.len();
         let mut rot = vec![Matrix3::identity(); n];
         let mut pos = vec![Vector3::zeros(); n];
         self.eval_file(row, &mut rot, &mut pos);
-        pos.iter()
-            .map(|p| Point3::from(self.axes * (p * self.scale)))
-            .collect()
+        (rot, pos)
+    }
+
+    /// A position in file units and axes as a world point (metres, +Z up).
+    fn world_point(&self, p: &Vector3<f64>) -> Point3<f64> {
+        Point3::from(self.axes * (p * self.scale))
+    }
+
+    /// World joint positions (metres, +Z up) of one frame row.
+    pub fn positions(&self, row: &[f64]) -> JointPositions {
+        let (_, pos) = self.eval_new(row);
+        pos.iter().map(|p| self.world_point(p)).collect()
     }
 
     /// World joint transforms (metres, +Z up, rotation relative to rest) of one frame row.
     pub fn transforms(&self, row: &[f64]) -> Pose {
-        let n = self.joints.len();
-        let mut rot = vec![Matrix3::identity(); n];
-        let mut pos = vec![Vector3::zeros(); n];
-        self.eval_file(row, &mut rot, &mut pos);
+        let (rot, pos) = self.eval_new(row);
         rot.iter()
             .zip(&pos)
             .map(|(r, p)| {
@@ -155,7 +161,7 @@ impl FkPlan {
                 let q = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
                     world_r,
                 ));
-                Isometry3::from_parts(Translation3::from(self.axes * (p * self.scale)), q)
+                Isometry3::from_parts(Translation3::from(self.world_point(p).coords), q)
             })
             .collect()
     }
@@ -199,9 +205,7 @@ impl Motion {
                 || (vec![Matrix3::identity(); n], vec![Vector3::zeros(); n]),
                 |(rot, pos), row| {
                     plan.eval_file(row, rot, pos);
-                    pos.iter()
-                        .map(|p| Point3::from(plan.axes * (p * plan.scale)))
-                        .collect()
+                    pos.iter().map(|p| plan.world_point(p)).collect()
                 },
             )
             .collect()

@@ -2,7 +2,7 @@
 
 use nalgebra::Vector3;
 
-use super::{Channel, Joint, LengthUnit, Motion, Skeleton, UpAxis};
+use super::{Channel, Joint, LengthUnit, Motion, MotionError, Skeleton, UpAxis};
 
 /// A joint named `name` under `parent` with the given offset (file units) and channels; an end
 /// site when it has no channels and a parent.
@@ -34,13 +34,17 @@ pub(crate) fn root_and_tip(
         joint("root", None, Vector3::zeros(), channels),
         joint("tip", Some(0), tip_offset, vec![]),
     ];
-    Motion::new(
-        Skeleton { joints },
-        frames,
-        frame_time,
-        LengthUnit::Metre,
-        up,
-        source,
-    )
-    .expect("a consistent test motion")
+    metre_motion(joints, frames, frame_time, up, source).expect("a consistent test motion")
+}
+
+/// A motion in metres of the given joints and frames, checked by [`Motion::new`].
+pub(crate) fn metre_motion(
+    joints: Vec<Joint>,
+    frames: Vec<Vec<f64>>,
+    frame_time: f64,
+    up: UpAxis,
+    source: &str,
+) -> Result<Motion, MotionError> {
+    let skeleton = Skeleton { joints };
+    Motion::new(skeleton, frames, frame_time, LengthUnit::Metre, up, source)
 }

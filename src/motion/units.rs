@@ -26,6 +26,7 @@ use std::str::FromStr;
 use nalgebra::Vector3;
 
 use super::{LengthUnit, MotionError, Skeleton, UpAxis};
+use crate::units::is_positive_finite;
 
 /// The standing height, in metres, that unit detection aims for.
 pub const TYPICAL_HEIGHT_M: f64 = 1.7;
@@ -52,11 +53,18 @@ impl LengthUnit {
     }
 }
 
-impl fmt::Display for LengthUnit {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.symbol())
-    }
+/// `Display` as the short command-line word (`symbol()`), for the unit and axis types.
+macro_rules! display_as_symbol {
+    ($($t:ty),*) => {$(
+        impl fmt::Display for $t {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str(self.symbol())
+            }
+        }
+    )*};
 }
+
+display_as_symbol!(LengthUnit, UpAxis);
 
 impl FromStr for LengthUnit {
     type Err = MotionError;
@@ -108,12 +116,6 @@ impl UpAxis {
             UpAxis::Y => Vector3::new(v.x, v.z, -v.y),
             UpAxis::Z => v,
         }
-    }
-}
-
-impl fmt::Display for UpAxis {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.symbol())
     }
 }
 
@@ -199,17 +201,15 @@ pub fn detect_unit(skeleton: &Skeleton, up: UpAxis) -> LengthUnit {
 /// The unit for which a standing height of `height` file units is closest to 1.7 m in log
 /// scale; metres when `height` is not a positive finite number.
 pub fn unit_for_height(height: f64) -> LengthUnit {
-    if !(height.is_finite() && height > 0.0) {
+    if !is_positive_finite(height) {
         return LengthUnit::Metre;
     }
-    let score = |u: LengthUnit| (height * u.metres() / TYPICAL_HEIGHT_M).ln().abs();
-    let mut best = LengthUnit::Metre;
-    for u in LengthUnit::ALL {
-        if score(u) < score(best) {
-            best = u;
-        }
-    }
-    best
+    let score = |u: &LengthUnit| (height * u.metres() / TYPICAL_HEIGHT_M).ln().abs();
+    // the first of equally good units, as ALL orders them (metres first)
+    LengthUnit::ALL
+        .into_iter()
+        .min_by(|a, b| score(a).total_cmp(&score(b)))
+        .unwrap_or(LengthUnit::Metre)
 }
 
 #[cfg(test)]
