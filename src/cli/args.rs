@@ -300,6 +300,10 @@ pub struct VolumesArgs {
     /// Length unit of the BVH files (m, cm, mm, in, cmu). Default: detected.
     #[arg(long, value_name = "UNIT")]
     pub units: Option<String>,
+    /// Keep a leading reference frame of each file (a rest pose before the take, as in the
+    /// CMU files), which is otherwise left out with a note.
+    #[arg(long)]
+    pub keep_reference_frame: bool,
     /// The output GLB (default: the first take's name with _volumes.glb), its preview, and
     /// the summary (with the comparison's report) as JSON.
     #[command(flatten)]
@@ -421,6 +425,10 @@ pub struct MotionArgs {
     /// Resample the motion to this frame rate (frames per second) before use.
     #[arg(long, value_name = "FPS")]
     pub fps: Option<f64>,
+    /// Keep a leading reference frame (a rest pose before the take, as in the CMU files),
+    /// which is otherwise left out with a note.
+    #[arg(long)]
+    pub keep_reference_frame: bool,
 }
 
 /// Sculpture style.

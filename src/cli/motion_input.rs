@@ -1,5 +1,6 @@
 //! Reading the motion a command works on: the file or the bundled default, its units and
-//! axes, the frame span and the frame rate.
+//! axes, the frame span and the frame rate. What the reader warns about (more frame lines than
+//! declared, a reference frame left out) goes to stderr.
 
 use std::path::Path;
 
@@ -16,20 +17,24 @@ pub fn load_motion(args: &MotionArgs) -> Result<Motion> {
     let options = BvhOptions {
         unit: args.units.as_deref().map(parse_unit).transpose()?,
         up: args.up.as_deref().map(parse_up).transpose()?,
+        keep_reference_frame: args.keep_reference_frame,
     };
     let mut motion = match &args.motion {
         Some(path) => read_bvh_with(path, &options)?,
         None => {
             let mut m = default_motion();
             if let Some(unit) = options.unit {
-                m.unit = unit;
+                m = m.with_unit(unit);
             }
             if let Some(up) = options.up {
-                m.up = up;
+                m = m.with_up(up);
             }
             m
         }
     };
+    for warning in motion.warnings() {
+        eprintln!("warning: {warning}");
+    }
     if let Some(spec) = &args.frames {
         let span = FrameSpan::parse_frames(spec).with_context(|| format!("--frames {spec}"))?;
         motion = motion

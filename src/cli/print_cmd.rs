@@ -122,7 +122,7 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
             let made = sculpt_for_print(&motion, &profile, &print)?;
             sculpt_notes = made.notes;
             steps.lap("sculpt");
-            (made.sculpture.scene, motion.source.clone())
+            (made.sculpture.scene, motion.source().to_string())
         }
     };
     if steps.done.is_empty() {

@@ -42,31 +42,13 @@ impl FrameSpan {
     /// # Errors
     /// [`MotionError::BadSpan`] naming the value when it is not of that form or `start >= end`.
     pub fn parse_frames(spec: &str) -> Result<FrameSpan, MotionError> {
-        let bad = |message: &str| MotionError::BadSpan {
-            spec: spec.to_string(),
-            message: message.to_string(),
-        };
-        let (a, b) = split_range(spec).ok_or_else(|| {
-            bad("expected START..END in frames, e.g. 240..480 (either end may be left out)")
-        })?;
-        let parse = |s: &str| -> Result<Option<usize>, MotionError> {
-            if s.is_empty() {
-                return Ok(None);
-            }
-            s.parse::<usize>().map(Some).map_err(|_| {
-                bad(&format!(
-                    "'{s}' is not a frame number (a whole number from 0)"
-                ))
-            })
-        };
-        let (start, end) = (parse(a)?, parse(b)?);
-        if let (Some(s), Some(e)) = (start, end) {
-            if s >= e {
-                return Err(bad(
-                    "the start must be below the end (the end frame is excluded)",
-                ));
-            }
-        }
+        let (start, end) = parse_bounds(
+            spec,
+            "expected START..END in frames, e.g. 240..480 (either end may be left out)",
+            "the start must be below the end (the end frame is excluded)",
+            |s| s.parse::<usize>().ok(),
+            |s| format!("'{s}' is not a frame number (a whole number from 0)"),
+        )?;
         Ok(FrameSpan::Frames { start, end })
     }
 
@@ -76,33 +58,50 @@ impl FrameSpan {
     /// [`MotionError::BadSpan`] naming the value when it is not of that form, a time is negative
     /// or not finite, or `start >= end`.
     pub fn parse_time(spec: &str) -> Result<FrameSpan, MotionError> {
-        let bad = |message: &str| MotionError::BadSpan {
-            spec: spec.to_string(),
-            message: message.to_string(),
-        };
-        let (a, b) = split_range(spec).ok_or_else(|| {
-            bad("expected START..END in seconds, e.g. 2s..4s (either end may be left out)")
-        })?;
-        let parse = |s: &str| -> Result<Option<f64>, MotionError> {
-            if s.is_empty() {
-                return Ok(None);
-            }
-            let num = s.strip_suffix(['s', 'S']).unwrap_or(s).trim();
-            match num.parse::<f64>() {
-                Ok(t) if t.is_finite() && t >= 0.0 => Ok(Some(t)),
-                _ => Err(bad(&format!(
-                    "'{s}' is not a time in seconds (a number from 0)"
-                ))),
-            }
-        };
-        let (start, end) = (parse(a)?, parse(b)?);
-        if let (Some(s), Some(e)) = (start, end) {
-            if s >= e {
-                return Err(bad("the start must be below the end"));
-            }
-        }
+        let (start, end) = parse_bounds(
+            spec,
+            "expected START..END in seconds, e.g. 2s..4s (either end may be left out)",
+            "the start must be below the end",
+            |s| {
+                let num = s.strip_suffix(['s', 'S']).unwrap_or(s).trim();
+                num.parse::<f64>()
+                    .ok()
+                    .filter(|t| t.is_finite() && *t >= 0.0)
+            },
+            |s| format!("'{s}' is not a time in seconds (a number from 0)"),
+        )?;
         Ok(FrameSpan::Seconds { start, end })
     }
+}
+
+/// Parses `START..END` (either end may be empty) with `bound` for each end given: `form` says
+/// what was expected when the shape is wrong, `bad_bound` what is wrong with an end `bound`
+/// refuses, and `order` what is wrong when the start is not below the end.
+fn parse_bounds<T: PartialOrd + Copy>(
+    spec: &str,
+    form: &str,
+    order: &str,
+    bound: impl Fn(&str) -> Option<T>,
+    bad_bound: impl Fn(&str) -> String,
+) -> Result<(Option<T>, Option<T>), MotionError> {
+    let bad = |message: &str| MotionError::BadSpan {
+        spec: spec.to_string(),
+        message: message.to_string(),
+    };
+    let (a, b) = split_range(spec).ok_or_else(|| bad(form))?;
+    let parse = |s: &str| -> Result<Option<T>, MotionError> {
+        if s.is_empty() {
+            return Ok(None);
+        }
+        bound(s).map(Some).ok_or_else(|| bad(&bad_bound(s)))
+    };
+    let (start, end) = (parse(a)?, parse(b)?);
+    if let (Some(s), Some(e)) = (start, end) {
+        if s >= e {
+            return Err(bad(order));
+        }
+    }
+    Ok((start, end))
 }
 
 /// Splits `a..b` into trimmed `a` and `b`; `None` without exactly one `..`.
@@ -117,40 +116,39 @@ fn split_range(spec: &str) -> Option<(&str, &str)> {
 impl fmt::Display for FrameSpan {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
-            FrameSpan::Frames { start, end } => {
-                if let Some(s) = start {
-                    write!(f, "{s}")?;
-                }
-                f.write_str("..")?;
-                if let Some(e) = end {
-                    write!(f, "{e}")?;
-                }
-                Ok(())
-            }
-            FrameSpan::Seconds { start, end } => {
-                if let Some(s) = start {
-                    write!(f, "{s}s")?;
-                }
-                f.write_str("..")?;
-                if let Some(e) = end {
-                    write!(f, "{e}s")?;
-                }
-                Ok(())
-            }
+            FrameSpan::Frames { start, end } => write_range(f, start, end, ""),
+            FrameSpan::Seconds { start, end } => write_range(f, start, end, "s"),
         }
     }
+}
+
+/// Writes `start..end` with `unit` after each bound given (a range as the user writes it).
+fn write_range<T: fmt::Display>(
+    f: &mut fmt::Formatter<'_>,
+    start: Option<T>,
+    end: Option<T>,
+    unit: &str,
+) -> fmt::Result {
+    if let Some(s) = start {
+        write!(f, "{s}{unit}")?;
+    }
+    f.write_str("..")?;
+    if let Some(e) = end {
+        write!(f, "{e}{unit}")?;
+    }
+    Ok(())
 }
 
 impl Motion {
     /// Number of frames.
     pub fn frame_count(&self) -> usize {
-        self.frames.len()
+        self.frames().len()
     }
 
     /// Frames per second: `1 / frame_time`, snapped to a whole rate when within 0.01% of one
     /// (see the docs atop `frame_span.rs`).
     pub fn frame_rate(&self) -> f64 {
-        let raw = 1.0 / self.frame_time;
+        let raw = 1.0 / self.frame_time();
         let whole = raw.round();
         if whole >= 1.0 && (raw - whole).abs() <= 1e-4 * raw {
             whole
@@ -183,7 +181,7 @@ impl Motion {
         let n = self.frame_count();
         let out_of_range = || MotionError::SpanOutOfRange {
             spec: span.to_string(),
-            source_name: self.source.clone(),
+            source_name: self.source().to_string(),
             frame_count: n,
             duration: self.duration(),
         };
@@ -211,7 +209,7 @@ impl Motion {
                 spec: span.to_string(),
                 message: format!(
                     "it selects no frames of {} (frames {start}..{end})",
-                    self.source
+                    self.source()
                 ),
             });
         }
@@ -225,40 +223,26 @@ impl Motion {
     /// As [`Motion::span_frames`].
     pub fn slice(&self, span: &FrameSpan) -> Result<Motion, MotionError> {
         let range = self.span_frames(span)?;
-        Ok(Motion {
-            skeleton: self.skeleton.clone(),
-            frames: self.frames[range].to_vec(),
-            frame_time: self.frame_time,
-            unit: self.unit,
-            up: self.up,
-            source: self.source.clone(),
-        })
+        self.with_frames(self.frames()[range].to_vec())
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::motion::{Channel, Joint, LengthUnit, Skeleton, UpAxis};
+    use crate::motion::test_motion::{joint, metre_motion};
+    use crate::motion::{Channel, UpAxis};
     use nalgebra::Vector3;
 
     fn clip(n: usize, frame_time: f64) -> Motion {
-        Motion {
-            skeleton: Skeleton {
-                joints: vec![Joint {
-                    name: "root".into(),
-                    parent: None,
-                    offset: Vector3::zeros(),
-                    channels: vec![Channel::Xposition],
-                    is_end_site: false,
-                }],
-            },
-            frames: (0..n).map(|i| vec![i as f64]).collect(),
-            frame_time,
-            unit: LengthUnit::Metre,
-            up: UpAxis::Y,
-            source: "clip.bvh".into(),
-        }
+        let joints = vec![joint(
+            "root",
+            None,
+            Vector3::zeros(),
+            vec![Channel::Xposition],
+        )];
+        let frames = (0..n).map(|i| vec![i as f64]).collect();
+        metre_motion(joints, frames, frame_time, UpAxis::Y, "clip.bvh").unwrap()
     }
 
     #[test]
@@ -336,19 +320,19 @@ mod tests {
             .slice(&FrameSpan::parse_frames("240..480").unwrap())
             .unwrap();
         assert_eq!(s.frame_count(), 240);
-        assert_eq!(s.frames[0][0], 240.0);
-        assert_eq!(s.frames[239][0], 479.0);
+        assert_eq!(s.frames()[0][0], 240.0);
+        assert_eq!(s.frames()[239][0], 479.0);
         let t = m.slice(&FrameSpan::parse_time("2s..4s").unwrap()).unwrap();
-        assert_eq!(t.frames, s.frames);
+        assert_eq!(t.frames(), s.frames());
         let tail = m.slice(&FrameSpan::parse_time("4.5s..").unwrap()).unwrap();
-        assert_eq!(tail.frames[0][0], 540.0);
+        assert_eq!(tail.frames()[0][0], 540.0);
         assert_eq!(tail.frame_count(), 60);
         // rounded frame time of the CMU files still lands on whole frames
         let cmu = clip(600, 0.0083333);
         let c = cmu
             .slice(&FrameSpan::parse_time("2s..4s").unwrap())
             .unwrap();
-        assert_eq!(c.frames[0][0], 240.0);
+        assert_eq!(c.frames()[0][0], 240.0);
         assert_eq!(c.frame_count(), 240);
     }
 

@@ -131,23 +131,29 @@ impl FkPlan {
         }
     }
 
-    /// World joint positions (metres, +Z up) of one frame row.
-    pub fn positions(&self, row: &[f64]) -> JointPositions {
+    /// [`FkPlan::eval_file`] into new buffers: world rotations and translations (file units).
+    fn eval_new(&self, row: &[f64]) -> (Vec<Matrix3<f64>>, Vec<Vector3<f64>>) {
         let n = self.joints.len();
         let mut rot = vec![Matrix3::identity(); n];
         let mut pos = vec![Vector3::zeros(); n];
         self.eval_file(row, &mut rot, &mut pos);
-        pos.iter()
-            .map(|p| Point3::from(self.axes * (p * self.scale)))
-            .collect()
+        (rot, pos)
+    }
+
+    /// A position in file units and axes as a world point (metres, +Z up).
+    fn world_point(&self, p: &Vector3<f64>) -> Point3<f64> {
+        Point3::from(self.axes * (p * self.scale))
+    }
+
+    /// World joint positions (metres, +Z up) of one frame row.
+    pub fn positions(&self, row: &[f64]) -> JointPositions {
+        let (_, pos) = self.eval_new(row);
+        pos.iter().map(|p| self.world_point(p)).collect()
     }
 
     /// World joint transforms (metres, +Z up, rotation relative to rest) of one frame row.
     pub fn transforms(&self, row: &[f64]) -> Pose {
-        let n = self.joints.len();
-        let mut rot = vec![Matrix3::identity(); n];
-        let mut pos = vec![Vector3::zeros(); n];
-        self.eval_file(row, &mut rot, &mut pos);
+        let (rot, pos) = self.eval_new(row);
         rot.iter()
             .zip(&pos)
             .map(|(r, p)| {
@@ -155,7 +161,7 @@ impl FkPlan {
                 let q = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
                     world_r,
                 ));
-                Isometry3::from_parts(Translation3::from(self.axes * (p * self.scale)), q)
+                Isometry3::from_parts(Translation3::from(self.world_point(p).coords), q)
             })
             .collect()
     }
@@ -164,12 +170,12 @@ impl FkPlan {
 impl Motion {
     /// Metres per file length unit.
     pub fn metres_per_unit(&self) -> f64 {
-        self.unit.metres()
+        self.unit().metres()
     }
 
     /// The forward-kinematics recipe of this motion (build once, evaluate many rows).
     pub fn fk_plan(&self) -> FkPlan {
-        FkPlan::new(&self.skeleton, self.metres_per_unit(), self.up)
+        FkPlan::new(self.skeleton(), self.metres_per_unit(), self.up())
     }
 
     /// World transforms of every joint at `frame` (see the docs atop `kinematics.rs`).
@@ -177,7 +183,7 @@ impl Motion {
     /// # Panics
     /// If `frame >= self.frame_count()`.
     pub fn joint_transforms(&self, frame: usize) -> Pose {
-        self.fk_plan().transforms(&self.frames[frame])
+        self.fk_plan().transforms(&self.frames()[frame])
     }
 
     /// World positions of every joint at `frame`, in metres, +Z up.
@@ -185,23 +191,21 @@ impl Motion {
     /// # Panics
     /// If `frame >= self.frame_count()`.
     pub fn joint_positions(&self, frame: usize) -> JointPositions {
-        self.fk_plan().positions(&self.frames[frame])
+        self.fk_plan().positions(&self.frames()[frame])
     }
 
     /// World positions of every joint at every frame (in parallel over frames; the result is
     /// the same as calling [`Motion::joint_positions`] for each frame).
     pub fn all_joint_positions(&self) -> Vec<JointPositions> {
         let plan = self.fk_plan();
-        let n = self.skeleton.joints.len();
-        self.frames
+        let n = self.skeleton().joints.len();
+        self.frames()
             .par_iter()
             .map_init(
                 || (vec![Matrix3::identity(); n], vec![Vector3::zeros(); n]),
                 |(rot, pos), row| {
                     plan.eval_file(row, rot, pos);
-                    pos.iter()
-                        .map(|p| Point3::from(plan.axes * (p * plan.scale)))
-                        .collect()
+                    pos.iter().map(|p| plan.world_point(p)).collect()
                 },
             )
             .collect()
@@ -210,7 +214,7 @@ impl Motion {
     /// World transforms of every joint at every frame (in parallel over frames).
     pub fn all_joint_transforms(&self) -> Vec<Pose> {
         let plan = self.fk_plan();
-        self.frames
+        self.frames()
             .par_iter()
             .map(|row| plan.transforms(row))
             .collect()
@@ -226,34 +230,11 @@ impl Motion {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::motion::{Channel, Joint, LengthUnit};
+    use crate::motion::test_motion::root_and_tip;
+    use crate::motion::{Channel, LengthUnit};
 
     fn two_joint(channels: Vec<Channel>, row: Vec<f64>, up: UpAxis) -> Motion {
-        Motion {
-            skeleton: Skeleton {
-                joints: vec![
-                    Joint {
-                        name: "root".into(),
-                        parent: None,
-                        offset: Vector3::new(0.0, 0.0, 0.0),
-                        channels,
-                        is_end_site: false,
-                    },
-                    Joint {
-                        name: "tip".into(),
-                        parent: Some(0),
-                        offset: Vector3::new(1.0, 0.0, 0.0),
-                        channels: vec![],
-                        is_end_site: true,
-                    },
-                ],
-            },
-            frames: vec![row],
-            frame_time: 0.01,
-            unit: LengthUnit::Metre,
-            up,
-            source: "test".into(),
-        }
+        root_and_tip(channels, Vector3::x(), vec![row], 0.01, up, "test")
     }
 
     #[test]
@@ -311,8 +292,8 @@ mod tests {
 
     #[test]
     fn scale_applies_to_offsets_and_positions() {
-        let mut m = two_joint(vec![Channel::Xposition], vec![100.0], UpAxis::Z);
-        m.unit = LengthUnit::Centimetre;
+        let m = two_joint(vec![Channel::Xposition], vec![100.0], UpAxis::Z)
+            .with_unit(LengthUnit::Centimetre);
         let p = m.joint_positions(0);
         assert!((p[0] - Point3::new(1.0, 0.0, 0.0)).norm() < 1e-12);
         assert!((p[1] - Point3::new(1.01, 0.0, 0.0)).norm() < 1e-12);

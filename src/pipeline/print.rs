@@ -65,7 +65,7 @@ pub fn sculpt_for_print(
     options: &PrintOptions,
 ) -> Result<SculptureForPrint, PipelineError> {
     let sculpt_error = |cause| PipelineError::Sculpt {
-        source_name: motion.source.clone(),
+        source_name: motion.source().to_string(),
         cause,
     };
     let mut sculpting = options.sculpture.clone();
@@ -120,7 +120,7 @@ pub fn print_motion(
     let made = sculpt_for_print(motion, profile, options)?;
     let mut job = prepare_scene(
         &made.sculpture.scene,
-        &motion.source,
+        &motion.source(),
         profile,
         &options.prepare,
     )?;

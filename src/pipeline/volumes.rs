@@ -43,14 +43,14 @@ pub fn takes_of_one_motion(motion: &Motion, cuts: &TakeCuts) -> Result<Vec<Motio
         TakeCuts::Segmented => {
             segment_repeats(motion, &SegmentOptions::default()).map_err(|cause| {
                 PipelineError::Volumes {
-                    doing: format!("segmenting the repeats of {}", motion.source),
+                    doing: format!("segmenting the repeats of {}", motion.source()),
                     cause,
                 }
             })?
         }
     };
     takes_from_ranges(motion, &ranges).map_err(|cause| PipelineError::Volumes {
-        doing: format!("cutting takes from {}", motion.source),
+        doing: format!("cutting takes from {}", motion.source()),
         cause,
     })
 }

@@ -77,7 +77,7 @@ pub(crate) fn part_points(
     motion: &Motion,
     part: BodyPart,
 ) -> Result<Vec<Point3<f64>>, MotionError> {
-    let rig = PartRig::new(&motion.skeleton, part)?;
+    let rig = PartRig::new(motion.skeleton(), part)?;
     Ok(motion
         .all_joint_positions()
         .iter()

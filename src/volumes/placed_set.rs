@@ -36,7 +36,7 @@ pub(crate) fn place_set(
         if k.len() != takes.len() {
             return Err(VolumeError::BadKeys {
                 take: 0,
-                source_name: takes[0].source.clone(),
+                source_name: takes[0].source().to_string(),
                 message: format!("{} key lists given for {} takes", k.len(), takes.len()),
             });
         }
@@ -67,7 +67,7 @@ pub(crate) fn place_set(
     {
         return Err(VolumeError::BadKeys {
             take: i,
-            source_name: takes[i].source.clone(),
+            source_name: takes[i].source().to_string(),
             message: format!("{} keys, but take 0 has {count}", t.keys.len()),
         });
     }
