@@ -23,7 +23,7 @@
 //!    centre trajectory (every key, and [`VolumeOptions::arrows_between_keys`] between
 //!    consecutive keys and before the first and after the last), the centre take's arrow, and
 //!    the convex hull of every take's arrow at that phase placed at the centre point.
-//! 6. **Output**: a [`Scene`] with one [`Part`] per volume, keypose, tube, arrow set and hull
+//! 6. **Output**: a [`Scene`](crate::mesh::Scene) with one [`Part`](crate::mesh::Part) per volume, keypose, tube, arrow set and hull
 //!    set, coloured per part and per set ([`colours`]), plus the structured results.
 //!
 //! Comparison ([`compare()`]) places another set like the reference, measures each of its
@@ -58,7 +58,8 @@
 //!   `scene_parts`: the scene's parts, their names and roles; `solids`: stick figures, tubes
 //!   and [`spatial_volume`];
 //! - [`takes`], [`keys`], [`part_track`] (with `part_rig`, the joints of a part),
-//!   [`pose_distance`], [`keypose_select`], [`capsule_field`], [`flat_arrow`], [`colours`],
+//!   [`pose_distance`](mod@pose_distance), [`keypose_select`],
+//!   [`capsule_field`](mod@capsule_field), [`flat_arrow`], [`colours`],
 //!   [`compare`](mod@compare); `error`: [`VolumeError`].
 
 pub mod capsule_field;

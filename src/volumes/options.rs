@@ -34,7 +34,7 @@ pub const SMOOTHED_TOLERANCE: f64 = 0.1;
 /// radius); on CMU 01_01 samples end up outside by up to 0.52 voxel (2.6 cm at 5 cm voxels).
 pub const LAPLACIAN_TOLERANCE: f64 = 0.6;
 
-/// Which kinds of geometry [`motion_volumes`] builds (the structured results are always
+/// Which kinds of geometry [`motion_volumes`](super::motion_volumes) builds (the structured results are always
 /// computed). All on by default.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Outputs {
@@ -62,7 +62,8 @@ impl Default for Outputs {
     }
 }
 
-/// Parameters of [`motion_volumes`] and [`compare()`]. Lengths in metres.
+/// Parameters of [`motion_volumes`](super::motion_volumes) and
+/// [`compare()`](super::compare()). Lengths in metres.
 #[derive(Clone, Debug, PartialEq)]
 pub struct VolumeOptions {
     /// Body parts with volumes, tubes, arrows and hulls. Default [`DEFAULT_PARTS`].

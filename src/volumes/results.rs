@@ -48,7 +48,7 @@ pub struct OrientationHull {
     pub mesh: Mesh,
 }
 
-/// Everything [`motion_volumes`] computes.
+/// Everything [`motion_volumes`](super::motion_volumes) computes.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MotionVolumes {
     /// The geometry: volumes, then keyposes (key by key, primary first), tubes, arrow sets
