@@ -23,8 +23,10 @@
 //!    centre trajectory (every key, and [`VolumeOptions::arrows_between_keys`] between
 //!    consecutive keys and before the first and after the last), the centre take's arrow, and
 //!    the convex hull of every take's arrow at that phase placed at the centre point.
-//! 6. **Output**: a [`Scene`](crate::mesh::Scene) with one [`Part`](crate::mesh::Part) per volume, keypose, tube, arrow set and hull
-//!    set, coloured per part and per set ([`colours`]), plus the structured results.
+//! 6. **Output**: a [`Scene`](crate::mesh::Scene) with one [`Part`](crate::mesh::Part) per
+//!    volume, keypose, tube, arrow set and hull set, each with its
+//!    [`PartRole`](crate::mesh::PartRole), coloured per part and per set ([`colours`]), plus
+//!    the structured results.
 //!
 //! Comparison ([`compare()`]) places another set like the reference, measures each of its
 //! samples against the reference volume of the same part, and reports per part and key timing
@@ -46,8 +48,8 @@
 //! # Part points
 //!
 //! See [`part_track`] for which joint stands for each part (pelvis: midpoint of the hips;
-//! chest ([`BodyPart::Torso`](crate::motion::BodyPart::Torso)): base of the neck; head: middle of the head bone; hands and
-//! feet: wrist and ankle) and where its orientation comes from.
+//! chest ([`BodyPart::Torso`](crate::motion::BodyPart::Torso)): base of the neck; head:
+//! middle of the head bone; hands and feet: wrist and ankle) and where its orientation comes from.
 //!
 //! # Files
 //!

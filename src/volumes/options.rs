@@ -34,8 +34,8 @@ pub const SMOOTHED_TOLERANCE: f64 = 0.1;
 /// radius); on CMU 01_01 samples end up outside by up to 0.52 voxel (2.6 cm at 5 cm voxels).
 pub const LAPLACIAN_TOLERANCE: f64 = 0.6;
 
-/// Which kinds of geometry [`motion_volumes`](super::motion_volumes) builds (the structured results are always
-/// computed). All on by default.
+/// Which kinds of geometry [`motion_volumes`](super::motion_volumes) builds (the structured
+/// results are always computed). All on by default.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Outputs {
     /// Spatial volumes (one part each).

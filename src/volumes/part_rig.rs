@@ -71,8 +71,8 @@ fn common_ancestor(skeleton: &Skeleton, mut a: usize, mut b: usize) -> usize {
     a
 }
 
-/// The point of `part` (see [`part_track`](super::part_track)'s docs) at every frame, world metres, as
-/// recorded (no alignment).
+/// The point of `part` (see [`part_track`](super::part_track)'s docs) at every frame, world
+/// metres, as recorded (no alignment).
 pub(crate) fn part_points(
     motion: &Motion,
     part: BodyPart,

@@ -36,7 +36,8 @@ pub struct PartVolume {
 /// An orientational volume at one sample of the action.
 #[derive(Clone, Debug, PartialEq)]
 pub struct OrientationHull {
-    /// The phase (see [`part_track`](super::part_track)): `j` is key `j` (from 1), fractions lie between.
+    /// The phase (see [`part_track`](super::part_track)): `j` is key `j` (from 1), fractions
+    /// lie between.
     pub phase: f64,
     /// The centre trajectory's point at that phase (world metres), where all arrows sit.
     pub point: Point3<f64>,
