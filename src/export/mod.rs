@@ -9,8 +9,9 @@
 //! Units and axes at the edges:
 //! - STL and OBJ carry no unit: the writers write coordinates as given (print jobs are in
 //!   millimetres), the readers return them as stored.
-//! - 3MF is written and read in millimetres ([`write_3mf`] takes a millimetre mesh,
-//!   [`read_3mf`] converts the file's unit to millimetres).
+//! - 3MF is written and read in millimetres ([`write_3mf`] takes a checked solid in
+//!   millimetres, a [`crate::mesh::SolidMm`]; [`read_3mf`] converts the file's unit to
+//!   millimetres and returns any mesh, solid or not, for `mosculp check` to report on).
 //! - glTF is Y-up metres; the library is Z-up metres: world `(x, y, z)` is glTF
 //!   `(x, z, -y)`, a proper rotation, so winding and outward normals survive.
 //! - [`read_mesh_file`] returns a [`Scene`] in world metres, Z-up, taking unitless STL/OBJ
