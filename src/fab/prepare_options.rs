@@ -23,7 +23,7 @@ pub enum Base {
     Disc,
 }
 
-/// Options of [`prepare_with`]; [`Default`] gives the documented defaults.
+/// Options of [`super::prepare_with`]; [`Default`] gives the documented defaults.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PrepareOptions {
     /// Height of the print after orienting, mm. Default `None`. At most one of `height_mm`
