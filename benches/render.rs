@@ -57,7 +57,7 @@ fn bench(c: &mut Criterion) {
         parts: vec![Part {
             name: "knot".into(),
             mesh,
-            color: [0.8, 0.8, 0.8, 1.0],
+            colour: [0.8, 0.8, 0.8, 1.0],
             role: Default::default(),
         }],
     };

@@ -25,12 +25,12 @@ fn blob() -> impl Strategy<Value = Mesh> {
                 .fold(f64::INFINITY, f64::min)
         });
         let mut mesh = marching_cubes(&grid, 0.0).mesh;
-        let colors = mesh
+        let colours = mesh
             .positions
             .iter()
             .map(|p| [(p.x + 1.0) as f32 / 2.0, (p.y + 1.0) as f32 / 2.0, 0.5, 1.0])
             .collect();
-        mesh.colors = Some(colors);
+        mesh.colours = Some(colours);
         mesh
     })
 }
@@ -65,12 +65,12 @@ proptest! {
         prop_assert!((back.signed_volume() - mesh.signed_volume()).abs() < 1e-5 * mesh.signed_volume().abs().max(1e-3));
         // GLB: indexed, coloured, one part.
         let glb = dir.path().join("m.glb");
-        let scene = Scene { parts: vec![Part { name: "blob".into(), mesh: mesh.clone(), color: [1.0; 4], role: Default::default(), }] };
+        let scene = Scene { parts: vec![Part { name: "blob".into(), mesh: mesh.clone(), colour: [1.0; 4], role: Default::default(), }] };
         write_glb(&scene, &glb, &GlbMetadata::default()).unwrap();
         let back = read_glb(&glb).unwrap();
         let m = &back.parts[0].mesh;
         prop_assert_eq!((m.positions.len(), m.triangles.len()), (v, t));
-        for (a, b) in m.colors.as_ref().unwrap().iter().zip(mesh.colors.as_ref().unwrap()) {
+        for (a, b) in m.colours.as_ref().unwrap().iter().zip(mesh.colours.as_ref().unwrap()) {
             for c in 0..4 {
                 prop_assert!((a[c] - b[c]).abs() < 1e-6);
             }
@@ -81,6 +81,6 @@ proptest! {
         write_3mf(&solid, &threemf, &ThreeMfMetadata::default()).unwrap();
         let back = read_3mf(&threemf).unwrap();
         prop_assert_eq!((back.positions.len(), back.triangles.len()), (v, t));
-        prop_assert!(back.colors.is_some());
+        prop_assert!(back.colours.is_some());
     }
 }

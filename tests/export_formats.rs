@@ -157,11 +157,11 @@ fn glb_round_trip_keeps_parts_geometry_and_colours() {
             // f32 storage: relative rounding below 1e-7.
             assert!((p - q).norm() < 1e-7, "{p} vs {q}");
         }
-        assert_eq!(got.color, want.color);
+        assert_eq!(got.colour, want.colour);
         assert!((volume(&got.mesh) - volume(&want.mesh)).abs() < 1e-9);
     }
-    assert_eq!(back.parts[0].mesh.colors, s.parts[0].mesh.colors);
-    assert!(back.parts[1].mesh.colors.is_none());
+    assert_eq!(back.parts[0].mesh.colours, s.parts[0].mesh.colours);
+    assert!(back.parts[1].mesh.colours.is_none());
 }
 
 #[test]
@@ -286,7 +286,7 @@ fn gltf_json_with_data_uri_applies_transforms_and_reads_u8_colours() {
     assert_eq!(m.positions[2], Point3::new(0.0, 0.0, 3.0));
     // The mirror reverses the winding, and the reader reverses it back.
     assert_eq!(m.triangles, vec![[0, 2, 1]]);
-    let c = m.colors.as_ref().unwrap();
+    let c = m.colours.as_ref().unwrap();
     assert_eq!(c[0], [1.0, 0.0, 0.0, 1.0]);
     assert_eq!(c[2], [0.0, 0.0, 1.0, 1.0]);
 }
@@ -309,7 +309,7 @@ fn threemf_round_trip_keeps_geometry_exactly_and_colours_to_8_bits() {
     let (_dir, path) = temp::file("cube.3mf");
     let mut m = coloured_cube(10.0);
     m.positions[7].x = 10.000_000_000_000_002; // exact decimal round trip, not f32
-    m.colors.as_mut().unwrap()[5] = [0.5, 0.25, 0.125, 1.0];
+    m.colours.as_mut().unwrap()[5] = [0.5, 0.25, 0.125, 1.0];
     let meta = ThreeMfMetadata {
         title: "cube & co".into(),
         source: "01_01.bvh".into(),
@@ -319,7 +319,12 @@ fn threemf_round_trip_keeps_geometry_exactly_and_colours_to_8_bits() {
     let back = read_3mf(&path).unwrap();
     assert_eq!(back.positions, m.positions);
     assert_eq!(back.triangles, m.triangles);
-    for (a, b) in back.colors.unwrap().iter().zip(m.colors.as_ref().unwrap()) {
+    for (a, b) in back
+        .colours
+        .unwrap()
+        .iter()
+        .zip(m.colours.as_ref().unwrap())
+    {
         // 8-bit sRGB: the step near linear 0.125..0.5 is below 0.005.
         assert!(close(*a, *b, 0.005), "{a:?} vs {b:?}");
     }
@@ -394,7 +399,12 @@ fn obj_round_trip_and_bad_index() {
     let back = read_obj(&path).unwrap();
     assert_eq!(back.positions, m.positions);
     assert_eq!(back.triangles, m.triangles);
-    for (a, b) in back.colors.unwrap().iter().zip(m.colors.as_ref().unwrap()) {
+    for (a, b) in back
+        .colours
+        .unwrap()
+        .iter()
+        .zip(m.colours.as_ref().unwrap())
+    {
         assert!(close(*a, *b, 1e-5));
     }
 

@@ -20,7 +20,7 @@ fn part(name: &str, mesh: Mesh) -> Part {
     Part {
         name: name.into(),
         mesh,
-        color: [0.7, 0.3, 0.2, 1.0],
+        colour: [0.7, 0.3, 0.2, 1.0],
         role: Default::default(),
     }
 }
@@ -162,10 +162,10 @@ fn part_colours_survive_the_union() {
         box_mesh([0.0; 3], [2.0; 3]),
         box_mesh([1.0, 0.5, 0.5], [3.0, 1.5, 1.5]),
     ]);
-    sc.parts[0].color = [1.0, 0.0, 0.0, 1.0];
-    sc.parts[1].color = [0.0, 0.0, 1.0, 1.0];
+    sc.parts[0].colour = [1.0, 0.0, 0.0, 1.0];
+    sc.parts[1].colour = [0.0, 0.0, 1.0, 1.0];
     let u = union_parts(&sc.parts).unwrap().into_mesh();
-    let colours = u.colors.as_ref().expect("colours carried");
+    let colours = u.colours.as_ref().expect("colours carried");
     assert_eq!(colours.len(), u.positions.len());
     // Vertices of the first box's far corner are red, of the second's far end blue.
     for (p, c) in u.positions.iter().zip(colours) {

@@ -61,7 +61,7 @@ fn read_3mf_sees_what_lib3mf_sees() {
         let coloured = c.expected["colour_groups"]
             .as_object()
             .is_some_and(|g| !g.is_empty());
-        assert_eq!(m.colors.is_some(), coloured, "{}: colours", c.name);
+        assert_eq!(m.colours.is_some(), coloured, "{}: colours", c.name);
     }
 }
 

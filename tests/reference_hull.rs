@@ -30,7 +30,7 @@ fn convex_hull_volume_matches_qhull() {
         let hull = Mesh {
             positions: vertices,
             triangles,
-            colors: None,
+            colours: None,
         };
         facts::assert_solid(&hull, &format!("{}: hull", c.name));
         assert_close(

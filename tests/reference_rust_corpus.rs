@@ -255,7 +255,7 @@ fn crate_metrics_of_rust_meshes_match_the_references() {
         let h = Mesh {
             positions,
             triangles,
-            colors: None,
+            colours: None,
         };
         assert_close(
             &what("hull volume"),
@@ -292,7 +292,7 @@ fn lib3mf_reads_the_rust_print_as_written() {
         o["volume"].as_f64().unwrap(),
         f32_volume,
     );
-    assert!(m.colors.is_some(), "the print keeps its colours");
+    assert!(m.colours.is_some(), "the print keeps its colours");
     assert!(!c.expected["colour_groups"].as_object().unwrap().is_empty());
 }
 
@@ -313,7 +313,7 @@ mod fab_regressions {
             .into_iter()
             .find(|m| m.format == Format::ThreeMf)
             .expect("the print");
-        let colours = job.mesh.colors.expect("colours");
+        let colours = job.mesh.colours.expect("colours");
         let mut alphas: Vec<f32> = colours
             .iter()
             .map(|c| c[3])
@@ -336,7 +336,7 @@ mod fab_regressions {
         .unwrap();
         let least = s.scene.parts[0]
             .mesh
-            .colors
+            .colours
             .as_ref()
             .unwrap()
             .iter()

@@ -10,7 +10,7 @@ use std::f64::consts::{PI, TAU};
 
 use mosculp::mesh::{Mesh, Part, Scene};
 use mosculp::render::{
-    render_with, stick_figures, turntable_with, write_gif, Background, ColorSource, Floor, Lights,
+    render_with, stick_figures, turntable_with, write_gif, Background, ColourSource, Floor, Lights,
     Material, RenderError, RenderOptions, RgbaImage, Segment, StickFigureOptions, Style, View,
 };
 use nalgebra::{Point3, Vector3};
@@ -76,19 +76,19 @@ fn torus(c: Point3<f64>, big: f64, small: f64, n: u32) -> Mesh {
     m
 }
 
-fn test_scene(color: [f32; 4]) -> Scene {
+fn test_scene(colour: [f32; 4]) -> Scene {
     Scene {
         parts: vec![
             Part {
                 name: "ball".into(),
                 mesh: sphere(Point3::new(-0.45, 0.0, 0.35), 0.35, 40),
-                color,
+                colour,
                 role: Default::default(),
             },
             Part {
                 name: "ring".into(),
                 mesh: torus(Point3::new(0.5, 0.0, 0.42), 0.3, 0.12, 64),
-                color,
+                colour,
                 role: Default::default(),
             },
         ],
@@ -230,7 +230,7 @@ fn glossy_floor_reflects_the_scene() {
     };
     let style = |floor| Style {
         floor,
-        color: ColorSource::Part,
+        colour: ColourSource::Part,
         ..Style::default()
     };
     let glossy = draw(&s, &v, &style(Floor::Glossy));
@@ -334,7 +334,7 @@ fn materials_differ_clearly() {
                 &v,
                 &Style {
                     material: mat,
-                    color: ColorSource::Material,
+                    colour: ColourSource::Material,
                     floor: Floor::None,
                     background: Background::Transparent,
                     ..Style::default()
@@ -475,7 +475,7 @@ fn vertex_colours_show_time() {
     let mut s = scene();
     for part in &mut s.parts {
         let zs: Vec<f64> = part.mesh.positions.iter().map(|p| p.x).collect();
-        part.mesh.colors = Some(
+        part.mesh.colours = Some(
             zs.iter()
                 .map(|&x| {
                     let t = ((x + 0.8) / 1.7).clamp(0.0, 1.0) as f32;

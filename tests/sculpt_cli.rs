@@ -26,7 +26,7 @@ fn default_sculpt_writes_a_valid_watertight_glb() {
     assert_eq!(scene.parts.len(), 1);
     let mesh = &scene.parts[0].mesh;
     assert_solid(mesh, "default sculpture");
-    assert!(mesh.colors.is_some(), "coloured by time");
+    assert!(mesh.colours.is_some(), "coloured by time");
     let volume_l = mesh.signed_volume() * 1000.0;
     assert!(
         (volume_l - summary["volume_l"].as_f64().unwrap()).abs() < 0.01 * volume_l,

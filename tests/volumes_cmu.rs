@@ -257,7 +257,7 @@ fn moved_right_hand_is_reported_outside() {
         .iter()
         .find(|p| p.name.contains("right hand"))
         .unwrap();
-    let colours = hand.mesh.colors.as_ref().unwrap();
+    let colours = hand.mesh.colours.as_ref().unwrap();
     assert!(colours.iter().any(|c| c[1] < 0.8 && c[0] > 0.9));
     let json = serde_json::to_string(&single.report).unwrap();
     assert!(json.contains("\"max_outside\""));

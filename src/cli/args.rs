@@ -102,7 +102,7 @@ pub enum MaterialArg {
 
 /// Where a rendered surface takes its colour.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum ColorSourceArg {
+pub enum ColourSourceArg {
     /// Vertex colours (time or part) where the mesh has them, else the material's.
     Auto,
     /// The material's own colours.
@@ -142,9 +142,9 @@ pub struct RenderArgs {
     /// Surface material.
     #[arg(long, value_enum, default_value = "marble")]
     pub material: MaterialArg,
-    /// Where surface colour comes from.
-    #[arg(long, value_enum, default_value = "auto")]
-    pub color: ColorSourceArg,
+    /// Where surface colour comes from (`--color` is taken too).
+    #[arg(long, visible_alias = "color", value_enum, default_value = "auto")]
+    pub colour: ColourSourceArg,
     /// Lights that are on: a comma-separated list of left, right, top; or all, none.
     #[arg(long, default_value = "left,right,top", value_name = "LIGHTS", value_parser = parse_lights)]
     pub lights: String,
@@ -442,7 +442,7 @@ pub enum StyleArg {
 
 /// Sculpture colouring.
 #[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum ColorArg {
+pub enum ColourArg {
     /// By time, first frame to last (viridis).
     Time,
     /// By body part.
@@ -466,9 +466,9 @@ pub struct SculptureArgs {
     /// sculpture's longest side / 300, so a 150 mm print keeps 0.5 mm detail.
     #[arg(long, value_name = "MM")]
     pub voxel: Option<f64>,
-    /// Colour the surface by time or by body part.
-    #[arg(long, value_enum, default_value = "time")]
-    pub color: ColorArg,
+    /// Colour the surface by time or by body part (`--color` is taken too).
+    #[arg(long, visible_alias = "color", value_enum, default_value = "time")]
+    pub colour: ColourArg,
     /// Multiply every limb radius (default 1.0: adult proportions from bone lengths).
     #[arg(long, default_value_t = 1.0, value_name = "FACTOR")]
     pub radius_scale: f64,

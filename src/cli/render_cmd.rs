@@ -7,7 +7,7 @@ use std::time::Instant;
 use anyhow::{bail, Context, Result};
 use serde::Serialize;
 
-use super::args::{BackgroundArg, ColorSourceArg, FloorArg, MaterialArg, RenderArgs};
+use super::args::{BackgroundArg, ColourSourceArg, FloorArg, MaterialArg, RenderArgs};
 use super::motion_input::{load_motion, motion_stem};
 use super::output::outln;
 use super::print_cmd::is_mesh_file;
@@ -16,7 +16,7 @@ use mosculp::export::{ensure_not_input, read_mesh_file};
 use mosculp::mesh::Scene;
 use mosculp::render::{
     skeleton_segments, stick_figures, turntable_with, write_gif, write_png, write_png_sequence,
-    Background, ColorSource, Floor, Lights, Material, RenderOptions, Renderer, StickFigureOptions,
+    Background, ColourSource, Floor, Lights, Material, RenderOptions, Renderer, StickFigureOptions,
     Style, View,
 };
 
@@ -62,11 +62,11 @@ fn config(args: &RenderArgs) -> Result<RenderConfig> {
     }
     let style = Style {
         material: material(args.material),
-        color: match args.color {
-            ColorSourceArg::Auto => ColorSource::Auto,
-            ColorSourceArg::Material => ColorSource::Material,
-            ColorSourceArg::Vertex => ColorSource::Vertex,
-            ColorSourceArg::Part => ColorSource::Part,
+        colour: match args.colour {
+            ColourSourceArg::Auto => ColourSource::Auto,
+            ColourSourceArg::Material => ColourSource::Material,
+            ColourSourceArg::Vertex => ColourSource::Vertex,
+            ColourSourceArg::Part => ColourSource::Part,
         },
         lights,
         floor: match args.floor {

@@ -6,7 +6,7 @@ use std::time::Instant;
 use anyhow::{bail, Context, Result};
 use serde::Serialize;
 
-use super::args::{ColorArg, SculptArgs, SculptureArgs, StyleArg};
+use super::args::{ColourArg, SculptArgs, SculptureArgs, StyleArg};
 use super::motion_input::{load_motion, motion_stem};
 use super::output::outln;
 use super::preview::write_beside;
@@ -15,7 +15,7 @@ use mosculp::body::BodyOptions;
 use mosculp::export::{ensure_not_input, write_glb, write_stl, GlbMetadata};
 use mosculp::mesh::{Mesh, Scene, Smoothing};
 use mosculp::motion::{parse_parts, Motion};
-use mosculp::sculpt::{sculpt_with, ColorMode, SculptOptions, Sculpture, Style};
+use mosculp::sculpt::{sculpt_with, ColourMode, SculptOptions, Sculpture, Style};
 use mosculp::units::{m_to_mm, mm_to_m};
 
 /// The resolved sculpture options of a command line: `defaults` where a flag is not given
@@ -31,9 +31,9 @@ pub fn sculpt_options(args: &SculptureArgs, defaults: SculptOptions) -> Result<S
         },
         voxel: mm(args.voxel),
         figures: args.figures,
-        color: match args.color {
-            ColorArg::Time => ColorMode::Time,
-            ColorArg::Part => ColorMode::Part,
+        colour: match args.colour {
+            ColourArg::Time => ColourMode::Time,
+            ColourArg::Part => ColourMode::Part,
         },
         body: BodyOptions {
             radius_scale: args.radius_scale,

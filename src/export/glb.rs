@@ -172,10 +172,10 @@ fn writable_parts<'a>(scene: &'a Scene, path: &Path) -> Result<Vec<&'a Part>, Ex
                 format!("{what}: a vertex lies beyond the f32 range"),
             ));
         }
-        if !p.color.iter().all(|c| c.is_finite()) {
+        if !p.colour.iter().all(|c| c.is_finite()) {
             return Err(ExportError::invalid(
                 path,
-                format!("{what}: non-finite colour {:?}", p.color),
+                format!("{what}: non-finite colour {:?}", p.colour),
             ));
         }
     }
@@ -239,9 +239,9 @@ impl Builder {
         let mut attributes = BTreeMap::new();
         attributes.insert(Valid(json::mesh::Semantic::Positions), pos);
         attributes.insert(Valid(json::mesh::Semantic::Normals), nor);
-        if let Some(colors) = &mesh.colors {
+        if let Some(colours) = &mesh.colours {
             let col = self.accessor(
-                &f32_bytes(colors.iter().flat_map(|c| clamp(*c))),
+                &f32_bytes(colours.iter().flat_map(|c| clamp(*c))),
                 n,
                 ComponentType::F32,
                 Type::Vec4,
@@ -261,15 +261,15 @@ impl Builder {
         part: &Part,
         path: &Path,
     ) -> Result<json::Index<json::Material>, ExportError> {
-        let translucent = match &part.mesh.colors {
-            Some(colors) => colors.iter().any(|c| c[3] < 1.0),
-            None => part.color[3] < 1.0,
+        let translucent = match &part.mesh.colours {
+            Some(colours) => colours.iter().any(|c| c[3] < 1.0),
+            None => part.colour[3] < 1.0,
         };
-        let (base, extras) = if part.mesh.colors.is_some() {
-            let extras = serde_json::json!({ "partColor": clamp(part.color) });
+        let (base, extras) = if part.mesh.colours.is_some() {
+            let extras = serde_json::json!({ "partColor": clamp(part.colour) });
             ([1.0, 1.0, 1.0, 1.0], raw_json(&extras, path)?)
         } else {
-            (clamp(part.color), None)
+            (clamp(part.colour), None)
         };
         Ok(self.root.push(json::Material {
             name: Some(part.name.clone()),
@@ -532,7 +532,7 @@ fn node_role(node: &gltf::Node) -> PartRole {
 }
 
 /// The part colour this writer keeps in a material's extras (`"partColor"`), if any.
-fn material_part_color(material: &gltf::Material) -> Option<Rgba> {
+fn material_part_colour(material: &gltf::Material) -> Option<Rgba> {
     let raw = material.extras().as_ref()?;
     let v: serde_json::Value = serde_json::from_str(raw.get()).ok()?;
     let c: Vec<f32> = serde_json::from_value(v.get("partColor")?.clone()).ok()?;
@@ -545,7 +545,7 @@ fn material_part_color(material: &gltf::Material) -> Option<Rgba> {
 /// # Errors
 /// The message when `COLOR_0` has the wrong count, lies outside its buffer or has an
 /// unsupported type.
-fn primitive_colors<'a, 's, F>(
+fn primitive_colours<'a, 's, F>(
     reader: &gltf::mesh::Reader<'a, 's, F>,
     has_attribute: bool,
     base: Rgba,
@@ -582,10 +582,10 @@ fn read_node_mesh(
     let linear: Matrix3<f64> = world.fixed_view::<3, 3>(0, 0).into_owned();
     let mirrored = linear.determinant() < 0.0;
     let mut out = Mesh::default();
-    let mut colors: Vec<Rgba> = Vec::new();
-    let mut any_color_attr = false;
+    let mut colours: Vec<Rgba> = Vec::new();
+    let mut any_colour_attr = false;
     let mut bases: Vec<Rgba> = Vec::new();
-    let mut part_color_extra: Option<Rgba> = None;
+    let mut part_colour_extra: Option<Rgba> = None;
     for prim in mesh.primitives() {
         let place = || {
             format!(
@@ -628,13 +628,13 @@ fn read_node_mesh(
         let material = prim.material();
         let base = material.pbr_metallic_roughness().base_color_factor();
         bases.push(base);
-        if part_color_extra.is_none() {
-            part_color_extra = material_part_color(&material);
+        if part_colour_extra.is_none() {
+            part_colour_extra = material_part_colour(&material);
         }
-        let has_colors = prim.get(&gltf::Semantic::Colors(0)).is_some();
-        let (prim_colors, coloured) =
-            primitive_colors(&reader, has_colors, base, n).map_err(bad)?;
-        any_color_attr |= coloured;
+        let has_colours = prim.get(&gltf::Semantic::Colors(0)).is_some();
+        let (prim_colours, coloured) =
+            primitive_colours(&reader, has_colours, base, n).map_err(bad)?;
+        any_colour_attr |= coloured;
         let offset = out.positions.len() as u32;
         for p in positions {
             // Node matrices are affine (the spec forbids projective ones).
@@ -645,7 +645,7 @@ fn read_node_mesh(
             ));
             out.positions.push(Point3::from(from_gltf(v.coords)));
         }
-        colors.extend(prim_colors);
+        colours.extend(prim_colours);
         for t in indices.chunks_exact(3) {
             let [a, b, c] = [t[0] + offset, t[1] + offset, t[2] + offset];
             out.triangles
@@ -656,11 +656,11 @@ fn read_node_mesh(
         return Ok(None);
     }
     let first = bases.first().copied().unwrap_or([1.0; 4]);
-    if any_color_attr || bases.iter().any(|b| *b != first) {
-        out.colors = Some(colors);
+    if any_colour_attr || bases.iter().any(|b| *b != first) {
+        out.colours = Some(colours);
     }
-    let color = if any_color_attr {
-        part_color_extra.unwrap_or(first)
+    let colour = if any_colour_attr {
+        part_colour_extra.unwrap_or(first)
     } else {
         first
     };
@@ -672,7 +672,7 @@ fn read_node_mesh(
     Ok(Some(Part {
         name,
         mesh: out,
-        color,
+        colour,
         role: node_role(node),
     }))
 }

@@ -41,7 +41,7 @@ pub use stl::{read_stl, write_stl, write_stl_to};
 pub use threemf::{read_3mf, write_3mf, write_3mf_to, ThreeMfMetadata};
 
 /// Colour given to parts read from files that carry none (a light grey, linear RGBA).
-pub const DEFAULT_PART_COLOR: Rgba = [0.8, 0.8, 0.8, 1.0];
+pub const DEFAULT_PART_COLOUR: Rgba = [0.8, 0.8, 0.8, 1.0];
 
 /// Everything that can go wrong reading or writing a mesh file. Every variant names the file;
 /// parse errors name the line (text formats) or the place (byte offset, zip entry, glTF
@@ -175,7 +175,7 @@ impl Default for ReadOptions {
 /// [`ReadOptions::default`] (unitless files are millimetres).
 ///
 /// STL, OBJ and 3MF give one part named after the file stem, coloured
-/// [`DEFAULT_PART_COLOR`] (vertex colours kept where the file has them); glTF gives one part
+/// [`DEFAULT_PART_COLOUR`] (vertex colours kept where the file has them); glTF gives one part
 /// per mesh node.
 ///
 /// # Errors
@@ -225,7 +225,7 @@ pub fn read_mesh_file_with(path: &Path, options: &ReadOptions) -> Result<Scene, 
         parts: vec![Part {
             name,
             mesh,
-            color: DEFAULT_PART_COLOR,
+            colour: DEFAULT_PART_COLOUR,
             role: Default::default(),
         }],
     })

@@ -32,7 +32,7 @@ pub fn read_obj(path: &Path) -> Result<Mesh, ExportError> {
 
 pub(crate) fn parse_obj(text: &str, path: &Path) -> Result<Mesh, ExportError> {
     let mut positions = Vec::new();
-    let mut colors: Vec<Option<Rgba>> = Vec::new();
+    let mut colours: Vec<Option<Rgba>> = Vec::new();
     // Triangles with positive indices are checked once all vertices are known (some writers
     // put faces before the vertices they use); the line is kept for the error.
     let mut triangles: Vec<[u32; 3]> = Vec::new();
@@ -56,7 +56,7 @@ pub(crate) fn parse_obj(text: &str, path: &Path) -> Result<Mesh, ExportError> {
                     })
                     .collect::<Result<Vec<f64>, _>>()?;
                 // 3: x y z; 4: x y z w (the weight is ignored); 6: x y z r g b.
-                let color = match vals.len() {
+                let colour = match vals.len() {
                     3 | 4 => None,
                     6 => Some([
                         srgb_to_linear(vals[3] as f32),
@@ -67,7 +67,7 @@ pub(crate) fn parse_obj(text: &str, path: &Path) -> Result<Mesh, ExportError> {
                     n => return Err(err(format!("a vertex needs 3, 4 or 6 numbers, found {n}"))),
                 };
                 positions.push(Point3::new(vals[0], vals[1], vals[2]));
-                colors.push(color);
+                colours.push(colour);
             }
             "f" => {
                 let mut corners = Vec::with_capacity(4);
@@ -124,15 +124,15 @@ pub(crate) fn parse_obj(text: &str, path: &Path) -> Result<Mesh, ExportError> {
             ),
         ));
     }
-    let colors = if !colors.is_empty() && colors.iter().all(Option::is_some) {
-        Some(colors.into_iter().flatten().collect())
+    let colours = if !colours.is_empty() && colours.iter().all(Option::is_some) {
+        Some(colours.into_iter().flatten().collect())
     } else {
         None
     };
     Ok(Mesh {
         positions,
         triangles,
-        colors,
+        colours,
     })
 }
 
@@ -171,7 +171,7 @@ fn write_text(mesh: &Mesh, w: impl Write) -> io::Result<()> {
     for (i, p) in mesh.positions.iter().enumerate() {
         line.clear();
         let _ = write!(line, "v {} {} {}", p.x, p.y, p.z);
-        if let Some(c) = mesh.colors.as_ref().and_then(|c| c.get(i)) {
+        if let Some(c) = mesh.colours.as_ref().and_then(|c| c.get(i)) {
             let [r, g, b] = [c[0], c[1], c[2]].map(linear_to_srgb);
             let _ = write!(line, " {r} {g} {b}");
         }
@@ -199,7 +199,7 @@ mod tests {
         let m = parse_obj(text, p()).unwrap();
         assert_eq!(m.positions.len(), 5);
         assert_eq!(m.triangles, vec![[0, 1, 2], [0, 2, 3], [4, 0, 1]]);
-        assert!(m.colors.is_none());
+        assert!(m.colours.is_none());
     }
 
     #[test]
@@ -209,7 +209,7 @@ mod tests {
             p(),
         )
         .unwrap();
-        let c = m.colors.unwrap();
+        let c = m.colours.unwrap();
         assert!((c[0][1] - 0.214_041).abs() < 1e-5, "{:?}", c[0]);
         assert_eq!(c[1], [0.0, 0.0, 1.0, 1.0]);
     }
@@ -243,14 +243,14 @@ mod tests {
                 Point3::new(-0.0, 7.0, 2.0),
             ],
             triangles: vec![[0, 1, 2]],
-            colors: Some(vec![[0.5, 0.25, 1.0, 1.0]; 3]),
+            colours: Some(vec![[0.5, 0.25, 1.0, 1.0]; 3]),
         };
         let mut v = Vec::new();
         write_obj_to(&m, &mut v).unwrap();
         let back = parse_obj(std::str::from_utf8(&v).unwrap(), p()).unwrap();
         assert_eq!(back.positions, m.positions);
         assert_eq!(back.triangles, m.triangles);
-        for (a, b) in back.colors.unwrap().iter().zip(m.colors.unwrap()) {
+        for (a, b) in back.colours.unwrap().iter().zip(m.colours.unwrap()) {
             for k in 0..4 {
                 assert!((a[k] - b[k]).abs() < 1e-5);
             }

@@ -14,11 +14,17 @@ use crate::mesh::Mesh;
 pub(crate) fn check_mesh(mesh: &Mesh, path: &Path, what: &str) -> Result<(), ExportError> {
     mesh.validate()
         .map_err(|e| ExportError::invalid(path, format!("{what}: {e}")))?;
-    if let Some(colors) = &mesh.colors {
-        if let Some(i) = colors.iter().position(|c| !c.iter().all(|x| x.is_finite())) {
+    if let Some(colours) = &mesh.colours {
+        if let Some(i) = colours
+            .iter()
+            .position(|c| !c.iter().all(|x| x.is_finite()))
+        {
             return Err(ExportError::invalid(
                 path,
-                format!("{what}: vertex {i} has a non-finite colour {:?}", colors[i]),
+                format!(
+                    "{what}: vertex {i} has a non-finite colour {:?}",
+                    colours[i]
+                ),
             ));
         }
     }
@@ -64,12 +70,12 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("triangle 1"));
-        let mut colors = m.clone();
-        colors.colors = Some(vec![[1.0; 4]; 3]);
-        assert!(check_mesh(&colors, p, "mesh").is_err());
-        let mut colors = m;
-        colors.colors = Some(vec![[1.0, f32::NAN, 1.0, 1.0]; 4]);
-        assert!(check_mesh(&colors, p, "mesh")
+        let mut colours = m.clone();
+        colours.colours = Some(vec![[1.0; 4]; 3]);
+        assert!(check_mesh(&colours, p, "mesh").is_err());
+        let mut colours = m;
+        colours.colours = Some(vec![[1.0, f32::NAN, 1.0, 1.0]; 4]);
+        assert!(check_mesh(&colours, p, "mesh")
             .unwrap_err()
             .to_string()
             .contains("non-finite colour"));

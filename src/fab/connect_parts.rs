@@ -47,7 +47,7 @@ impl Component {
 
     /// The colour of the vertex nearest `p`.
     pub fn colour_near(&self, p: &Point3<f64>) -> Rgba {
-        let Some(colours) = &self.mesh.colors else {
+        let Some(colours) = &self.mesh.colours else {
             return [0.8, 0.8, 0.8, 1.0];
         };
         self.mesh

@@ -139,7 +139,7 @@ mod tests {
             triangles: (0..m.triangles.len() as u32)
                 .map(|t| [3 * t, 3 * t + 1, 3 * t + 2])
                 .collect(),
-            colors: None,
+            colours: None,
         };
         let (out, cavities, slivers) = drop_cavities_and_slivers(soup.clone(), 1e-2);
         assert_eq!((cavities, slivers), (0, 0));

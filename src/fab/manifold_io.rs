@@ -35,7 +35,7 @@ pub(crate) fn status_text(e: EngineError) -> &'static str {
 /// `colour` elsewhere. The result is not yet imported (see [`import_strict`]).
 pub(crate) fn to_mesh_glp(mesh: &Mesh, colour: Rgba) -> MeshGLP<f64, u32> {
     let colours = mesh
-        .colors
+        .colours
         .as_ref()
         .filter(|c| c.len() == mesh.positions.len());
     let mut vert_properties = Vec::with_capacity(mesh.positions.len() * NUM_PROP);
@@ -80,14 +80,14 @@ pub(crate) fn to_mesh(m: &Manifold) -> Mesh {
     }
     let mut new_index = vec![u32::MAX; nv];
     let mut positions = Vec::new();
-    let mut colors = Vec::new();
-    let mut take = |v: usize, positions: &mut Vec<Point3<f64>>, colors: &mut Vec<Rgba>| {
+    let mut colours = Vec::new();
+    let mut take = |v: usize, positions: &mut Vec<Point3<f64>>, colours: &mut Vec<Rgba>| {
         let c = canonical[v];
         if new_index[c] == u32::MAX {
             new_index[c] = positions.len() as u32;
             let p = &gl.vert_properties[c * np..c * np + np];
             positions.push(Point3::new(p[0], p[1], p[2]));
-            colors.push(if np >= NUM_PROP {
+            colours.push(if np >= NUM_PROP {
                 [p[3] as f32, p[4] as f32, p[5] as f32, p[6] as f32]
             } else {
                 [0.8, 0.8, 0.8, 1.0]
@@ -100,9 +100,9 @@ pub(crate) fn to_mesh(m: &Manifold) -> Mesh {
         .chunks_exact(3)
         .map(|t| {
             [
-                take(t[0] as usize, &mut positions, &mut colors),
-                take(t[1] as usize, &mut positions, &mut colors),
-                take(t[2] as usize, &mut positions, &mut colors),
+                take(t[0] as usize, &mut positions, &mut colours),
+                take(t[1] as usize, &mut positions, &mut colours),
+                take(t[2] as usize, &mut positions, &mut colours),
             ]
         })
         .collect();
@@ -118,7 +118,7 @@ pub(crate) fn to_mesh(m: &Manifold) -> Mesh {
             }
             let p = &gl.vert_properties[v * np..v * np + np];
             let colour = [p[3] as f32, p[4] as f32, p[5] as f32, p[6] as f32];
-            let kept = &mut colors[out as usize];
+            let kept = &mut colours[out as usize];
             if key(&colour) < key(kept) {
                 *kept = colour;
             }
@@ -127,7 +127,7 @@ pub(crate) fn to_mesh(m: &Manifold) -> Mesh {
     Mesh {
         positions,
         triangles,
-        colors: has_colour.then_some(colors),
+        colours: has_colour.then_some(colours),
     }
 }
 
@@ -186,7 +186,7 @@ mod tests {
             Manifold::cube(Vec3::new(1.0, 1.0, 1.0), false).translate(Vec3::new(0.5, 0.0, 0.0));
         let union = crate::fab::union_parts::union_all(vec![imported, with_colour(&cube, blue)]);
         let mesh = to_mesh(&union);
-        let colours = mesh.colors.expect("colours kept");
+        let colours = mesh.colours.expect("colours kept");
         assert!(colours.iter().all(|c| c[3] == 1.0), "alpha lost");
         for (p, c) in mesh.positions.iter().zip(&colours) {
             if p.x < 0.25 {

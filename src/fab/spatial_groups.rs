@@ -149,7 +149,7 @@ mod tests {
         let mesh = Mesh {
             positions,
             triangles,
-            colors: None,
+            colours: None,
         };
         let all: Vec<u32> = (0..mesh.triangles.len() as u32).collect();
         let groups = spatial_groups(&mesh, &all, 3);

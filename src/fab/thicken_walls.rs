@@ -110,7 +110,7 @@ struct Piece {
 fn pieces(mesh: &Mesh, map: &ThicknessMap, threshold: f64, cell: f64) -> Vec<Piece> {
     let thin = |s: &Sample| s.thickness < threshold && s.thickness.is_finite();
     let colour_of = |v: u32| {
-        mesh.colors
+        mesh.colours
             .as_ref()
             .and_then(|c| c.get(v as usize).copied())
             .unwrap_or([0.8, 0.8, 0.8, 1.0])

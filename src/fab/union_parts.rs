@@ -72,7 +72,7 @@ pub(crate) fn import_part(part: &Part, scale: f64) -> Result<Imported, PrepareEr
             .map(|p| Point3::from(p.coords * scale))
             .collect(),
         triangles: part.mesh.triangles.clone(),
-        colors: part.mesh.colors.clone(),
+        colours: part.mesh.colours.clone(),
     };
     // Cavities are filled here, on the indexed mesh, which costs a fraction of splitting
     // the engine's solid into shells after it.
@@ -81,11 +81,11 @@ pub(crate) fn import_part(part: &Part, scale: f64) -> Result<Imported, PrepareEr
     // The engine's import runs on one thread, so the self-intersection test of the part as
     // given (needed unless a repair below changes it) runs beside it.
     let (mut solid, crossing_as_given) = rayon::join(
-        || import_strict(&scaled, part.color),
+        || import_strict(&scaled, part.colour),
         || self_intersections(&scaled),
     );
     if solid.status() != EngineError::NoError {
-        let mut gl = to_mesh_glp(&scaled, part.color);
+        let mut gl = to_mesh_glp(&scaled, part.colour);
         if gl.merge() {
             let merged = Manifold::from_mesh_glp(&gl);
             if merged.status() == EngineError::NoError {
@@ -96,7 +96,7 @@ pub(crate) fn import_part(part: &Part, scale: f64) -> Result<Imported, PrepareEr
     }
     if solid.status() != EngineError::NoError {
         // Not a manifold by index: keep it as a closed soup and rebuild it.
-        let soup = Manifold::from_mesh_glp_robust(&to_mesh_glp(&scaled, part.color));
+        let soup = Manifold::from_mesh_glp_robust(&to_mesh_glp(&scaled, part.colour));
         if soup.status() != EngineError::NoError {
             return Err(bad(format!(
                 "is not a closed surface and encloses no solid ({})",
@@ -115,7 +115,7 @@ pub(crate) fn import_part(part: &Part, scale: f64) -> Result<Imported, PrepareEr
                 .collect(),
             ..scaled.clone()
         };
-        let f = import_strict(&flipped, part.color);
+        let f = import_strict(&flipped, part.colour);
         if f.status() == EngineError::NoError {
             repairs.push("turned an inside-out surface the right way out".into());
             solid = f;
@@ -269,7 +269,7 @@ mod tests {
         Part {
             name: "p".into(),
             mesh,
-            color: [1.0, 0.0, 0.0, 1.0],
+            colour: [1.0, 0.0, 0.0, 1.0],
             role: Default::default(),
         }
     }
@@ -292,7 +292,7 @@ mod tests {
         assert!((u.volume() - 40.0).abs() < 1e-9, "{}", u.volume());
         assert_eq!(u.genus(), 0);
         let m = to_mesh(&u);
-        assert_eq!(m.colors.as_ref().unwrap()[0], [1.0, 0.0, 0.0, 1.0]);
+        assert_eq!(m.colours.as_ref().unwrap()[0], [1.0, 0.0, 0.0, 1.0]);
         assert!(m
             .positions
             .iter()

@@ -12,7 +12,7 @@ impl Mesh {
     /// index; the surface is unchanged.
     pub fn sort_canonically(&mut self) {
         let n = self.positions.len();
-        let colour = |i: usize| self.colors.as_ref().and_then(|c| c.get(i)).copied();
+        let colour = |i: usize| self.colours.as_ref().and_then(|c| c.get(i)).copied();
         let mut order: Vec<usize> = (0..n).collect();
         order.par_sort_unstable_by(|&a, &b| {
             let (p, q) = (&self.positions[a], &self.positions[b]);
@@ -35,9 +35,9 @@ impl Mesh {
             new_index[old] = new as u32;
         }
         self.positions = order.iter().map(|&i| self.positions[i]).collect();
-        if let Some(colours) = &self.colors {
+        if let Some(colours) = &self.colours {
             if colours.len() == n {
-                self.colors = Some(order.iter().map(|&i| colours[i]).collect());
+                self.colours = Some(order.iter().map(|&i| colours[i]).collect());
             }
         }
         for t in &mut self.triangles {
@@ -60,13 +60,13 @@ mod tests {
         let a = Mesh {
             positions: vec![p(0., 0., 0.), p(1., 0., 0.), p(0., 1., 0.), p(0., 0., 1.)],
             triangles: vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
-            colors: None,
+            colours: None,
         };
         // The same tetrahedron with vertices and triangles shuffled and triangles rotated.
         let b = Mesh {
             positions: vec![p(0., 0., 1.), p(0., 1., 0.), p(0., 0., 0.), p(1., 0., 0.)],
             triangles: vec![[3, 1, 0], [1, 2, 0], [2, 1, 3], [3, 0, 2]],
-            colors: None,
+            colours: None,
         };
         let volume = a.signed_volume();
         let (mut a, mut b) = (a, b);

@@ -32,10 +32,10 @@ pub enum MeshError {
         first: usize,
     },
     /// The colour list does not have one colour per vertex.
-    #[error("mesh: {colors} vertex colours for {vertices} vertices")]
-    ColorCount {
+    #[error("mesh: {colours} vertex colours for {vertices} vertices")]
+    ColourCount {
         /// Length of the colour list.
-        colors: usize,
+        colours: usize,
         /// Number of vertices.
         vertices: usize,
     },

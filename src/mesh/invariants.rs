@@ -16,7 +16,7 @@ use super::{Mesh, MeshError};
 ///
 /// # Errors
 /// The first failed check, in this order, with counts: [`MeshError::IndexOutOfRange`],
-/// [`MeshError::NonFinite`], [`MeshError::ColorCount`], [`MeshError::Empty`],
+/// [`MeshError::NonFinite`], [`MeshError::ColourCount`], [`MeshError::Empty`],
 /// [`MeshError::DegenerateTriangles`], [`MeshError::NotEdgeManifold`],
 /// [`MeshError::NotWatertight`], [`MeshError::NotConsistentlyOriented`].
 pub fn check_solid_invariants(mesh: &Mesh) -> Result<EdgeTopology, MeshError> {

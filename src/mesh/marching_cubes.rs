@@ -119,7 +119,7 @@ pub fn marching_cubes(grid: &ScalarGrid, iso: f64) -> IsoSurface {
     let mut mesh = Mesh {
         positions: Vec::with_capacity(total + nextra),
         triangles: Vec::with_capacity(ntri),
-        colors: None,
+        colours: None,
     };
     let mut sources = Vec::with_capacity(total + nextra);
     for p in &parts {

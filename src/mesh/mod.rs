@@ -19,7 +19,7 @@
 //! - `error`: [`MeshError`].
 //!
 //! Invariant of a well-formed [`Mesh`]: every triangle index is `< positions.len()`, and
-//! `colors`, when present, has one entry per position ([`Mesh::validate`] checks it). The
+//! `colours`, when present, has one entry per position ([`Mesh::validate`] checks it). The
 //! metrics never panic on a malformed mesh: triangles with out-of-range indices are skipped.
 
 mod normals;
@@ -72,7 +72,7 @@ pub struct Mesh {
     /// Triangles as indices into `positions`, counter-clockwise seen from outside.
     pub triangles: Vec<[u32; 3]>,
     /// Per-vertex colours (same length as `positions`), or `None`.
-    pub colors: Option<Vec<Rgba>>,
+    pub colours: Option<Vec<Rgba>>,
 }
 
 impl Mesh {
@@ -81,7 +81,7 @@ impl Mesh {
         Mesh {
             positions,
             triangles,
-            colors: None,
+            colours: None,
         }
     }
 
@@ -116,7 +116,7 @@ impl Mesh {
     ///
     /// # Errors
     /// [`MeshError::IndexOutOfRange`] for the first bad index, [`MeshError::NonFinite`] when a
-    /// coordinate is NaN or infinite, [`MeshError::ColorCount`] for a colour list of the wrong
+    /// coordinate is NaN or infinite, [`MeshError::ColourCount`] for a colour list of the wrong
     /// length.
     pub fn validate(&self) -> Result<(), MeshError> {
         let n = self.positions.len();
@@ -140,10 +140,10 @@ impl Mesh {
                 first,
             });
         }
-        if let Some(c) = &self.colors {
+        if let Some(c) = &self.colours {
             if c.len() != n {
-                return Err(MeshError::ColorCount {
-                    colors: c.len(),
+                return Err(MeshError::ColourCount {
+                    colours: c.len(),
                     vertices: n,
                 });
             }
@@ -160,18 +160,18 @@ pub struct Part {
     /// The geometry.
     pub mesh: Mesh,
     /// The part's base colour, used where the mesh has no vertex colours, and as its material.
-    pub color: Rgba,
+    pub colour: Rgba,
     /// What the part shows, for readers that group and key parts (never parsed from `name`).
     pub role: PartRole,
 }
 
 impl Part {
     /// A part from its name, mesh and base colour, of unknown role ([`PartKind::Other`]).
-    pub fn new(name: impl Into<String>, mesh: Mesh, color: Rgba) -> Self {
+    pub fn new(name: impl Into<String>, mesh: Mesh, colour: Rgba) -> Self {
         Part {
             name: name.into(),
             mesh,
-            color,
+            colour,
             role: PartRole::default(),
         }
     }
@@ -202,13 +202,13 @@ impl Scene {
     /// gives its vertices the part's base colour.
     pub fn merged(&self) -> Mesh {
         let mut out = Mesh {
-            colors: Some(Vec::new()),
+            colours: Some(Vec::new()),
             ..Mesh::default()
         };
         for p in &self.parts {
             let mut m = p.mesh.clone();
-            if m.colors.is_none() {
-                m.colors = Some(vec![p.color; m.positions.len()]);
+            if m.colours.is_none() {
+                m.colours = Some(vec![p.colour; m.positions.len()]);
             }
             out.append(&m);
         }
@@ -225,7 +225,7 @@ mod tests {
     fn scene_merges_parts_with_colours() {
         let red = [1.0, 0.0, 0.0, 1.0];
         let mut coloured = cube([2.0, 0.0, 0.0], 1.0);
-        coloured.colors = Some(vec![[0.0, 0.0, 1.0, 1.0]; 8]);
+        coloured.colours = Some(vec![[0.0, 0.0, 1.0, 1.0]; 8]);
         let scene = Scene {
             parts: vec![
                 Part::new("a", cube([0.0; 3], 1.0), red),
@@ -234,7 +234,7 @@ mod tests {
         };
         let m = scene.merged();
         assert_eq!(m.positions.len(), 16);
-        let c = m.colors.as_ref().unwrap();
+        let c = m.colours.as_ref().unwrap();
         assert_eq!(c[0], red);
         assert_eq!(c[15], [0.0, 0.0, 1.0, 1.0]);
         assert!(m.validate().is_ok());

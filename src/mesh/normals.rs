@@ -98,7 +98,7 @@ mod tests {
         Mesh {
             positions,
             triangles,
-            colors: None,
+            colours: None,
         }
     }
 
@@ -153,7 +153,7 @@ mod tests {
                 Point3::new(0.0, 0.0, 1.0),
             ],
             triangles: vec![[0, 1, 2], [0, 4, 3]],
-            colors: None,
+            colours: None,
         };
         let expected = Vector3::new(-0.5, 0.0, 2.0).normalize();
         assert!((m.vertex_normals()[0] - expected).norm() < 1e-15);
@@ -169,7 +169,7 @@ mod tests {
                 Point3::new(5.0, 5.0, 5.0),
             ],
             triangles: vec![[0, 1, 2], [0, 1, 9]],
-            colors: None,
+            colours: None,
         };
         assert_eq!(m.triangle_normal(0), Vector3::zeros());
         assert_eq!(m.triangle_normal(1), Vector3::zeros());

@@ -50,7 +50,7 @@ pub fn box_mesh(lo: [f64; 3], hi: [f64; 3]) -> Mesh {
     Mesh {
         positions,
         triangles,
-        colors: None,
+        colours: None,
     }
 }
 
@@ -58,7 +58,7 @@ pub fn box_mesh(lo: [f64; 3], hi: [f64; 3]) -> Mesh {
 /// the top four.
 pub fn coloured_cube(side: f64) -> Mesh {
     let mut m = cuboid(side, side, side);
-    m.colors = Some(
+    m.colours = Some(
         (0..8)
             .map(|i| {
                 if i < 4 {
@@ -82,7 +82,7 @@ pub fn tetra() -> Mesh {
             Point3::new(0.0, 0.0, 1.0),
         ],
         triangles: vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]],
-        colors: None,
+        colours: None,
     }
 }
 
@@ -161,7 +161,7 @@ fn capsule_between(a: Point3<f64>, b: Point3<f64>, r: f64, rings: usize, segment
     Mesh {
         positions,
         triangles,
-        colors: None,
+        colours: None,
     }
 }
 
@@ -186,6 +186,6 @@ pub fn cylinder(radius: f64, z0: f64, z1: f64, segments: usize) -> Mesh {
     Mesh {
         positions,
         triangles,
-        colors: None,
+        colours: None,
     }
 }

@@ -19,7 +19,7 @@ impl Solid {
     ///
     /// # Errors
     /// The first failed check, in this order, with counts: [`MeshError::IndexOutOfRange`],
-    /// [`MeshError::NonFinite`], [`MeshError::ColorCount`], [`MeshError::Empty`],
+    /// [`MeshError::NonFinite`], [`MeshError::ColourCount`], [`MeshError::Empty`],
     /// [`MeshError::DegenerateTriangles`], [`MeshError::NotEdgeManifold`],
     /// [`MeshError::NotWatertight`], [`MeshError::NotConsistentlyOriented`] (these are
     /// [`check_solid_invariants`]), then [`MeshError::NotOutward`].

@@ -459,7 +459,7 @@ impl Mesh {
                 let mut m = Mesh {
                     positions: self.positions.clone(),
                     triangles: ts.iter().map(|&t| self.triangles[t]).collect(),
-                    colors: self.colors.clone(),
+                    colours: self.colours.clone(),
                 };
                 m.remove_unreferenced_vertices();
                 m

@@ -9,7 +9,7 @@ impl Mesh {
     pub fn append(&mut self, other: &Mesh) {
         let n = self.positions.len();
         let off = n as u32;
-        match (&mut self.colors, &other.colors) {
+        match (&mut self.colours, &other.colours) {
             (None, None) => {}
             (Some(c), Some(o)) => {
                 c.resize(n, WHITE);
@@ -23,7 +23,7 @@ impl Mesh {
                 let mut c = vec![WHITE; n];
                 c.extend_from_slice(o);
                 c.resize(n + other.positions.len(), WHITE);
-                self.colors = Some(c);
+                self.colours = Some(c);
             }
         }
         self.positions.extend_from_slice(&other.positions);
@@ -100,9 +100,9 @@ mod tests {
     fn append_fills_white() {
         let mut a = cube([0.0; 3], 1.0);
         let mut b = cube([2.0, 0.0, 0.0], 1.0);
-        b.colors = Some(vec![[1.0, 0.0, 0.0, 1.0]; 8]);
+        b.colours = Some(vec![[1.0, 0.0, 0.0, 1.0]; 8]);
         a.append(&b);
-        let c = a.colors.as_ref().unwrap();
+        let c = a.colours.as_ref().unwrap();
         assert_eq!(c.len(), 16);
         assert_eq!(c[0], WHITE);
         assert_eq!(c[8], [1.0, 0.0, 0.0, 1.0]);

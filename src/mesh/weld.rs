@@ -77,9 +77,9 @@ impl Mesh {
             }
         }
         self.positions = kept.iter().map(|&i| self.positions[i as usize]).collect();
-        if let Some(colors) = &mut self.colors {
-            if colors.len() == n {
-                *colors = kept.iter().map(|&i| colors[i as usize]).collect();
+        if let Some(colours) = &mut self.colours {
+            if colours.len() == n {
+                *colours = kept.iter().map(|&i| colours[i as usize]).collect();
             }
         }
         let len = self.positions.len() as u32;
@@ -118,10 +118,10 @@ impl Mesh {
             k += 1;
             used[k - 1]
         });
-        if let Some(colors) = &mut self.colors {
-            if colors.len() == n {
+        if let Some(colours) = &mut self.colours {
+            if colours.len() == n {
                 let mut k = 0;
-                colors.retain(|_| {
+                colours.retain(|_| {
                     k += 1;
                     used[k - 1]
                 });
@@ -163,7 +163,7 @@ mod tests {
         assert_eq!(s.positions.len(), 8);
         assert!(s.is_watertight() && s.is_outward());
         let mut j = soup(&c, 1e-6);
-        j.colors = Some(
+        j.colours = Some(
             (0..j.positions.len())
                 .map(|i| [i as f32, 0.0, 0.0, 1.0])
                 .collect(),
@@ -172,8 +172,8 @@ mod tests {
         assert_eq!(j.positions.len(), 8);
         assert!(j.is_watertight());
         // The first soup vertex (corner 0 of triangle 0) keeps its colour.
-        assert_eq!(j.colors.as_ref().unwrap()[0][0], 0.0);
-        assert_eq!(j.colors.as_ref().unwrap().len(), 8);
+        assert_eq!(j.colours.as_ref().unwrap()[0][0], 0.0);
+        assert_eq!(j.colours.as_ref().unwrap().len(), 8);
     }
 
     #[test]
@@ -200,13 +200,13 @@ mod tests {
         for t in &mut m.triangles {
             *t = t.map(|i| i + 1);
         }
-        m.colors = Some(vec![[0.5; 4]; 9]);
+        m.colours = Some(vec![[0.5; 4]; 9]);
         m.remove_unreferenced_vertices();
         assert_eq!(m.positions.len(), 8);
-        assert_eq!(m.colors.as_ref().unwrap().len(), 8);
+        assert_eq!(m.colours.as_ref().unwrap().len(), 8);
         assert_eq!(m, {
             let mut c = cube([0.0; 3], 1.0);
-            c.colors = Some(vec![[0.5; 4]; 8]);
+            c.colours = Some(vec![[0.5; 4]; 8]);
             c
         });
     }

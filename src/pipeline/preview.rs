@@ -7,7 +7,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::export::DEFAULT_PART_COLOR;
+use crate::export::DEFAULT_PART_COLOUR;
 use crate::mesh::{Mesh, Part, Scene};
 use crate::units::MM_PER_M;
 
@@ -37,7 +37,7 @@ pub fn print_preview_scene(mesh_mm: &Mesh) -> Scene {
     let mut mesh = mesh_mm.clone();
     mesh.scale(1.0 / MM_PER_M);
     Scene {
-        parts: vec![Part::new("print", mesh, DEFAULT_PART_COLOR)],
+        parts: vec![Part::new("print", mesh, DEFAULT_PART_COLOUR)],
     }
 }
 

@@ -2,7 +2,7 @@
 //! targets that are drawn into.
 
 /// The picture: 8-bit sRGB with alpha.
-pub(super) const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+pub(super) const COLOUR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 /// The floor's reflection picture: linear half floats (blurred and blended on the floor).
 pub(super) const REFLECTION_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
 /// Every depth buffer and shadow map.

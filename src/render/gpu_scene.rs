@@ -30,7 +30,7 @@ impl Renderer {
             indices,
             closed_index_count,
             positions,
-        } = scene_buffers::build(scene, style.color)?;
+        } = scene_buffers::build(scene, style.colour)?;
         let vertices_buf = self
             .gpu
             .buffer("vertices", &vertices, wgpu::BufferUsages::VERTEX);

@@ -83,7 +83,7 @@ impl FromStr for Material {
 
 /// Where a surface's colour comes from; the material's pattern still modulates it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum ColorSource {
+pub enum ColourSource {
     /// Vertex colours where a mesh has them (colour by time or part), else the material's
     /// own colours. The default.
     #[default]
@@ -96,17 +96,17 @@ pub enum ColorSource {
     Part,
 }
 
-impl FromStr for ColorSource {
+impl FromStr for ColourSource {
     type Err = RenderError;
 
     /// Parses `auto`, `material`, `vertex` (or `time`) and `part`.
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         let words = [
-            ("auto", ColorSource::Auto),
-            ("material", ColorSource::Material),
-            ("vertex", ColorSource::Vertex),
-            ("time", ColorSource::Vertex),
-            ("part", ColorSource::Part),
+            ("auto", ColourSource::Auto),
+            ("material", ColourSource::Material),
+            ("vertex", ColourSource::Vertex),
+            ("time", ColourSource::Vertex),
+            ("part", ColourSource::Part),
         ];
         let expected = "auto, material, vertex (or time), part";
         parse_word(s, "colour source", &words, expected)
@@ -134,7 +134,7 @@ mod tests {
         let msg = e.to_string();
         assert!(msg.contains("granite") && msg.contains("marble") && msg.contains("wood"));
         assert!("".parse::<Material>().is_err());
-        assert!("time".parse::<ColorSource>().is_ok());
-        assert!("times".parse::<ColorSource>().is_err());
+        assert!("time".parse::<ColourSource>().is_ok());
+        assert!("times".parse::<ColourSource>().is_err());
     }
 }

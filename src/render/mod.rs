@@ -62,7 +62,7 @@ pub use camera::{Projection, View, ViewDirection};
 pub use error::{RenderError, SOFTWARE_DRIVER_PACKAGES};
 pub use image::RgbaImage;
 pub use lighting::Lights;
-pub use material::{ColorSource, Material};
+pub use material::{ColourSource, Material};
 pub use options::RenderOptions;
 pub use output::{write_gif, write_png, write_png_sequence};
 pub use prepared::PreparedScene;

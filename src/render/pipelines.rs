@@ -6,7 +6,7 @@ use std::sync::{Arc, Mutex};
 
 use super::billboards::BILLBOARD_VERTEX_FLOATS;
 use super::bindings::Bindings;
-use super::formats::{COLOR_FORMAT, DEPTH_FORMAT, REFLECTION_FORMAT};
+use super::formats::{COLOUR_FORMAT, DEPTH_FORMAT, REFLECTION_FORMAT};
 use super::pipeline_key::{Faces, PipelineKey, Target};
 use super::scene_buffers::VERTEX_FLOATS;
 
@@ -121,7 +121,7 @@ impl Pipelines {
                 buffers: &BILLBOARD_BUFFERS,
                 layout: &self.billboard_layout,
                 samples,
-                format: Some(COLOR_FORMAT),
+                format: Some(COLOUR_FORMAT),
                 blend: ALPHA_BLEND,
                 cull: None,
                 // Tested against the scene, written by nothing after it.
@@ -171,7 +171,7 @@ impl Pipelines {
                 buffers: &[],
                 layout: &self.main_layout,
                 samples,
-                format: Some(COLOR_FORMAT),
+                format: Some(COLOUR_FORMAT),
                 blend: None,
                 cull: None,
                 depth_write: false,
@@ -185,7 +185,7 @@ impl Pipelines {
                 buffers: &[],
                 layout: &self.main_layout,
                 samples,
-                format: Some(COLOR_FORMAT),
+                format: Some(COLOUR_FORMAT),
                 blend: ALPHA_BLEND,
                 cull: None,
                 depth_write: true,
@@ -208,7 +208,7 @@ impl Pipelines {
         opaque_cull: Option<wgpu::Face>,
     ) -> PipelineSpec<'_> {
         let (samples, format) = match target {
-            Target::Main { samples } => (samples, COLOR_FORMAT),
+            Target::Main { samples } => (samples, COLOUR_FORMAT),
             Target::Reflection => (1, REFLECTION_FORMAT),
         };
         // Opaque: the depth pre-pass has written the nearest depth (the same invariant

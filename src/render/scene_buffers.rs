@@ -2,7 +2,7 @@
 
 use nalgebra::{Point3, Vector3};
 
-use super::material::ColorSource;
+use super::material::ColourSource;
 use super::RenderError;
 use crate::mesh::{Mesh, Scene};
 
@@ -30,7 +30,7 @@ pub(crate) struct SceneBuffers {
 /// # Errors
 /// [`RenderError::EmptyScene`] when no part has a triangle; [`RenderError::BadMesh`] for
 /// non-finite positions, out-of-range indices, or a colour list of the wrong length.
-pub(crate) fn build(scene: &Scene, color: ColorSource) -> Result<SceneBuffers, RenderError> {
+pub(crate) fn build(scene: &Scene, colour: ColourSource) -> Result<SceneBuffers, RenderError> {
     let total_v: usize = scene.parts.iter().map(|p| p.mesh.positions.len()).sum();
     let total_t: usize = scene.parts.iter().map(|p| p.mesh.triangles.len()).sum();
     if total_t == 0 {
@@ -56,14 +56,14 @@ pub(crate) fn build(scene: &Scene, color: ColorSource) -> Result<SceneBuffers, R
         })?;
         let (normals, closed) = rayon::join(|| vertex_normals(mesh), || is_closed_outward(mesh));
         let base = positions.len() as u32;
-        let use_vertex = matches!(color, ColorSource::Auto | ColorSource::Vertex);
+        let use_vertex = matches!(colour, ColourSource::Auto | ColourSource::Vertex);
         for (i, p) in mesh.positions.iter().enumerate() {
             let n = normals[i];
-            let tint: [f32; 4] = match (color, mesh.colors.as_ref()) {
-                (ColorSource::Material, _) => [1.0, 1.0, 1.0, 0.0],
+            let tint: [f32; 4] = match (colour, mesh.colours.as_ref()) {
+                (ColourSource::Material, _) => [1.0, 1.0, 1.0, 0.0],
                 (_, Some(c)) if use_vertex => [c[i][0], c[i][1], c[i][2], 1.0],
-                (ColorSource::Auto, _) => [1.0, 1.0, 1.0, 0.0],
-                _ => [part.color[0], part.color[1], part.color[2], 1.0],
+                (ColourSource::Auto, _) => [1.0, 1.0, 1.0, 0.0],
+                _ => [part.colour[0], part.colour[1], part.colour[2], 1.0],
             };
             vertices.extend_from_slice(&[p.x as f32, p.y as f32, p.z as f32]);
             vertices.extend_from_slice(&[n.x as f32, n.y as f32, n.z as f32]);
@@ -106,7 +106,7 @@ fn check(mesh: &Mesh) -> Result<(), String> {
             "triangle {t} indexes a vertex beyond the {n} there are"
         ));
     }
-    if let Some(c) = &mesh.colors {
+    if let Some(c) = &mesh.colours {
         if c.len() != n {
             return Err(format!("{} vertex colours for {n} vertices", c.len()));
         }
@@ -142,7 +142,7 @@ mod tests {
             parts: vec![Part {
                 name: "t".into(),
                 mesh,
-                color: [0.2, 0.4, 0.6, 1.0],
+                colour: [0.2, 0.4, 0.6, 1.0],
                 role: Default::default(),
             }],
         }
@@ -165,16 +165,16 @@ mod tests {
     #[test]
     fn tints_follow_the_colour_source() {
         let mut m = tetra();
-        m.colors = Some(vec![[1.0, 0.0, 0.0, 1.0]; 4]);
+        m.colours = Some(vec![[1.0, 0.0, 0.0, 1.0]; 4]);
         let s = scene(m);
         let tint = |src| build(&s, src).unwrap().vertices[6..10].to_vec();
-        assert_eq!(tint(ColorSource::Auto), vec![1.0, 0.0, 0.0, 1.0]);
-        assert_eq!(tint(ColorSource::Part), vec![0.2, 0.4, 0.6, 1.0]);
-        assert_eq!(tint(ColorSource::Material)[3], 0.0);
+        assert_eq!(tint(ColourSource::Auto), vec![1.0, 0.0, 0.0, 1.0]);
+        assert_eq!(tint(ColourSource::Part), vec![0.2, 0.4, 0.6, 1.0]);
+        assert_eq!(tint(ColourSource::Material)[3], 0.0);
         let plain = scene(tetra());
-        let b = build(&plain, ColorSource::Auto).unwrap();
+        let b = build(&plain, ColourSource::Auto).unwrap();
         assert_eq!(b.vertices[9], 0.0);
-        let b = build(&plain, ColorSource::Vertex).unwrap();
+        let b = build(&plain, ColourSource::Vertex).unwrap();
         assert_eq!(b.vertices[6..10], [0.2, 0.4, 0.6, 1.0]);
         assert_eq!(b.indices.len(), 12);
         assert_eq!(b.closed_index_count, 12);
@@ -191,7 +191,7 @@ mod tests {
         let part = |name: &str, mesh| Part {
             name: name.into(),
             mesh,
-            color: [1.0; 4],
+            colour: [1.0; 4],
             role: Default::default(),
         };
         let s = Scene {
@@ -201,7 +201,7 @@ mod tests {
                 part("inside out", inside_out),
             ],
         };
-        let b = build(&s, ColorSource::Auto).unwrap();
+        let b = build(&s, ColourSource::Auto).unwrap();
         assert_eq!(b.indices.len(), 9 + 12 + 12);
         assert_eq!(b.closed_index_count, 12);
         // The closed tetrahedron's vertices are 4..8 of the flattened list.
@@ -211,19 +211,23 @@ mod tests {
     #[test]
     fn bad_meshes_are_named() {
         assert!(matches!(
-            build(&Scene::default(), ColorSource::Auto),
+            build(&Scene::default(), ColourSource::Auto),
             Err(RenderError::EmptyScene)
         ));
         let mut m = tetra();
         m.triangles.push([0, 1, 9]);
-        let e = build(&scene(m), ColorSource::Auto).unwrap_err().to_string();
+        let e = build(&scene(m), ColourSource::Auto)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("triangle 4") && e.contains("\"t\""), "{e}");
         let mut m = tetra();
         m.positions[2].y = f64::NAN;
-        let e = build(&scene(m), ColorSource::Auto).unwrap_err().to_string();
+        let e = build(&scene(m), ColourSource::Auto)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("vertex 2"), "{e}");
         let mut m = tetra();
-        m.colors = Some(vec![[0.0; 4]; 3]);
-        assert!(build(&scene(m), ColorSource::Auto).is_err());
+        m.colours = Some(vec![[0.0; 4]; 3]);
+        assert!(build(&scene(m), ColourSource::Auto).is_err());
     }
 }

@@ -49,7 +49,7 @@ pub fn skeleton_segments(skeleton: &Skeleton, positions: &JointPositions) -> Vec
 
 /// A scene with one part per figure (`"figure 0"`, `"figure 1"`...), each a tube per segment
 /// and a ball per distinct end point, coloured from blue (first) to red (last) in vertex
-/// colours (so [`super::ColorSource::Auto`] shows time).
+/// colours (so [`super::ColourSource::Auto`] shows time).
 ///
 /// Degenerate (zero-length) or non-finite segments are left out.
 pub fn stick_figures(figures: &[Vec<Segment>], options: &StickFigureOptions) -> Scene {
@@ -64,7 +64,7 @@ pub fn stick_figures(figures: &[Vec<Segment>], options: &StickFigureOptions) -> 
             } else {
                 0.0
             };
-            let color = time_color(t);
+            let colour = time_colour(t);
             let mut mesh = Mesh::default();
             let mut joints: Vec<Point3<f64>> = Vec::new();
             for s in segs {
@@ -82,11 +82,11 @@ pub fn stick_figures(figures: &[Vec<Segment>], options: &StickFigureOptions) -> 
             for p in &joints {
                 add_ball(&mut mesh, *p, options.joint_radius, sides);
             }
-            mesh.colors = Some(vec![color; mesh.positions.len()]);
+            mesh.colours = Some(vec![colour; mesh.positions.len()]);
             Part {
                 name: format!("figure {k}"),
                 mesh,
-                color,
+                colour,
                 role: Default::default(),
             }
         })
@@ -95,7 +95,7 @@ pub fn stick_figures(figures: &[Vec<Segment>], options: &StickFigureOptions) -> 
 }
 
 /// Blue -> cyan -> yellow -> red as `t` goes from 0 to 1 (linear RGB).
-fn time_color(t: f64) -> Rgba {
+fn time_colour(t: f64) -> Rgba {
     let stops = [
         [0.05, 0.15, 0.85],
         [0.05, 0.65, 0.75],
@@ -244,10 +244,10 @@ mod tests {
         assert_eq!(segs[1], [pos[1], pos[2]]);
         let scene = stick_figures(&[segs.clone(), segs], &StickFigureOptions::default());
         assert_eq!(scene.parts.len(), 2);
-        let (a, b) = (scene.parts[0].color, scene.parts[1].color);
+        let (a, b) = (scene.parts[0].colour, scene.parts[1].colour);
         assert!(a[2] > a[0] && b[0] > b[2], "{a:?} {b:?}");
         let m = &scene.parts[0].mesh;
-        assert_eq!(m.colors.as_ref().unwrap().len(), m.positions.len());
+        assert_eq!(m.colours.as_ref().unwrap().len(), m.positions.len());
         // 3 tubes + 4 distinct joints.
         let sides = 12;
         let tube_v = 2 * sides + 2;

@@ -3,7 +3,7 @@
 use std::str::FromStr;
 
 use super::lighting::Lights;
-use super::material::{ColorSource, Material};
+use super::material::{ColourSource, Material};
 use super::names::parse_word;
 use super::RenderError;
 use crate::units::is_positive_finite;
@@ -64,8 +64,8 @@ impl FromStr for Background {
 pub struct Style {
     /// Surface material. Default [`Material::Marble`].
     pub material: Material,
-    /// Where surface colour comes from. Default [`ColorSource::Auto`].
-    pub color: ColorSource,
+    /// Where surface colour comes from. Default [`ColourSource::Auto`].
+    pub colour: ColourSource,
     /// Which lights are on. Default all three.
     pub lights: Lights,
     /// The floor. Default [`Floor::Glossy`].
@@ -89,7 +89,7 @@ impl Default for Style {
     fn default() -> Self {
         Style {
             material: Material::default(),
-            color: ColorSource::default(),
+            colour: ColourSource::default(),
             lights: Lights::default(),
             floor: Floor::default(),
             shadows: true,

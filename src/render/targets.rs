@@ -6,7 +6,7 @@
 
 use std::sync::Mutex;
 
-use super::formats::{COLOR_FORMAT, DEPTH_FORMAT, REFLECTION_FORMAT};
+use super::formats::{COLOUR_FORMAT, DEPTH_FORMAT, REFLECTION_FORMAT};
 use super::gpu::Gpu;
 
 /// Sets kept per renderer; the oldest is dropped beyond this (each holds the shadow maps,
@@ -96,12 +96,12 @@ fn make(gpu: &Gpu, key: TargetsKey) -> Targets {
         "picture",
         (w, h, 1),
         1,
-        COLOR_FORMAT,
+        COLOUR_FORMAT,
         att | wgpu::TextureUsages::COPY_SRC,
     );
     let resolved_view = resolved.create_view(&Default::default());
     let msaa_view = (key.samples > 1)
-        .then(|| view(gpu.texture("picture msaa", (w, h, 1), key.samples, COLOR_FORMAT, att)));
+        .then(|| view(gpu.texture("picture msaa", (w, h, 1), key.samples, COLOUR_FORMAT, att)));
     let depth = view(gpu.texture("depth", (w, h, 1), key.samples, DEPTH_FORMAT, att));
     let row_bytes =
         (w * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;

@@ -8,7 +8,7 @@
 //!
 //! Imports `motion`, `mesh` and `body`.
 
-mod colors;
+mod colours;
 mod labelled_field;
 mod options;
 mod primitive;
@@ -18,9 +18,9 @@ use nalgebra::{Point3, Vector3};
 use rayon::prelude::*;
 use thiserror::Error;
 
-pub use colors::{part_color, time_color, NEUTRAL};
+pub use colours::{part_colour, time_colour, NEUTRAL};
 pub use labelled_field::{Labelled, LabelledField};
-pub use options::{ColorMode, SculptOptions, Style, DEFAULT_VOXELS_ALONG_LONGEST_SIDE};
+pub use options::{ColourMode, SculptOptions, Style, DEFAULT_VOXELS_ALONG_LONGEST_SIDE};
 pub use primitive::{closest_point_on_triangle, PreparedCone, Primitive, ThickTriangle};
 pub use time_samples::{sample_poses, TimeSample};
 
@@ -149,16 +149,16 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
         }
     }
     close(&mut field, options.closing_radius);
-    let colour_of = |time: f32, part: u16| match options.color {
-        ColorMode::Time => time_color(relative(time as f64)),
-        ColorMode::Part => part_color(body.limbs[part as usize].bone.part as usize),
+    let colour_of = |time: f32, part: u16| match options.colour {
+        ColourMode::Time => time_colour(relative(time as f64)),
+        ColourMode::Part => part_colour(body.limbs[part as usize].bone.part as usize),
     };
     let mut scene = Scene::default();
     let sculpture = labelled_mesh(&field, &colour_of, &options.smoothing);
     scene.parts.push(Part {
         name: format!("sculpture ({})", parts_label(&options.parts)),
         mesh: sculpture,
-        color: NEUTRAL,
+        colour: NEUTRAL,
         role: PartRole::new(PartKind::Sculpture),
     });
 
@@ -181,11 +181,11 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
         figure_field.add(&cones);
         close(&mut figure_field, options.closing_radius);
         let mesh = labelled_mesh(&figure_field, &colour_of, &options.smoothing);
-        let color = time_color(relative(time));
+        let colour = time_colour(relative(time));
         scene.parts.push(Part {
             name: format!("figure {} (frame {frame}, {time:.2} s)", k + 1),
             mesh,
-            color,
+            colour,
             role: PartRole::new(PartKind::Figure {
                 index: k,
                 frame,
@@ -346,7 +346,7 @@ fn labelled_mesh(
 ) -> Mesh {
     let (surface, times, parts) = field.mesh();
     let mut mesh = surface.mesh;
-    mesh.colors = Some(
+    mesh.colours = Some(
         times
             .iter()
             .zip(&parts)

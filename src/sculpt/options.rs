@@ -17,7 +17,7 @@ pub enum Style {
 
 /// How the sculpture is coloured (per vertex).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum ColorMode {
+pub enum ColourMode {
     /// By the time each part of the surface was made, first to last frame on the viridis
     /// map (perceptually uniform, readable in grey). Default.
     #[default]
@@ -42,7 +42,7 @@ pub struct SculptOptions {
     /// sweep they are part of. Default 1.15.
     pub figure_scale: f64,
     /// Colouring. Default by time.
-    pub color: ColorMode,
+    pub colour: ColourMode,
     /// Limb radii. Default [`BodyOptions::default`].
     pub body: BodyOptions,
     /// Ribbon shell thickness, metres. Default `None`: three voxels.
@@ -70,7 +70,7 @@ impl Default for SculptOptions {
             voxel: None,
             figures: 0,
             figure_scale: 1.15,
-            color: ColorMode::Time,
+            colour: ColourMode::Time,
             body: BodyOptions::default(),
             ribbon_thickness: None,
             smoothing: Smoothing::taubin(6),

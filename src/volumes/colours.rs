@@ -22,7 +22,7 @@ fn part_rgb(part: BodyPart) -> [f32; 3] {
 
 /// Colour of a part's volume, tube, arrows and hulls in set `set` (0 = the reference): the
 /// part's hue, washed towards grey for later sets, with the given opacity.
-pub fn part_color(part: BodyPart, set: usize, alpha: f32) -> Rgba {
+pub fn part_colour(part: BodyPart, set: usize, alpha: f32) -> Rgba {
     let [r, g, b] = part_rgb(part);
     let w = if set == 0 { 0.0 } else { 0.6 };
     let grey = 0.5;
@@ -36,7 +36,7 @@ pub fn part_color(part: BodyPart, set: usize, alpha: f32) -> Rgba {
 
 /// Colour of a keypose figure in set `set`: blue for the reference set, white for the
 /// first compared set, then green and pink; secondary poses lighter than the primary.
-pub fn pose_color(set: usize, primary: bool) -> Rgba {
+pub fn pose_colour(set: usize, primary: bool) -> Rgba {
     let base = match set % 4 {
         0 => [0.10, 0.25, 0.85],
         1 => [0.90, 0.90, 0.90],
@@ -54,7 +54,7 @@ pub fn pose_color(set: usize, primary: bool) -> Rgba {
 
 /// Deviation ramp: light grey inside the reference volume (`outside <= 0`), through yellow to
 /// red at `outside >= scale` metres.
-pub fn deviation_color(outside: f64, scale: f64) -> Rgba {
+pub fn deviation_colour(outside: f64, scale: f64) -> Rgba {
     let t = if scale > 0.0 {
         (outside / scale).clamp(0.0, 1.0) as f32
     } else if outside > 0.0 {
@@ -77,16 +77,16 @@ mod tests {
     fn colours_are_in_range_and_distinct() {
         for p in BodyPart::ALL {
             for set in 0..3 {
-                let c = part_color(p, set, 0.5);
+                let c = part_colour(p, set, 0.5);
                 assert!(c.iter().all(|v| (0.0..=1.0).contains(v)));
             }
         }
         assert_ne!(
-            part_color(BodyPart::LeftHand, 0, 1.0),
-            part_color(BodyPart::RightHand, 0, 1.0)
+            part_colour(BodyPart::LeftHand, 0, 1.0),
+            part_colour(BodyPart::RightHand, 0, 1.0)
         );
-        assert_ne!(pose_color(0, true), pose_color(0, false));
-        assert_eq!(deviation_color(-1.0, 0.1), [0.8, 0.8, 0.8, 1.0]);
-        assert_eq!(deviation_color(0.2, 0.1), [0.95, 0.0, 0.0, 1.0]);
+        assert_ne!(pose_colour(0, true), pose_colour(0, false));
+        assert_eq!(deviation_colour(-1.0, 0.1), [0.8, 0.8, 0.8, 1.0]);
+        assert_eq!(deviation_colour(0.2, 0.1), [0.95, 0.0, 0.0, 1.0]);
     }
 }

@@ -296,7 +296,7 @@ pub fn compare(
                     part: parts[p].slug().to_owned(),
                     take: ti,
                 });
-                Ok(Part::new(name, mesh, colours::part_color(parts[p], 1, 1.0)).with_role(role))
+                Ok(Part::new(name, mesh, colours::part_colour(parts[p], 1, 1.0)).with_role(role))
             })
             .collect::<Result<_, VolumeError>>()?;
         scene.parts.extend(tubes);
@@ -310,7 +310,7 @@ pub fn compare(
                 let name = format!("compared key {} primary take {}", k + 1, c.primary + 1);
                 let t = &set.tracks[c.primary];
                 stick_figure(t, t.keys[k], &opts, &name).map(|m| {
-                    Part::new(name, m, colours::pose_color(1, true)).with_role(PartRole::compared(
+                    Part::new(name, m, colours::pose_colour(1, true)).with_role(PartRole::compared(
                         PartKind::Keypose {
                             key: k,
                             primary: true,
@@ -357,7 +357,7 @@ fn colour_by_deviation(
     radius: f64,
     options: &VolumeOptions,
 ) {
-    let colors = mesh
+    let colours = mesh
         .positions
         .par_iter()
         .map(|v| {
@@ -378,10 +378,10 @@ fn colour_by_deviation(
                     best = (d, distances[i] * (1.0 - t) + distances[i + 1] * t);
                 }
             }
-            colours::deviation_color(best.1 - radius, options.deviation_scale)
+            colours::deviation_colour(best.1 - radius, options.deviation_scale)
         })
         .collect();
-    mesh.colors = Some(colors);
+    mesh.colours = Some(colours);
 }
 
 #[cfg(test)]

@@ -57,7 +57,7 @@ pub(crate) fn volume_scene(
                 Part::new(
                     format!("volume {}", part_label(v.part)),
                     v.mesh.clone(),
-                    colours::part_color(v.part, 0, 0.45),
+                    colours::part_colour(v.part, 0, 0.45),
                 )
                 .with_role(PartRole::new(PartKind::Volume { part: slug(v.part) })),
             );
@@ -125,7 +125,7 @@ fn keypose_parts(
                 take,
             });
             stick_figure(t, t.keys[k], options, &name)
-                .map(|m| Part::new(name, m, colours::pose_color(0, primary)).with_role(role))
+                .map(|m| Part::new(name, m, colours::pose_colour(0, primary)).with_role(role))
         })
         .collect()
 }
@@ -146,7 +146,7 @@ fn tube_parts(volumes: &[PartVolume], options: &VolumeOptions) -> Result<Vec<Par
                 options.tube_voxel,
                 &name,
             )
-            .map(|m| Part::new(name, m, colours::part_color(v.part, 0, 1.0)).with_role(role))
+            .map(|m| Part::new(name, m, colours::part_colour(v.part, 0, 1.0)).with_role(role))
         })
         .collect()
 }
@@ -167,7 +167,7 @@ fn hull_set(
     Part::new(
         format!("{what} {}", part_label(v.part)),
         m,
-        colours::part_color(v.part, 0, alpha),
+        colours::part_colour(v.part, 0, alpha),
     )
     .with_role(PartRole::new(kind(slug(v.part))))
 }

@@ -32,6 +32,6 @@ pub fn mesh_of(m: &Manifold) -> Mesh {
             .chunks_exact(3)
             .map(|t| [t[0] as u32, t[1] as u32, t[2] as u32])
             .collect(),
-        colors: None,
+        colours: None,
     }
 }

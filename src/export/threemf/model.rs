@@ -11,7 +11,7 @@ use quick_xml::name::ResolveResult;
 use super::names::{CORE_NS, MATERIAL_NS};
 use super::xml_attrs::{line_of, Attrs};
 use crate::export::srgb::linear_from_hex;
-use crate::export::{ExportError, DEFAULT_PART_COLOR};
+use crate::export::{ExportError, DEFAULT_PART_COLOUR};
 use crate::mesh::{Mesh, Rgba};
 use crate::units::MM_PER_M;
 
@@ -237,8 +237,8 @@ impl Parser {
                 .get(key)
                 .ok_or_else(|| err(format!("missing attribute {key}")))?;
             let c = linear_from_hex(hex).ok_or_else(|| err(format!("bad colour {hex:?}")))?;
-            if let Some((_, colors)) = &mut self.group {
-                colors.push(c);
+            if let Some((_, colours)) = &mut self.group {
+                colours.push(c);
             }
         } else if tag.core(b"item") {
             let id = self.defined(attrs.id("objectid", err)?, err, |id| {
@@ -254,8 +254,8 @@ impl Parser {
         if tag.core(b"object") {
             finish_object(&mut self.current, &mut self.model, err)?;
         } else if tag.core(b"basematerials") || tag.material(b"colorgroup") {
-            if let Some((id, colors)) = self.group.take() {
-                self.model.groups.insert(id, colors);
+            if let Some((id, colours)) = self.group.take() {
+                self.model.groups.insert(id, colours);
             }
         }
         Ok(())
@@ -367,21 +367,21 @@ impl Model {
     pub(super) fn flatten(&self, label: &Path) -> Result<Mesh, ExportError> {
         let mut out = Mesh::default();
         let mut sums: Vec<[f32; 5]> = Vec::new();
-        let mut any_color = false;
+        let mut any_colour = false;
         for &(id, m, line) in &self.items {
-            self.add_object(id, &m, 0, line, label, &mut out, &mut sums, &mut any_color)?;
+            self.add_object(id, &m, 0, line, label, &mut out, &mut sums, &mut any_colour)?;
         }
         for p in &mut out.positions {
             p.coords *= self.scale;
         }
-        if any_color {
-            out.colors = Some(
+        if any_colour {
+            out.colours = Some(
                 sums.iter()
                     .map(|s| {
                         if s[4] > 0.0 {
                             [0, 1, 2, 3].map(|k| s[k] / s[4])
                         } else {
-                            DEFAULT_PART_COLOR
+                            DEFAULT_PART_COLOUR
                         }
                     })
                     .collect(),
@@ -400,7 +400,7 @@ impl Model {
         label: &Path,
         out: &mut Mesh,
         sums: &mut Vec<[f32; 5]>,
-        any_color: &mut bool,
+        any_colour: &mut bool,
     ) -> Result<(), ExportError> {
         if depth > 64 {
             return Err(ExportError::parse(
@@ -427,7 +427,7 @@ impl Model {
                         label,
                         out,
                         sums,
-                        any_color,
+                        any_colour,
                     )?;
                 }
             }
@@ -442,10 +442,10 @@ impl Model {
                 sums.resize(out.positions.len(), [0.0; 5]);
                 for t in triangles {
                     for k in 0..3 {
-                        let color =
+                        let colour =
                             t.props[k].and_then(|(g, i)| self.groups.get(&g)?.get(i as usize));
-                        if let Some(c) = color {
-                            *any_color = true;
+                        if let Some(c) = colour {
+                            *any_colour = true;
                             let s = &mut sums[(offset + t.v[k]) as usize];
                             for j in 0..4 {
                                 s[j] += c[j];
@@ -513,7 +513,7 @@ mod tests {
         assert_eq!(m.positions[5], Point3::new(90.0, 0.0, 50.0));
         // Mirroring flips the winding back: [0,2,1] becomes [4,5,6].
         assert_eq!(m.triangles[4], [4, 5, 6]);
-        let c = m.colors.unwrap();
+        let c = m.colours.unwrap();
         // Vertex 1: red (triangle 0, p1 throughout), blue (object default, triangle 1) and
         // white (base material, triangle 2): the mean.
         let e = [

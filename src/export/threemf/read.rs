@@ -21,7 +21,7 @@ use crate::mesh::Mesh;
 /// per triangle corner, converted from sRGB to linear; each vertex keeps the file's topology
 /// and takes the mean of the colours its corners are given (exact for files coloured per
 /// vertex, as [`super::write_3mf`] writes them). Vertices of a coloured file that no property
-/// reaches get [`crate::export::DEFAULT_PART_COLOR`]. Other property kinds (textures, composites) are
+/// reaches get [`crate::export::DEFAULT_PART_COLOUR`]. Other property kinds (textures, composites) are
 /// ignored.
 ///
 /// # Errors

@@ -115,11 +115,11 @@ fn encode(mesh: &Mesh, meta: &ThreeMfMetadata, path: &Path) -> Result<Vec<u8>, E
 
 fn model_xml(mesh: &Mesh, meta: &ThreeMfMetadata) -> std::io::Result<Vec<u8>> {
     // Colour group: each vertex's quantised colour, deduplicated in first-use order.
-    let (group, vertex_pindex): (Vec<String>, Vec<u32>) = match &mesh.colors {
-        Some(colors) => {
+    let (group, vertex_pindex): (Vec<String>, Vec<u32>) = match &mesh.colours {
+        Some(colours) => {
             let mut group = Vec::new();
             let mut seen: HashMap<String, u32> = HashMap::new();
-            let idx = colors
+            let idx = colours
                 .iter()
                 .map(|c| {
                     let hex = hex_from_linear(*c);

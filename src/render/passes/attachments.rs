@@ -36,7 +36,7 @@ pub(super) fn depth_attachment(
 
 /// Begins a pass that clears `view` to transparent (resolving into `resolve_target` when
 /// multisampled) over `depth`, which keeps a pre-pass's depth when `prepassed`.
-pub(super) fn color_pass<'e>(
+pub(super) fn colour_pass<'e>(
     encoder: &'e mut wgpu::CommandEncoder,
     label: &str,
     view: &wgpu::TextureView,

@@ -6,7 +6,7 @@ use super::super::bindings::Group;
 use super::super::pipeline_key::{Cull, Faces, PipelineKey, Target};
 use super::super::style::{Background, Floor, Style};
 use super::super::targets::Targets;
-use super::attachments::color_pass;
+use super::attachments::colour_pass;
 use super::scene_draw::SceneDraw;
 
 /// What the main pass draws with, besides the scene and the targets.
@@ -73,7 +73,7 @@ impl MainPass<'_> {
                 Cull::Back,
             );
         }
-        let mut pass = color_pass(encoder, "main", view, resolve, &targets.depth, opaque);
+        let mut pass = colour_pass(encoder, "main", view, resolve, &targets.depth, opaque);
         pass.set_bind_group(0, &g0, &[]);
         pass.set_bind_group(1, &g1, &[]);
         // Front to back, so depth testing spares the shading of hidden pixels: opaque

@@ -6,7 +6,7 @@ use nalgebra::Matrix4;
 use super::super::bindings::Group;
 use super::super::pipeline_key::{Cull, Faces, Target};
 use super::super::targets::Targets;
-use super::attachments::color_pass;
+use super::attachments::colour_pass;
 use super::scene_draw::SceneDraw;
 
 /// Reflection about the horizontal plane z = `floor_z`.
@@ -57,7 +57,7 @@ pub(super) fn reflection(
             Cull::Front,
         );
     }
-    let mut pass = color_pass(
+    let mut pass = colour_pass(
         encoder,
         "reflection",
         &targets.reflection,

@@ -23,12 +23,12 @@ fn linear(c: colorous::Color) -> Rgba {
 }
 
 /// Colour of relative time `t` in `[0, 1]` (0 = first frame) on viridis.
-pub fn time_color(t: f64) -> Rgba {
+pub fn time_colour(t: f64) -> Rgba {
     linear(colorous::VIRIDIS.eval_continuous(t.clamp(0.0, 1.0)))
 }
 
 /// Colour of the `index`-th part on a 20-colour categorical palette (repeats after 20).
-pub fn part_color(index: usize) -> Rgba {
+pub fn part_colour(index: usize) -> Rgba {
     let palette = &colorous::TABLEAU10;
     let c = palette[index % palette.len()];
     if index / palette.len() % 2 == 1 {
