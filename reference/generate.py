@@ -450,14 +450,16 @@ def distance_samples(name, V, F):
 
     P = sample_points(name, V, F)
     ud, _, _, _ = igl.signed_distance(P, V, F, sign_type=igl.SIGNED_DISTANCE_TYPE_UNSIGNED)
-    d2, _, closest = igl.point_mesh_squared_distance(P, V, F)
+    # libigl's closest points are not kept: where the nearest point is not unique (the centre
+    # of a sphere, sample 0) which one it returns depends on its tree's traversal, so a fresh
+    # run on another machine need not give the same one, and no test reads them.
+    d2, _, _ = igl.point_mesh_squared_distance(P, V, F)
     assert np.allclose(ud, np.sqrt(d2), rtol=1e-12, atol=1e-15)
     w = igl.winding_number(V, F, P)
     sd = np.where(w > 0.5, -ud, ud)
     out = {
         "points": P,
         "unsigned_distance": ud,
-        "closest_points": closest,
         "winding_number": w,
         "signed_distance": sd,
     }
