@@ -112,24 +112,29 @@ pub type Pose = Vec<Isometry3<f64>>;
 /// Joint positions of one frame in world metres, +Z up, indexed like [`Skeleton::joints`].
 pub type JointPositions = Vec<Point3<f64>>;
 
-mod body_parts;
+mod body_part;
 mod bvh_read;
 mod bvh_write;
 mod error;
 mod frame_span;
+mod joint_name;
 mod kinematics;
+mod name_finder;
+mod part_aliases;
+mod part_list;
 mod resample;
 pub mod rotation;
+mod skeleton_map;
 pub mod units;
 
-pub use body_parts::{
-    normalise_joint_name, parse_parts, part_words, BodyPart, Bone, JointKey, Side,
-};
+pub use body_part::{BodyPart, Bone, Side};
 pub use bvh_read::{parse_bvh, read_bvh, read_bvh_with, BvhOptions};
 pub use bvh_write::{write_bvh, write_bvh_file};
 pub use error::MotionError;
 pub use frame_span::FrameSpan;
+pub use joint_name::{normalise_joint_name, JointKey};
 pub use kinematics::FkPlan;
+pub use part_list::{parse_parts, part_words};
 
 /// The bundled default motion: about three seconds of CMU subject 1, trial 1 (one forward
 /// jump and landing), as BVH text. See `assets/SOURCE.md`.
