@@ -125,6 +125,8 @@ mod part_list;
 mod resample;
 pub mod rotation;
 mod skeleton_map;
+mod skeleton_structure;
+mod structured_parts;
 pub mod units;
 
 pub use body_part::{BodyPart, Bone, Side};
@@ -135,6 +137,8 @@ pub use frame_span::FrameSpan;
 pub use joint_name::{normalise_joint_name, JointKey};
 pub use kinematics::FkPlan;
 pub use part_list::{parse_parts, part_words};
+pub use skeleton_map::{MapMethod, SkeletonMap};
+pub use skeleton_structure::SideSource;
 
 /// The bundled default motion: about three seconds of CMU subject 1, trial 1 (one forward
 /// jump and landing), as BVH text. See `assets/SOURCE.md`.

@@ -32,14 +32,14 @@ impl<'a> Finder<'a> {
         Finder { skeleton, keys }
     }
 
-    fn matches(&self, j: usize, side: Option<Side>, aliases: &[&str]) -> bool {
+    pub(super) fn matches(&self, j: usize, side: Option<Side>, aliases: &[&str]) -> bool {
         let k = &self.keys[j];
         !self.skeleton.joints[j].is_end_site
             && k.side == side
             && aliases.iter().any(|a| *a == k.base)
     }
 
-    fn parent(&self, j: usize) -> Option<usize> {
+    pub(super) fn parent(&self, j: usize) -> Option<usize> {
         self.skeleton.joints[j].parent
     }
 
@@ -56,7 +56,18 @@ impl<'a> Finder<'a> {
     /// Topmost joint of `side` named like `aliases` (no matching ancestor); ties go to the one
     /// with children, then to the first in file order.
     fn topmost(&self, side: Option<Side>, aliases: &[&str]) -> Option<usize> {
+        self.topmost_below(None, side, aliases)
+    }
+
+    /// As [`Finder::topmost`], among `top` and its descendants when `top` is given.
+    pub(super) fn topmost_below(
+        &self,
+        top: Option<usize>,
+        side: Option<Side>,
+        aliases: &[&str],
+    ) -> Option<usize> {
         let cands: Vec<usize> = (0..self.skeleton.joints.len())
+            .filter(|&j| top.is_none_or(|t| t == j || self.is_ancestor(t, j)))
             .filter(|&j| self.matches(j, side, aliases))
             .collect();
         let tops: Vec<usize> = cands
@@ -76,7 +87,12 @@ impl<'a> Finder<'a> {
 
     /// Nearest proper ancestor of `j` of `side` named like `aliases`, moved up through
     /// ancestors with the same base name (split joints such as `ForearmBend`/`ForearmTwist`).
-    fn ancestor_named(&self, j: usize, side: Option<Side>, aliases: &[&str]) -> Option<usize> {
+    pub(super) fn ancestor_named(
+        &self,
+        j: usize,
+        side: Option<Side>,
+        aliases: &[&str],
+    ) -> Option<usize> {
         let mut cur = self.parent(j);
         while let Some(a) = cur {
             if self.matches(a, side, aliases) {
@@ -96,7 +112,7 @@ impl<'a> Finder<'a> {
     }
 
     /// Descendant of `j` farthest from it in the rest pose.
-    fn farthest_descendant(&self, j: usize) -> Option<usize> {
+    pub(super) fn farthest_descendant(&self, j: usize) -> Option<usize> {
         let rest = rest_positions_file(self.skeleton);
         let mut best: Option<(usize, f64)> = None;
         for d in j + 1..self.skeleton.joints.len() {
@@ -176,6 +192,12 @@ impl<'a> Finder<'a> {
 
     fn neck_base(&self, part: BodyPart) -> Result<usize, MotionError> {
         let head = self.head(part)?;
+        self.neck_base_of(head)
+            .ok_or_else(|| self.unknown(part, "the head has no parent joint".into()))
+    }
+
+    /// The topmost of the neck-named joints just above `head`, else its parent.
+    pub(super) fn neck_base_of(&self, head: usize) -> Option<usize> {
         let mut cur = self.parent(head);
         let mut base = None;
         while let Some(a) = cur {
@@ -187,7 +209,19 @@ impl<'a> Finder<'a> {
             cur = self.parent(a);
         }
         base.or_else(|| self.parent(head))
-            .ok_or_else(|| self.unknown(part, "the head has no parent joint".into()))
+    }
+
+    /// The spine-named ancestor of `top` nearest the root, else the root.
+    pub(super) fn torso_start(&self, top: usize) -> (Option<usize>, usize) {
+        let mut low = None;
+        let mut root = top;
+        while let Some(a) = self.parent(root) {
+            if self.matches(a, None, SPINE) {
+                low = Some(a);
+            }
+            root = a;
+        }
+        (low, root)
     }
 
     fn tip(&self, part: BodyPart, j: usize, what: &str) -> Result<usize, MotionError> {
@@ -205,14 +239,7 @@ impl<'a> Finder<'a> {
             Neck => (self.neck_base(part)?, self.head(part)?),
             Torso => {
                 let top = self.neck_base(part)?;
-                let mut low = None;
-                let mut root = top;
-                while let Some(a) = self.parent(root) {
-                    if self.matches(a, None, SPINE) {
-                        low = Some(a);
-                    }
-                    root = a;
-                }
+                let (low, root) = self.torso_start(top);
                 (low.unwrap_or(root), top)
             }
             Pelvis => {
