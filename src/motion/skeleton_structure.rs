@@ -19,8 +19,8 @@
 //!
 //! Left and right come from the joint names of each limb where they say so (most of its named
 //! joints on one side, the two limbs on opposite sides), else from the rest pose: forward is
-//! where the feet point (from the hips to the toes, averaged over both legs), up is from the
-//! feet to the pelvis, and the performer's right is forward x up.
+//! where the feet point (from the hips to the toes, averaged over both legs, made level), up is
+//! from the pelvis to the head top, and the performer's right is forward x up.
 
 use nalgebra::Vector3;
 
@@ -232,8 +232,12 @@ pub(super) fn find_human(skeleton: &Skeleton) -> Result<HumanStructure, String> 
         fork: pelvis,
         path: path_below(skeleton, pelvis, leg_ends[k]),
     });
-    let forward = forward_of(&lengths, &legs, up);
-    let right = forward.cross(&up);
+    // the spine stands straighter than the legs, whose ends (the toes) point forward
+    let upright = (lengths.rest[head_top] - lengths.rest[pelvis])
+        .try_normalize(1e-12)
+        .unwrap_or(up);
+    let forward = forward_of(&lengths, &legs, upright);
+    let right = forward.cross(&upright);
     let (legs, leg_sides) = order_sides(skeleton, &lengths, legs, right);
     let (arms, arm_sides) = order_sides(skeleton, &lengths, arms, right);
     Ok(HumanStructure {
