@@ -1,0 +1,389 @@
+//! Skeletons of many rig conventions mapped to body parts by structure first, names second
+//! (issue 21, item 1), with the fixtures of `tests/data/rigs` (written by `make_rigs.py`): CMU,
+//! Mixamo, Blender/Rigify, 3ds Max Biped, the Unreal mannequin, Kinect v2, Perception Neuron,
+//! a minimal 16-joint rig with no hand joints and the head as an End Site, three rigs of
+//! unnamed joints whose sides only the rest pose tells, and a quadruped.
+
+mod common;
+
+use std::path::PathBuf;
+
+use common::bvh::cmu_motion;
+use common::facts::{assert_solid, components};
+use mosculp::fab::{prepare_with, PrepareOptions, Profile};
+use mosculp::motion::{read_bvh, BodyPart, MapMethod, Motion, SideSource};
+
+fn rig(name: &str) -> Motion {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/rigs")
+        .join(name);
+    read_bvh(&path).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// The joints at both ends of every part, in [`BodyPart::ALL`] order, for every human rig.
+type Expected = (&'static str, [(&'static str, &'static str); 16]);
+
+const HUMAN_RIGS: [Expected; 11] = [
+    (
+        "cmu.bvh",
+        [
+            ("Head", "Head End"),
+            ("Neck", "Head"),
+            ("LowerBack", "Neck"),
+            ("LeftUpLeg", "RightUpLeg"),
+            ("LeftArm", "LeftForeArm"),
+            ("LeftForeArm", "LeftHand"),
+            ("LeftHand", "LFingers End"),
+            ("RightArm", "RightForeArm"),
+            ("RightForeArm", "RightHand"),
+            ("RightHand", "RFingers End"),
+            ("LeftUpLeg", "LeftLeg"),
+            ("LeftLeg", "LeftFoot"),
+            ("LeftFoot", "LeftToeBase End"),
+            ("RightUpLeg", "RightLeg"),
+            ("RightLeg", "RightFoot"),
+            ("RightFoot", "RightToeBase End"),
+        ],
+    ),
+    (
+        "mixamo.bvh",
+        [
+            ("mixamorig:Head", "mixamorig:HeadTop_End End"),
+            ("mixamorig:Neck", "mixamorig:Head"),
+            ("mixamorig:Spine", "mixamorig:Neck"),
+            ("mixamorig:LeftUpLeg", "mixamorig:RightUpLeg"),
+            ("mixamorig:LeftArm", "mixamorig:LeftForeArm"),
+            ("mixamorig:LeftForeArm", "mixamorig:LeftHand"),
+            ("mixamorig:LeftHand", "mixamorig:LeftHandThumb3 End"),
+            ("mixamorig:RightArm", "mixamorig:RightForeArm"),
+            ("mixamorig:RightForeArm", "mixamorig:RightHand"),
+            ("mixamorig:RightHand", "mixamorig:RightHandThumb3 End"),
+            ("mixamorig:LeftUpLeg", "mixamorig:LeftLeg"),
+            ("mixamorig:LeftLeg", "mixamorig:LeftFoot"),
+            ("mixamorig:LeftFoot", "mixamorig:LeftToeBase End"),
+            ("mixamorig:RightUpLeg", "mixamorig:RightLeg"),
+            ("mixamorig:RightLeg", "mixamorig:RightFoot"),
+            ("mixamorig:RightFoot", "mixamorig:RightToeBase End"),
+        ],
+    ),
+    (
+        "rigify.bvh",
+        [
+            ("DEF-spine.006", "DEF-spine.006 End"),
+            ("DEF-spine.004", "DEF-spine.006"),
+            ("DEF-spine", "DEF-spine.004"),
+            ("DEF-thigh.L", "DEF-thigh.R"),
+            ("DEF-upper_arm.L", "DEF-forearm.L"),
+            ("DEF-forearm.L", "DEF-hand.L"),
+            ("DEF-hand.L", "DEF-f_index.02.L End"),
+            ("DEF-upper_arm.R", "DEF-forearm.R"),
+            ("DEF-forearm.R", "DEF-hand.R"),
+            ("DEF-hand.R", "DEF-f_index.02.R End"),
+            ("DEF-thigh.L", "DEF-shin.L"),
+            ("DEF-shin.L", "DEF-foot.L"),
+            ("DEF-foot.L", "DEF-toe.L End"),
+            ("DEF-thigh.R", "DEF-shin.R"),
+            ("DEF-shin.R", "DEF-foot.R"),
+            ("DEF-foot.R", "DEF-toe.R End"),
+        ],
+    ),
+    (
+        "biped.bvh",
+        [
+            ("Bip01 Head", "Bip01 HeadNub End"),
+            ("Bip01 Neck", "Bip01 Head"),
+            ("Bip01 Spine", "Bip01 Neck"),
+            ("Bip01 L Thigh", "Bip01 R Thigh"),
+            ("Bip01 L UpperArm", "Bip01 L Forearm"),
+            ("Bip01 L Forearm", "Bip01 L Hand"),
+            ("Bip01 L Hand", "Bip01 L Finger01 End"),
+            ("Bip01 R UpperArm", "Bip01 R Forearm"),
+            ("Bip01 R Forearm", "Bip01 R Hand"),
+            ("Bip01 R Hand", "Bip01 R Finger01 End"),
+            ("Bip01 L Thigh", "Bip01 L Calf"),
+            ("Bip01 L Calf", "Bip01 L Foot"),
+            ("Bip01 L Foot", "Bip01 L Toe0 End"),
+            ("Bip01 R Thigh", "Bip01 R Calf"),
+            ("Bip01 R Calf", "Bip01 R Foot"),
+            ("Bip01 R Foot", "Bip01 R Toe0 End"),
+        ],
+    ),
+    (
+        "unreal.bvh",
+        [
+            ("head", "head End"),
+            ("neck_01", "head"),
+            ("spine_01", "neck_01"),
+            ("thigh_l", "thigh_r"),
+            ("upperarm_l", "lowerarm_l"),
+            ("lowerarm_l", "hand_l"),
+            ("hand_l", "index_03_l End"),
+            ("upperarm_r", "lowerarm_r"),
+            ("lowerarm_r", "hand_r"),
+            ("hand_r", "index_03_r End"),
+            ("thigh_l", "calf_l"),
+            ("calf_l", "foot_l"),
+            ("foot_l", "ball_l End"),
+            ("thigh_r", "calf_r"),
+            ("calf_r", "foot_r"),
+            ("foot_r", "ball_r End"),
+        ],
+    ),
+    (
+        "kinect_v2.bvh",
+        [
+            ("Head", "Head End"),
+            ("Neck", "Head"),
+            ("SpineBase", "Neck"),
+            ("HipLeft", "HipRight"),
+            ("ShoulderLeft", "ElbowLeft"),
+            ("ElbowLeft", "WristLeft"),
+            ("WristLeft", "HandTipLeft End"),
+            ("ShoulderRight", "ElbowRight"),
+            ("ElbowRight", "WristRight"),
+            ("WristRight", "HandTipRight End"),
+            ("HipLeft", "KneeLeft"),
+            ("KneeLeft", "AnkleLeft"),
+            ("AnkleLeft", "FootLeft End"),
+            ("HipRight", "KneeRight"),
+            ("KneeRight", "AnkleRight"),
+            ("AnkleRight", "FootRight End"),
+        ],
+    ),
+    (
+        "neuron.bvh",
+        [
+            ("Head", "Head End"),
+            ("Neck", "Head"),
+            ("Spine", "Neck"),
+            ("LeftUpLeg", "RightUpLeg"),
+            ("LeftArm", "LeftForeArm"),
+            ("LeftForeArm", "LeftHand"),
+            ("LeftHand", "LeftHandThumb3 End"),
+            ("RightArm", "RightForeArm"),
+            ("RightForeArm", "RightHand"),
+            ("RightHand", "RightHandThumb3 End"),
+            ("LeftUpLeg", "LeftLeg"),
+            ("LeftLeg", "LeftFoot"),
+            ("LeftFoot", "LeftFoot End"),
+            ("RightUpLeg", "RightLeg"),
+            ("RightLeg", "RightFoot"),
+            ("RightFoot", "RightFoot End"),
+        ],
+    ),
+    (
+        "minimal_16.bvh",
+        [
+            ("Neck", "Neck End"),
+            ("Chest", "Neck"),
+            ("Spine", "Chest"),
+            ("LeftUpperLeg", "RightUpperLeg"),
+            ("LeftUpperArm", "LeftLowerArm"),
+            ("LeftLowerArm", "LeftLowerArm End"),
+            ("LeftLowerArm End", "LeftLowerArm End"),
+            ("RightUpperArm", "RightLowerArm"),
+            ("RightLowerArm", "RightLowerArm End"),
+            ("RightLowerArm End", "RightLowerArm End"),
+            ("LeftUpperLeg", "LeftLowerLeg"),
+            ("LeftLowerLeg", "LeftFoot"),
+            ("LeftFoot", "LeftFoot End"),
+            ("RightUpperLeg", "RightLowerLeg"),
+            ("RightLowerLeg", "RightFoot"),
+            ("RightFoot", "RightFoot End"),
+        ],
+    ),
+    (
+        "unnamed_y_up.bvh",
+        [
+            ("joint14", "joint14 End"),
+            ("joint12", "joint14"),
+            ("joint0", "joint12"),
+            ("joint1", "joint5"),
+            ("joint16", "joint17"),
+            ("joint17", "joint18"),
+            ("joint18", "joint20 End"),
+            ("joint23", "joint24"),
+            ("joint24", "joint25"),
+            ("joint25", "joint27 End"),
+            ("joint1", "joint2"),
+            ("joint2", "joint3"),
+            ("joint3", "joint4 End"),
+            ("joint5", "joint6"),
+            ("joint6", "joint7"),
+            ("joint7", "joint8 End"),
+        ],
+    ),
+    (
+        "unnamed_facing_back.bvh",
+        [
+            ("joint14", "joint14 End"),
+            ("joint12", "joint14"),
+            ("joint0", "joint12"),
+            ("joint5", "joint1"),
+            ("joint23", "joint24"),
+            ("joint24", "joint25"),
+            ("joint25", "joint27 End"),
+            ("joint16", "joint17"),
+            ("joint17", "joint18"),
+            ("joint18", "joint20 End"),
+            ("joint5", "joint6"),
+            ("joint6", "joint7"),
+            ("joint7", "joint8 End"),
+            ("joint1", "joint2"),
+            ("joint2", "joint3"),
+            ("joint3", "joint4 End"),
+        ],
+    ),
+    (
+        "unnamed_z_up.bvh",
+        [
+            ("joint14", "joint14 End"),
+            ("joint12", "joint14"),
+            ("joint0", "joint12"),
+            ("joint5", "joint1"),
+            ("joint23", "joint24"),
+            ("joint24", "joint25"),
+            ("joint25", "joint27 End"),
+            ("joint16", "joint17"),
+            ("joint17", "joint18"),
+            ("joint18", "joint20 End"),
+            ("joint5", "joint6"),
+            ("joint6", "joint7"),
+            ("joint7", "joint8 End"),
+            ("joint1", "joint2"),
+            ("joint2", "joint3"),
+            ("joint3", "joint4 End"),
+        ],
+    ),
+];
+
+#[test]
+fn every_rig_maps_each_part_to_its_joints() {
+    for (name, expected) in HUMAN_RIGS {
+        let m = rig(name);
+        let map = m.skeleton.map();
+        assert!(map.is_complete(), "{name}: {:?}", map.method);
+        let names = m.skeleton.joint_names();
+        for ((part, bone), (start, end)) in map.bones.iter().zip(expected) {
+            let bone = bone.as_ref().unwrap();
+            assert_eq!(bone.part, *part);
+            assert_eq!(
+                (names[bone.start], names[bone.end]),
+                (start, end),
+                "{name}: {part}"
+            );
+            assert_eq!(m.skeleton.bone(*part).unwrap(), *bone, "{name}: {part}");
+        }
+        // every joint belongs to a part: fingers, toes, twist bones and props included
+        for (j, part) in map.joint_parts.iter().enumerate() {
+            assert!(part.is_some(), "{name}: joint {} has no part", names[j]);
+        }
+    }
+}
+
+#[test]
+fn sides_come_from_names_where_they_say_so_else_from_the_rest_pose() {
+    for (name, _) in HUMAN_RIGS {
+        let m = rig(name);
+        let expected = if name.starts_with("unnamed") {
+            SideSource::RestPose
+        } else {
+            SideSource::Names
+        };
+        assert_eq!(
+            m.skeleton.map().method,
+            MapMethod::Structure {
+                leg_sides: expected,
+                arm_sides: expected
+            },
+            "{name}"
+        );
+    }
+    // The unnamed rigs are one skeleton, written left limbs first facing +Z (Y up), and right
+    // limbs first facing -Z (Y up) and facing +Y (Z up): joint1 is the left thigh in the first
+    // and the right thigh in the others.
+    for (name, left_thigh) in [
+        ("unnamed_y_up.bvh", "joint1"),
+        ("unnamed_facing_back.bvh", "joint5"),
+        ("unnamed_z_up.bvh", "joint5"),
+    ] {
+        let m = rig(name);
+        let bone = m.skeleton.bone(BodyPart::LeftThigh).unwrap();
+        assert_eq!(m.skeleton.joint_names()[bone.start], left_thigh, "{name}");
+    }
+}
+
+#[test]
+fn parts_of_each_rig_are_where_a_body_has_them() {
+    // in the world frame (+Z up) at rest: head above the chest above the pelvis above the
+    // knees above the feet; hands and feet of one side on one side of the body
+    for (name, _) in HUMAN_RIGS {
+        let m = rig(name);
+        let rest = m.rest_positions();
+        let at = |p: BodyPart| rest[m.skeleton.bone(p).unwrap().start];
+        use BodyPart::*;
+        assert!(
+            at(Head).z > at(Neck).z && at(Neck).z > at(Pelvis).z,
+            "{name}"
+        );
+        assert!(at(LeftShin).z < at(LeftThigh).z, "{name}");
+        assert!(at(RightFoot).z < at(RightShin).z, "{name}");
+        let across = at(LeftThigh) - at(RightThigh);
+        let arms = at(LeftForearm) - at(RightForearm);
+        assert!(
+            across.dot(&arms) > 0.0,
+            "{name}: arms and legs disagree on sides"
+        );
+    }
+}
+
+#[test]
+fn every_rig_sculpts_and_prints_to_one_watertight_body() {
+    let j750 = Profile::load("j750").unwrap();
+    for (name, _) in HUMAN_RIGS {
+        let m = rig(name);
+        let sculpture = mosculp::sculpt::sculpt(&m).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let job = prepare_with(&sculpture.scene, &j750, &PrepareOptions::default())
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let solid = job.solid_mm.mesh();
+        assert_solid(solid, name);
+        assert_eq!(components(solid), 1, "{name}: {}", job.report);
+        assert!(job.report.passes(), "{name}: {}", job.report);
+    }
+}
+
+#[test]
+fn a_quadruped_is_not_taken_for_a_human() {
+    let m = rig("quadruped.bvh");
+    let map = m.skeleton.map();
+    match &map.method {
+        MapMethod::Names { not_human } => assert!(not_human.contains("spine runs across")),
+        other => panic!("{other:?}"),
+    }
+    assert!(!map.is_complete());
+    let err = m.skeleton.bone(BodyPart::LeftHand).unwrap_err().to_string();
+    assert!(err.contains("not a human one"), "{err}");
+    assert!(err.contains("need a human skeleton"), "{err}");
+}
+
+#[test]
+fn cmu_01_01_is_mapped_by_its_structure_and_names() {
+    let Some(m) = cmu_motion("01_01.bvh") else {
+        return;
+    };
+    let map = m.skeleton.map();
+    assert!(map.is_complete());
+    assert_eq!(
+        map.method,
+        MapMethod::Structure {
+            leg_sides: SideSource::Names,
+            arm_sides: SideSource::Names
+        }
+    );
+    // the same table as the hand-written CMU-named rig
+    let names = m.skeleton.joint_names();
+    for ((_, bone), (start, end)) in map.bones.iter().zip(HUMAN_RIGS[0].1) {
+        let bone = bone.as_ref().unwrap();
+        assert_eq!((names[bone.start], names[bone.end]), (start, end));
+    }
+}
