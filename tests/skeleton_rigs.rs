@@ -9,15 +9,19 @@ mod common;
 use std::path::PathBuf;
 
 use common::bvh::cmu_motion;
+use common::cli::TestDir;
 use common::facts::{assert_solid, components};
 use mosculp::fab::{prepare_with, PrepareOptions, Profile};
 use mosculp::motion::{read_bvh, BodyPart, MapMethod, Motion, SideSource};
 
-fn rig(name: &str) -> Motion {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+fn rig_path(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("tests/data/rigs")
-        .join(name);
-    read_bvh(&path).unwrap_or_else(|e| panic!("{name}: {e}"))
+        .join(name)
+}
+
+fn rig(name: &str) -> Motion {
+    read_bvh(&rig_path(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
 /// The joints at both ends of every part, in [`BodyPart::ALL`] order, for every human rig.
@@ -386,4 +390,48 @@ fn cmu_01_01_is_mapped_by_its_structure_and_names() {
         let bone = bone.as_ref().unwrap();
         assert_eq!((names[bone.start], names[bone.end]), (start, end));
     }
+}
+
+#[test]
+fn inspect_prints_the_mapping_units_up_axis_and_timing() {
+    let dir = TestDir::new();
+    let minimal = rig_path("minimal_16.bvh");
+    let run = dir.run(&["inspect", minimal.to_str().unwrap()]);
+    run.assert_success();
+    let out = &run.stdout;
+    for line in [
+        "16 joints and 5 end sites, 48 frames at 30 fps (1.600 s)",
+        "units: cm (detected",
+        "up axis: y (detected",
+        "mapping: by structure",
+        "left-forearm     LeftLowerArm -> LeftLowerArm End",
+        "head             Neck -> Neck End",
+    ] {
+        assert!(out.contains(line), "'{line}' missing:\n{out}");
+    }
+    let run = dir.run(&["inspect", minimal.to_str().unwrap(), "--json", "--up", "y"]);
+    run.assert_success();
+    let v: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+    assert_eq!(v["frames"], 48);
+    assert_eq!(v["up"]["why"], "given (--up y)");
+    assert_eq!(v["mapping"]["by"], "structure");
+    assert_eq!(v["parts"][5]["part"], "left-forearm");
+    assert_eq!(v["parts"][5]["end"], "LeftLowerArm End");
+    let joints = v["joint_parts"].as_array().unwrap();
+    assert!(joints.iter().all(|j| j["part"].is_string()), "{joints:?}");
+
+    let quadruped = rig_path("quadruped.bvh");
+    let run = dir.run(&["inspect", quadruped.to_str().unwrap()]);
+    run.assert_success();
+    assert!(
+        run.stdout
+            .contains("mapping: by names (not a human structure"),
+        "{}",
+        run.stdout
+    );
+    assert!(
+        run.stdout.contains("not a human skeleton"),
+        "{}",
+        run.stdout
+    );
 }

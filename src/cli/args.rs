@@ -54,6 +54,23 @@ pub enum Command {
     /// renders the bundled default motion.
     #[command(after_help = EXIT_CODES)]
     Render(RenderArgs),
+    /// Inspect a motion: how its joints map to body parts and why, its units and up axis as
+    /// detected and why, its frames, rate and duration.
+    ///
+    /// With no MOTION, inspects the bundled default motion.
+    #[command(after_help = EXIT_CODES)]
+    Inspect(InspectArgs),
+}
+
+/// Arguments of `mosculp inspect`.
+#[derive(Debug, Args)]
+pub struct InspectArgs {
+    /// The motion to read.
+    #[command(flatten)]
+    pub input: MotionArgs,
+    /// Print the report as JSON on standard output.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// The preview PNG that `sculpt`, `volumes` and `print` write beside their output.

@@ -3,6 +3,7 @@
 //! JSON. No geometry lives here.
 
 pub mod args;
+mod inspect_cmd;
 mod motion_input;
 mod preview;
 mod print_cmd;
@@ -53,6 +54,7 @@ fn run(cli: &Cli) -> anyhow::Result<ExitCode> {
         }
         Command::Profiles(args) => print_cmd::run_profiles(args)?,
         Command::Volumes(args) => volumes_cmd::run(args)?,
+        Command::Inspect(args) => inspect_cmd::run(args)?,
         #[cfg(feature = "render")]
         Command::Render(args) => render_cmd::run(args)?,
         #[cfg(not(feature = "render"))]
