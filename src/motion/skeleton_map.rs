@@ -89,12 +89,12 @@ fn joint_parts(
         parts[bone.start] = parts[bone.start].or(Some(bone.part));
     }
     for bone in found().filter(|b| b.part == BodyPart::Pelvis) {
-        for j in 0..n {
-            if parts[j].is_none()
+        for (j, part) in parts.iter_mut().enumerate() {
+            if part.is_none()
                 && (is_at_or_above(skeleton, j, bone.start)
                     || is_at_or_above(skeleton, j, bone.end))
             {
-                parts[j] = Some(BodyPart::Pelvis);
+                *part = Some(BodyPart::Pelvis);
             }
         }
     }
