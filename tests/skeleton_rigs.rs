@@ -435,3 +435,43 @@ fn inspect_prints_the_mapping_units_up_axis_and_timing() {
         run.stdout
     );
 }
+
+#[test]
+fn inspect_takes_a_map_file_and_names_the_line_of_its_errors() {
+    let dir = TestDir::new();
+    let minimal = rig_path("minimal_16.bvh");
+    let map = dir.join("map.toml");
+    std::fs::write(
+        &map,
+        "units = \"mm\"\n[parts]\nleft-hand = [\"LeftLowerArm\", \"LeftLowerArm End\"]\n",
+    )
+    .unwrap();
+    let args = [
+        "inspect",
+        minimal.to_str().unwrap(),
+        "--map",
+        map.to_str().unwrap(),
+    ];
+    let run = dir.run(&args);
+    run.assert_success();
+    assert!(run.stdout.contains("units: mm (given in"), "{}", run.stdout);
+    assert!(
+        run.stdout
+            .contains("left-hand        LeftLowerArm -> LeftLowerArm End (map file)"),
+        "{}",
+        run.stdout
+    );
+    std::fs::write(
+        &map,
+        "[parts]\n\nleft-hand = [\"LeftWrist\", \"LeftLowerArm End\"]\n",
+    )
+    .unwrap();
+    let run = dir.run(&args);
+    assert_eq!(run.code, Some(1));
+    assert!(
+        run.stderr
+            .contains("map.toml, line 3: left hand: no joint called 'LeftWrist'"),
+        "{}",
+        run.stderr
+    );
+}

@@ -68,6 +68,11 @@ pub struct InspectArgs {
     /// The motion to read.
     #[command(flatten)]
     pub input: MotionArgs,
+    /// A map file (TOML) overriding the units, the up axis and the joints of any part:
+    /// `units = "cm"`, `up = "z"`, and under `[parts]` lines like
+    /// `head = ["Neck", "Neck End"]`.
+    #[arg(long, value_name = "FILE")]
+    pub map: Option<PathBuf>,
     /// Print the report as JSON on standard output.
     #[arg(long)]
     pub json: bool,

@@ -1,19 +1,47 @@
 //! `mosculp inspect`: how a motion's joints map to body parts and why, its units and up axis
 //! as detected (or given) and why, and its frames, rate and duration; as text or `--json`.
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use serde_json::{json, Value};
 
 use super::args::InspectArgs;
 use super::motion_input::load_motion;
 use crate::motion::units::{implied_height, rest_extents};
-use crate::motion::{MapMethod, Motion, SideSource, SkeletonMap};
+use crate::motion::{parse_map_file, MapMethod, MapOverrides, Motion, SideSource, SkeletonMap};
 
 /// Runs `mosculp inspect`.
 pub fn run(args: &InspectArgs) -> Result<()> {
-    let motion = load_motion(&args.input)?;
-    let map = motion.skeleton.map();
-    let report = report(&motion, &map, args);
+    let mut motion = load_motion(&args.input)?;
+    let overrides = match &args.map {
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("reading --map {}", path.display()))?;
+            parse_map_file(&text, &path.display().to_string(), &motion.skeleton)?
+        }
+        None => MapOverrides::default(),
+    };
+    if let Some((unit, _)) = overrides.unit {
+        motion.unit = unit;
+    }
+    if let Some((up, _)) = overrides.up {
+        motion.up = up;
+    }
+    let map = motion
+        .skeleton
+        .map()
+        .overridden(&motion.skeleton, &overrides.bones);
+    let mut report = report(&motion, &map, args);
+    let file = args
+        .map
+        .as_ref()
+        .map(|p| p.display().to_string())
+        .unwrap_or_default();
+    if let Some((_, line)) = overrides.unit {
+        report["unit"]["why"] = json!(format!("given in {file}, line {line}"));
+    }
+    if let Some((_, line)) = overrides.up {
+        report["up"]["why"] = json!(format!("given in {file}, line {line}"));
+    }
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
@@ -103,6 +131,7 @@ fn report(motion: &Motion, map: &SkeletonMap, args: &InspectArgs) -> Value {
         "up": {"axis": motion.up.symbol(), "why": up_why},
         "mapping": method,
         "parts": parts,
+        "overridden": map.overridden.iter().map(|p| p.slug()).collect::<Vec<_>>(),
         "joint_parts": joints,
     })
 }
@@ -135,12 +164,18 @@ fn print_text(r: &Value) {
     println!("parts:");
     for p in r["parts"].as_array().into_iter().flatten() {
         match p.get("error") {
-            None => println!(
-                "  {:<16} {} -> {}",
-                s(&p["part"]),
-                s(&p["start"]),
-                s(&p["end"])
-            ),
+            None => {
+                let given = r["overridden"]
+                    .as_array()
+                    .is_some_and(|o| o.contains(&p["part"]));
+                let mark = if given { " (map file)" } else { "" };
+                println!(
+                    "  {:<16} {} -> {}{mark}",
+                    s(&p["part"]),
+                    s(&p["start"]),
+                    s(&p["end"])
+                )
+            }
             Some(_) => println!("  {:<16} not found", s(&p["part"])),
         }
     }

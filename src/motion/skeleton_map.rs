@@ -41,12 +41,26 @@ pub struct SkeletonMap {
     pub joint_parts: Vec<Option<BodyPart>>,
     /// How the parts were found.
     pub method: MapMethod,
+    /// The parts a map file gave (see `map_file.rs`), in its order.
+    pub overridden: Vec<BodyPart>,
 }
 
 impl SkeletonMap {
     /// Whether every part was found (the skeleton can be sculpted as a human body).
     pub fn is_complete(&self) -> bool {
         self.bones.iter().all(|(_, b)| b.is_ok())
+    }
+
+    /// This map with the parts of `bones` replaced (a map file's), the joints' parts redone.
+    pub fn overridden(mut self, skeleton: &Skeleton, bones: &[Bone]) -> SkeletonMap {
+        for bone in bones {
+            if let Some(slot) = self.bones.iter_mut().find(|(p, _)| *p == bone.part) {
+                slot.1 = Ok(*bone);
+            }
+            self.overridden.push(bone.part);
+        }
+        self.joint_parts = joint_parts(skeleton, &self.bones);
+        self
     }
 }
 
@@ -159,6 +173,7 @@ impl Skeleton {
             joint_parts: joint_parts(self, &bones),
             bones,
             method,
+            overridden: Vec::new(),
         }
     }
 
