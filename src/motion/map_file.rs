@@ -79,20 +79,17 @@ pub fn parse_map_file(
         let offset = e.span().map_or(0, |s| s.start);
         bad(offset, e.message().trim().to_string())
     })?;
+    let word = |w: &Spanned<String>| (w.get_ref().as_str(), w.span().start);
     let mut out = MapOverrides::default();
-    if let Some(word) = &raw.units {
-        let unit = word
-            .get_ref()
+    if let Some((w, at)) = raw.units.as_ref().map(word) {
+        let unit = w
             .parse::<LengthUnit>()
-            .map_err(|e| bad(word.span().start, e.to_string()))?;
-        out.unit = Some((unit, line_of(text, word.span().start)));
+            .map_err(|e| bad(at, e.to_string()))?;
+        out.unit = Some((unit, line_of(text, at)));
     }
-    if let Some(word) = &raw.up {
-        let up = word
-            .get_ref()
-            .parse::<UpAxis>()
-            .map_err(|e| bad(word.span().start, e.to_string()))?;
-        out.up = Some((up, line_of(text, word.span().start)));
+    if let Some((w, at)) = raw.up.as_ref().map(word) {
+        let up = w.parse::<UpAxis>().map_err(|e| bad(at, e.to_string()))?;
+        out.up = Some((up, line_of(text, at)));
     }
     let mut parts: Vec<_> = raw.parts.iter().collect();
     parts.sort_by_key(|(k, _)| k.span().start);
