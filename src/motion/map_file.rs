@@ -55,6 +55,11 @@ struct RawMap {
     parts: BTreeMap<Spanned<String>, Spanned<Vec<String>>>,
 }
 
+/// A word of the file and the byte offset where it stands.
+fn word(w: &Spanned<String>) -> (&str, usize) {
+    (w.get_ref().as_str(), w.span().start)
+}
+
 /// 1-based line of byte `offset` of `text`.
 fn line_of(text: &str, offset: usize) -> usize {
     text[..offset.min(text.len())].matches('\n').count() + 1
@@ -79,7 +84,6 @@ pub fn parse_map_file(
         let offset = e.span().map_or(0, |s| s.start);
         bad(offset, e.message().trim().to_string())
     })?;
-    let word = |w: &Spanned<String>| (w.get_ref().as_str(), w.span().start);
     let mut out = MapOverrides::default();
     if let Some((w, at)) = raw.units.as_ref().map(word) {
         let unit = w
