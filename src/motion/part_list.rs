@@ -3,38 +3,49 @@
 
 use super::{BodyPart, MotionError};
 
-/// Groups accepted by [`parse_parts`] besides the part slugs.
-const GROUPS: [(&str, &[BodyPart]); 11] = {
+/// Whether a group holds a part.
+type HoldsPart = fn(BodyPart) -> bool;
+
+/// Groups accepted by [`parse_parts`] besides the part slugs: each holds the parts of
+/// [`BodyPart::ALL`] (in that order) for which its test is true.
+const GROUPS: [(&str, HoldsPart); 11] = [
+    ("all", |_| true),
+    ("body", |_| true),
+    ("arms", is_arm),
+    ("legs", is_leg),
+    ("left-arm", |p| is_arm(p) && p.is_left()),
+    ("right-arm", |p| is_arm(p) && p.is_right()),
+    ("left-leg", |p| is_leg(p) && p.is_left()),
+    ("right-leg", |p| is_leg(p) && p.is_right()),
+    ("hands", |p| {
+        matches!(p, BodyPart::LeftHand | BodyPart::RightHand)
+    }),
+    ("feet", |p| {
+        matches!(p, BodyPart::LeftFoot | BodyPart::RightFoot)
+    }),
+    ("trunk", |p| p.side().is_none() && p != BodyPart::Head),
+];
+
+/// Upper arm, forearm or hand, of either side.
+fn is_arm(part: BodyPart) -> bool {
     use BodyPart::*;
-    [
-        ("all", &BodyPart::ALL),
-        ("body", &BodyPart::ALL),
-        (
-            "arms",
-            &[
-                LeftUpperArm,
-                LeftForearm,
-                LeftHand,
-                RightUpperArm,
-                RightForearm,
-                RightHand,
-            ],
-        ),
-        (
-            "legs",
-            &[
-                LeftThigh, LeftShin, LeftFoot, RightThigh, RightShin, RightFoot,
-            ],
-        ),
-        ("left-arm", &[LeftUpperArm, LeftForearm, LeftHand]),
-        ("right-arm", &[RightUpperArm, RightForearm, RightHand]),
-        ("left-leg", &[LeftThigh, LeftShin, LeftFoot]),
-        ("right-leg", &[RightThigh, RightShin, RightFoot]),
-        ("hands", &[LeftHand, RightHand]),
-        ("feet", &[LeftFoot, RightFoot]),
-        ("trunk", &[Neck, Torso, Pelvis]),
-    ]
-};
+    matches!(as_left(part), LeftUpperArm | LeftForearm | LeftHand)
+}
+
+/// Thigh, shin or foot, of either side.
+fn is_leg(part: BodyPart) -> bool {
+    use BodyPart::*;
+    matches!(as_left(part), LeftThigh | LeftShin | LeftFoot)
+}
+
+/// The left one of a limb part (a central part as it is).
+fn as_left(part: BodyPart) -> BodyPart {
+    if part.is_right() {
+        part.mirrored()
+    } else {
+        part
+    }
+}
 
 /// The words [`parse_parts`] accepts, comma-separated (for help texts and errors).
 pub fn part_words() -> String {
@@ -62,8 +73,8 @@ pub fn parse_parts(spec: &str) -> Result<Vec<BodyPart>, MotionError> {
         let word = raw.trim().to_ascii_lowercase().replace(['_', ' '], "-");
         let parts: Vec<BodyPart> = if let Some(p) = BodyPart::from_slug(&word) {
             vec![p]
-        } else if let Some((_, group)) = GROUPS.iter().find(|(w, _)| *w == word) {
-            group.to_vec()
+        } else if let Some((_, holds)) = GROUPS.iter().find(|(w, _)| *w == word) {
+            BodyPart::ALL.into_iter().filter(|&p| holds(p)).collect()
         } else {
             return Err(unknown(raw.trim()));
         };
@@ -79,6 +90,31 @@ pub fn parse_parts(spec: &str) -> Result<Vec<BodyPart>, MotionError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every group holds the parts people expect, in body order.
+    #[test]
+    fn groups_hold_their_parts() {
+        let slugs = |spec: &str| {
+            let parts = parse_parts(spec).unwrap();
+            parts.iter().map(|p| p.slug()).collect::<Vec<_>>().join(",")
+        };
+        let arms = "left-upper-arm,left-forearm,left-hand,right-upper-arm,right-forearm,right-hand";
+        assert_eq!(slugs("arms"), arms);
+        assert_eq!(
+            slugs("legs"),
+            arms.replace("upper-arm", "thigh")
+                .replace("forearm", "shin")
+                .replace("hand", "foot")
+        );
+        assert_eq!(slugs("right-leg"), "right-thigh,right-shin,right-foot");
+        assert_eq!(slugs("left-arm"), "left-upper-arm,left-forearm,left-hand");
+        assert_eq!(slugs("trunk"), "neck,torso,pelvis");
+        assert_eq!(
+            slugs("hands,feet"),
+            "left-hand,right-hand,left-foot,right-foot"
+        );
+        assert_eq!(parse_parts("body").unwrap(), BodyPart::ALL.to_vec());
+    }
 
     #[test]
     fn parses_part_lists() {

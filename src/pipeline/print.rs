@@ -120,7 +120,7 @@ pub fn print_motion(
     let made = sculpt_for_print(motion, profile, options)?;
     let mut job = prepare_scene(
         &made.sculpture.scene,
-        &motion.source(),
+        motion.source(),
         profile,
         &options.prepare,
     )?;
