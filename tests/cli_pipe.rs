@@ -73,6 +73,8 @@ fn every_printing_command_ends_quietly_on_a_closed_pipe() {
             "-o",
             "v.glb",
         ],
+        &["inspect"],
+        &["inspect", JUMP, "--json"],
         &["--help"],
         &["sculpt", "--help"],
     ] {
