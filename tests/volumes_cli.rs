@@ -59,7 +59,7 @@ fn volumes_of_the_01_01_jumps_and_a_comparison() {
         "volumes",
         clip,
         "--takes",
-        "0..2752",
+        "0..2751",
         "--compare",
         clip,
         "--json",

@@ -64,11 +64,8 @@ fn parse_unit(s: &str) -> Result<LengthUnit> {
 }
 
 fn parse_up(s: &str) -> Result<UpAxis> {
-    match s.to_ascii_lowercase().as_str() {
-        "y" => Ok(UpAxis::Y),
-        "z" => Ok(UpAxis::Z),
-        _ => bail!("--up {s}: expected y or z"),
-    }
+    s.parse::<UpAxis>()
+        .map_err(|e| anyhow::anyhow!("--up {s}: {e}"))
 }
 
 /// The stem that outputs are named after: the motion file's stem, or the bundled default's.
