@@ -1,9 +1,9 @@
-//! Whole-body prints end to end through `mosculp print`, checked by measures of the tests'
-//! own: the full CMU clip 01_01 (2752 frames in the file, 2751 without its leading reference
-//! pose; skipped with a notice when Debian's `assimp-testmodels` is not installed) for every
-//! bundled profile, and the bundled jump for the FDM profile. Each print must pass every check of its report, and the 3MF read back
-//! must be one closed, consistently wound body with no degenerate triangle whose walls,
-//! measured here by parry ray casts from every triangle, are at least the printer's minimum.
+//! Whole-body prints end to end through `mosculp print`, checked by measures of the tests' own: the
+//! full CMU clip 01_01 (2752 frames in the file, 2751 without its leading reference pose; skipped
+//! with a notice when Debian's `assimp-testmodels` is not installed) for every bundled profile, and
+//! the bundled jump for the FDM profile. Each print must pass every check of its report, and the
+//! 3MF read back must be one closed, consistently wound body with no degenerate triangle whose
+//! walls, measured here by parry ray casts from every triangle, are at least the printer's minimum.
 
 mod common;
 
