@@ -50,3 +50,16 @@ pub(crate) unsafe fn fill<T: Copy>(
     }
     sys::Result::SUCCESS
 }
+
+/// The shell of this runtime's OpenXR entry points: each `fn name(args) { body }` becomes
+/// `pub(crate) unsafe extern "system" fn name(args) -> sys::Result { body }`, the one
+/// signature the loader's function table (`negotiate`) takes.
+macro_rules! entry_points {
+    ($($(#[$attr:meta])* fn $name:ident($($arg:ident: $ty:ty),* $(,)?) $body:block)*) => {
+        $(
+            $(#[$attr])*
+            pub(crate) unsafe extern "system" fn $name($($arg: $ty),*) -> sys::Result $body
+        )*
+    };
+}
+pub(crate) use entry_points;

@@ -2,17 +2,15 @@
 
 use openxr_sys as sys;
 
-pub(crate) unsafe extern "system" fn apply_haptics(
-    _session: sys::Session,
-    _info: *const sys::HapticActionInfo,
-    _feedback: *const sys::HapticBaseHeader,
-) -> sys::Result {
-    sys::Result::SUCCESS
-}
+use crate::ffi::entry_points;
 
-pub(crate) unsafe extern "system" fn stop_haptics(
-    _session: sys::Session,
-    _info: *const sys::HapticActionInfo,
-) -> sys::Result {
-    sys::Result::SUCCESS
+entry_points! {
+    fn apply_haptics(_session: sys::Session, _info: *const sys::HapticActionInfo,
+        _feedback: *const sys::HapticBaseHeader) {
+        sys::Result::SUCCESS
+    }
+
+    fn stop_haptics(_session: sys::Session, _info: *const sys::HapticActionInfo) {
+        sys::Result::SUCCESS
+    }
 }

@@ -6,114 +6,106 @@ use std::ffi::c_char;
 use openxr_sys as sys;
 use sys::Handle;
 
-use crate::ffi::{count_out, cstr, fill, put_str};
+use crate::ffi::{count_out, cstr, entry_points, fill, put_str};
 use crate::script::Script;
 use crate::state::{log, with_rt, Rt};
 
 pub(crate) const RUNTIME_NAME: &str = "mosculp test runtime";
 
-pub(crate) unsafe extern "system" fn enumerate_extensions(
-    layer: *const c_char,
-    cap: u32,
-    count: *mut u32,
-    out: *mut sys::ExtensionProperties,
-) -> sys::Result {
-    if !layer.is_null() {
-        return sys::Result::ERROR_API_LAYER_NOT_PRESENT;
-    }
-    if count.is_null() {
-        return sys::Result::ERROR_VALIDATION_FAILURE;
-    }
-    let exts = [
-        ("XR_MND_headless", sys::MND_headless_SPEC_VERSION),
-        (
-            "XR_KHR_vulkan_enable2",
-            sys::KHR_vulkan_enable2_SPEC_VERSION,
-        ),
-    ];
-    if let Some(r) = count_out(cap, count, exts.len()) {
-        return r;
-    }
-    for (i, (name, version)) in exts.iter().enumerate() {
-        let p = &mut *out.add(i);
-        put_str(&mut p.extension_name, name);
-        p.extension_version = *version;
-    }
-    sys::Result::SUCCESS
-}
-
-pub(crate) unsafe extern "system" fn create_instance(
-    info: *const sys::InstanceCreateInfo,
-    instance: *mut sys::Instance,
-) -> sys::Result {
-    let info = &*info;
-    let mut extensions = Vec::new();
-    for i in 0..info.enabled_extension_count as usize {
-        let name = cstr(*info.enabled_extension_names.add(i));
-        if name != "XR_MND_headless" && name != "XR_KHR_vulkan_enable2" {
-            return sys::Result::ERROR_EXTENSION_NOT_PRESENT;
+entry_points! {
+    fn enumerate_extensions(layer: *const c_char, cap: u32, count: *mut u32,
+        out: *mut sys::ExtensionProperties) {
+        if !layer.is_null() {
+            return sys::Result::ERROR_API_LAYER_NOT_PRESENT;
         }
-        extensions.push(name);
+        if count.is_null() {
+            return sys::Result::ERROR_VALIDATION_FAILURE;
+        }
+        let exts = [
+            ("XR_MND_headless", sys::MND_headless_SPEC_VERSION),
+            (
+                "XR_KHR_vulkan_enable2",
+                sys::KHR_vulkan_enable2_SPEC_VERSION,
+            ),
+        ];
+        if let Some(r) = count_out(cap, count, exts.len()) {
+            return r;
+        }
+        for (i, (name, version)) in exts.iter().enumerate() {
+            let p = &mut *out.add(i);
+            put_str(&mut p.extension_name, name);
+            p.extension_version = *version;
+        }
+        sys::Result::SUCCESS
     }
-    if info.application_info.api_version.major() != 1 {
-        return sys::Result::ERROR_API_VERSION_UNSUPPORTED;
-    }
-    let script = match std::env::var_os("MOSCULP_XR_TEST_SCRIPT") {
-        Some(path) => match std::fs::read_to_string(&path) {
-            Ok(text) => match Script::parse(&text) {
-                Ok(s) => s,
+
+    fn create_instance(info: *const sys::InstanceCreateInfo, instance: *mut sys::Instance) {
+        let info = &*info;
+        let mut extensions = Vec::new();
+        for i in 0..info.enabled_extension_count as usize {
+            let name = cstr(*info.enabled_extension_names.add(i));
+            if name != "XR_MND_headless" && name != "XR_KHR_vulkan_enable2" {
+                return sys::Result::ERROR_EXTENSION_NOT_PRESENT;
+            }
+            extensions.push(name);
+        }
+        if info.application_info.api_version.major() != 1 {
+            return sys::Result::ERROR_API_VERSION_UNSUPPORTED;
+        }
+        let script = match std::env::var_os("MOSCULP_XR_TEST_SCRIPT") {
+            Some(path) => match std::fs::read_to_string(&path) {
+                Ok(text) => match Script::parse(&text) {
+                    Ok(s) => s,
+                    Err(e) => {
+                        log(&format!("bad script: {e}"));
+                        return sys::Result::ERROR_INITIALIZATION_FAILED;
+                    }
+                },
                 Err(e) => {
-                    log(&format!("bad script: {e}"));
+                    log(&format!("cannot read script {path:?}: {e}"));
                     return sys::Result::ERROR_INITIALIZATION_FAILED;
                 }
             },
-            Err(e) => {
-                log(&format!("cannot read script {path:?}: {e}"));
-                return sys::Result::ERROR_INITIALIZATION_FAILED;
+            None => Script::default(),
+        };
+        with_rt(|rt| {
+            if rt.instance != 0 {
+                return sys::Result::ERROR_LIMIT_REACHED;
             }
-        },
-        None => Script::default(),
-    };
-    with_rt(|rt| {
-        if rt.instance != 0 {
-            return sys::Result::ERROR_LIMIT_REACHED;
-        }
-        *rt = Rt {
-            next_handle: rt.next_handle,
-            script,
-            extensions,
-            ..Rt::default()
-        };
-        rt.instance = rt.handle();
-        *instance = sys::Instance::from_raw(rt.instance);
-        log("instance created");
-        sys::Result::SUCCESS
-    })
-}
+            *rt = Rt {
+                next_handle: rt.next_handle,
+                script,
+                extensions,
+                ..Rt::default()
+            };
+            rt.instance = rt.handle();
+            *instance = sys::Instance::from_raw(rt.instance);
+            log("instance created");
+            sys::Result::SUCCESS
+        })
+    }
 
-pub(crate) unsafe extern "system" fn destroy_instance(instance: sys::Instance) -> sys::Result {
-    with_rt(|rt| {
-        if rt.instance != instance.into_raw() {
-            return sys::Result::ERROR_HANDLE_INVALID;
-        }
-        let next = rt.next_handle;
-        *rt = Rt {
-            next_handle: next,
-            ..Rt::default()
-        };
-        log("instance destroyed");
-        sys::Result::SUCCESS
-    })
-}
+    fn destroy_instance(instance: sys::Instance) {
+        with_rt(|rt| {
+            if rt.instance != instance.into_raw() {
+                return sys::Result::ERROR_HANDLE_INVALID;
+            }
+            let next = rt.next_handle;
+            *rt = Rt {
+                next_handle: next,
+                ..Rt::default()
+            };
+            log("instance destroyed");
+            sys::Result::SUCCESS
+        })
+    }
 
-pub(crate) unsafe extern "system" fn instance_properties(
-    _instance: sys::Instance,
-    props: *mut sys::InstanceProperties,
-) -> sys::Result {
-    let p = &mut *props;
-    p.runtime_version = sys::Version::new(0, 1, 0);
-    put_str(&mut p.runtime_name, RUNTIME_NAME);
-    sys::Result::SUCCESS
+    fn instance_properties(_instance: sys::Instance, props: *mut sys::InstanceProperties) {
+        let p = &mut *props;
+        p.runtime_version = sys::Version::new(0, 1, 0);
+        put_str(&mut p.runtime_name, RUNTIME_NAME);
+        sys::Result::SUCCESS
+    }
 }
 
 /// An enumeration OpenXR names in a buffer of a fixed size.
@@ -145,10 +137,8 @@ pub(crate) unsafe extern "system" fn name_to_string<V: Named>(
     sys::Result::SUCCESS
 }
 
-pub(crate) unsafe extern "system" fn api_layers(
-    cap: u32,
-    count: *mut u32,
-    out: *mut sys::ApiLayerProperties,
-) -> sys::Result {
-    fill(cap, count, out, &[])
+entry_points! {
+    fn api_layers(cap: u32, count: *mut u32, out: *mut sys::ApiLayerProperties) {
+        fill(cap, count, out, &[])
+    }
 }

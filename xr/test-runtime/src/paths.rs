@@ -4,7 +4,7 @@ use std::ffi::c_char;
 
 use openxr_sys as sys;
 
-use crate::ffi::{cstr, fill};
+use crate::ffi::{cstr, entry_points, fill};
 use crate::state::with_rt;
 
 pub(crate) fn valid_path(s: &str) -> bool {
@@ -15,30 +15,23 @@ pub(crate) fn valid_path(s: &str) -> bool {
             .all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b"-_./".contains(&b))
 }
 
-pub(crate) unsafe extern "system" fn string_to_path(
-    _instance: sys::Instance,
-    s: *const c_char,
-    path: *mut sys::Path,
-) -> sys::Result {
-    let s = cstr(s);
-    if !valid_path(&s) {
-        return sys::Result::ERROR_PATH_FORMAT_INVALID;
+entry_points! {
+    fn string_to_path(_instance: sys::Instance, s: *const c_char, path: *mut sys::Path) {
+        let s = cstr(s);
+        if !valid_path(&s) {
+            return sys::Result::ERROR_PATH_FORMAT_INVALID;
+        }
+        *path = sys::Path::from_raw(with_rt(|rt| rt.path(&s)));
+        sys::Result::SUCCESS
     }
-    *path = sys::Path::from_raw(with_rt(|rt| rt.path(&s)));
-    sys::Result::SUCCESS
-}
 
-pub(crate) unsafe extern "system" fn path_to_string(
-    _instance: sys::Instance,
-    path: sys::Path,
-    cap: u32,
-    count: *mut u32,
-    buffer: *mut c_char,
-) -> sys::Result {
-    let Some(s) = with_rt(|rt| rt.path_str(path.into_raw()).map(str::to_owned)) else {
-        return sys::Result::ERROR_PATH_INVALID;
-    };
-    let mut bytes: Vec<c_char> = s.bytes().map(|b| b as c_char).collect();
-    bytes.push(0);
-    fill(cap, count, buffer, &bytes)
+    fn path_to_string(_instance: sys::Instance, path: sys::Path, cap: u32, count: *mut u32,
+        buffer: *mut c_char) {
+        let Some(s) = with_rt(|rt| rt.path_str(path.into_raw()).map(str::to_owned)) else {
+            return sys::Result::ERROR_PATH_INVALID;
+        };
+        let mut bytes: Vec<c_char> = s.bytes().map(|b| b as c_char).collect();
+        bytes.push(0);
+        fill(cap, count, buffer, &bytes)
+    }
 }

@@ -5,6 +5,7 @@ use std::ffi::CStr;
 
 use openxr_sys as sys;
 
+use crate::ffi::entry_points;
 use crate::state::{with_rt, Rt, VkSt};
 
 pub(crate) fn memory_type(
@@ -17,41 +18,36 @@ pub(crate) fn memory_type(
     })
 }
 
-pub(crate) unsafe extern "system" fn vk_requirements(
-    _instance: sys::Instance,
-    _system: sys::SystemId,
-    out: *mut sys::GraphicsRequirementsVulkanKHR,
-) -> sys::Result {
-    (*out).min_api_version_supported = sys::Version::new(1, 0, 0);
-    (*out).max_api_version_supported = sys::Version::new(1, 3, 0);
-    sys::Result::SUCCESS
-}
+entry_points! {
+    fn vk_requirements(_instance: sys::Instance, _system: sys::SystemId,
+        out: *mut sys::GraphicsRequirementsVulkanKHR) {
+        (*out).min_api_version_supported = sys::Version::new(1, 0, 0);
+        (*out).max_api_version_supported = sys::Version::new(1, 3, 0);
+        sys::Result::SUCCESS
+    }
 
-pub(crate) unsafe extern "system" fn vk_create_instance(
-    _instance: sys::Instance,
-    info: *const sys::VulkanInstanceCreateInfoKHR,
-    out: *mut sys::platform::VkInstance,
-    vk_result: *mut sys::platform::VkResult,
-) -> sys::Result {
-    use ash::vk;
-    let info = &*info;
-    let gipa = info.pfn_get_instance_proc_addr;
-    let f = match vk_function(gipa, || Ok(std::ptr::null()), c"vkCreateInstance") {
-        Ok(f) => f,
-        Err(r) => return r,
-    };
-    let create: vk::PFN_vkCreateInstance = std::mem::transmute(f);
-    let mut instance = vk::Instance::null();
-    let r = create(
-        info.vulkan_create_info as *const vk::InstanceCreateInfo,
-        info.vulkan_allocator as *const vk::AllocationCallbacks,
-        &mut instance,
-    );
-    *vk_result = r.as_raw();
-    let raw = ash::vk::Handle::as_raw(instance) as usize;
-    with_rt(|rt| rt.vk_app_instance = raw);
-    *out = raw as _;
-    sys::Result::SUCCESS
+    fn vk_create_instance(_instance: sys::Instance, info: *const sys::VulkanInstanceCreateInfoKHR,
+        out: *mut sys::platform::VkInstance, vk_result: *mut sys::platform::VkResult) {
+        use ash::vk;
+        let info = &*info;
+        let gipa = info.pfn_get_instance_proc_addr;
+        let f = match vk_function(gipa, || Ok(std::ptr::null()), c"vkCreateInstance") {
+            Ok(f) => f,
+            Err(r) => return r,
+        };
+        let create: vk::PFN_vkCreateInstance = std::mem::transmute(f);
+        let mut instance = vk::Instance::null();
+        let r = create(
+            info.vulkan_create_info as *const vk::InstanceCreateInfo,
+            info.vulkan_allocator as *const vk::AllocationCallbacks,
+            &mut instance,
+        );
+        *vk_result = r.as_raw();
+        let raw = ash::vk::Handle::as_raw(instance) as usize;
+        with_rt(|rt| rt.vk_app_instance = raw);
+        *out = raw as _;
+        sys::Result::SUCCESS
+    }
 }
 
 /// The Vulkan function `name` through the application's `vkGetInstanceProcAddr` (`gipa`),
@@ -80,55 +76,51 @@ pub(crate) fn vk_instance(
     Some(unsafe { ash::Instance::load(entry.static_fn(), handle) })
 }
 
-pub(crate) unsafe extern "system" fn vk_graphics_device(
-    _instance: sys::Instance,
-    info: *const sys::VulkanGraphicsDeviceGetInfoKHR,
-    out: *mut sys::platform::VkPhysicalDevice,
-) -> sys::Result {
-    use ash::vk::Handle as _;
-    with_rt(|rt| {
-        let Some(instance) = vk_instance(rt, (*info).vulkan_instance) else {
-            return sys::Result::ERROR_RUNTIME_FAILURE;
-        };
-        match instance.enumerate_physical_devices() {
-            Ok(list) if !list.is_empty() => {
-                *out = list[0].as_raw() as usize as _;
-                sys::Result::SUCCESS
+entry_points! {
+    fn vk_graphics_device(_instance: sys::Instance,
+        info: *const sys::VulkanGraphicsDeviceGetInfoKHR,
+        out: *mut sys::platform::VkPhysicalDevice) {
+        use ash::vk::Handle as _;
+        with_rt(|rt| {
+            let Some(instance) = vk_instance(rt, (*info).vulkan_instance) else {
+                return sys::Result::ERROR_RUNTIME_FAILURE;
+            };
+            match instance.enumerate_physical_devices() {
+                Ok(list) if !list.is_empty() => {
+                    *out = list[0].as_raw() as usize as _;
+                    sys::Result::SUCCESS
+                }
+                _ => sys::Result::ERROR_RUNTIME_FAILURE,
             }
-            _ => sys::Result::ERROR_RUNTIME_FAILURE,
-        }
-    })
-}
+        })
+    }
 
-pub(crate) unsafe extern "system" fn vk_create_device(
-    _instance: sys::Instance,
-    info: *const sys::VulkanDeviceCreateInfoKHR,
-    out: *mut sys::platform::VkDevice,
-    vk_result: *mut sys::platform::VkResult,
-) -> sys::Result {
-    use ash::vk;
-    let info = &*info;
-    // vkCreateDevice is an instance-level function: found through the instance made by
-    // xrCreateVulkanInstanceKHR.
-    let instance = || match with_rt(|rt| rt.vk_app_instance) {
-        0 => Err(sys::Result::ERROR_CALL_ORDER_INVALID),
-        instance => Ok(instance as _),
-    };
-    let f = match vk_function(info.pfn_get_instance_proc_addr, instance, c"vkCreateDevice") {
-        Ok(f) => f,
-        Err(r) => return r,
-    };
-    let create: vk::PFN_vkCreateDevice = std::mem::transmute(f);
-    let mut device = vk::Device::null();
-    let r = create(
-        vk::Handle::from_raw(info.vulkan_physical_device as usize as u64),
-        info.vulkan_create_info as *const vk::DeviceCreateInfo,
-        info.vulkan_allocator as *const vk::AllocationCallbacks,
-        &mut device,
-    );
-    *vk_result = r.as_raw();
-    *out = vk::Handle::as_raw(device) as usize as _;
-    sys::Result::SUCCESS
+    fn vk_create_device(_instance: sys::Instance, info: *const sys::VulkanDeviceCreateInfoKHR,
+        out: *mut sys::platform::VkDevice, vk_result: *mut sys::platform::VkResult) {
+        use ash::vk;
+        let info = &*info;
+        // vkCreateDevice is an instance-level function: found through the instance made by
+        // xrCreateVulkanInstanceKHR.
+        let instance = || match with_rt(|rt| rt.vk_app_instance) {
+            0 => Err(sys::Result::ERROR_CALL_ORDER_INVALID),
+            instance => Ok(instance as _),
+        };
+        let f = match vk_function(info.pfn_get_instance_proc_addr, instance, c"vkCreateDevice") {
+            Ok(f) => f,
+            Err(r) => return r,
+        };
+        let create: vk::PFN_vkCreateDevice = std::mem::transmute(f);
+        let mut device = vk::Device::null();
+        let r = create(
+            vk::Handle::from_raw(info.vulkan_physical_device as usize as u64),
+            info.vulkan_create_info as *const vk::DeviceCreateInfo,
+            info.vulkan_allocator as *const vk::AllocationCallbacks,
+            &mut device,
+        );
+        *vk_result = r.as_raw();
+        *out = vk::Handle::as_raw(device) as usize as _;
+        sys::Result::SUCCESS
+    }
 }
 
 /// The session's view of the application's device.
