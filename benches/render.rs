@@ -8,6 +8,7 @@
 use std::f64::consts::TAU;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use mosculp::mesh::shapes::quad_grid_triangles;
 use mosculp::mesh::{Mesh, Part, Scene};
 use mosculp::motion::read_bvh;
 use mosculp::render::{render_with, RenderOptions, Renderer, Style, View};
@@ -38,15 +39,7 @@ fn knot_tube(segments: u32, sides: u32, radius: f64) -> Mesh {
             m.positions.push(c + (u * a.cos() + v * a.sin()) * radius);
         }
     }
-    let idx = |i: u32, j: u32| (i % segments) * sides + (j % sides);
-    for i in 0..segments {
-        for j in 0..sides {
-            m.triangles
-                .push([idx(i, j), idx(i + 1, j), idx(i + 1, j + 1)]);
-            m.triangles
-                .push([idx(i, j), idx(i + 1, j + 1), idx(i, j + 1)]);
-        }
-    }
+    m.triangles = quad_grid_triangles(segments, sides, |i, j| (i % segments) * sides + (j % sides));
     m
 }
 

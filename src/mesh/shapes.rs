@@ -11,6 +11,8 @@
 //! - [`uv_sphere`] and [`capsule`]: latitude-longitude tessellations (poles as single
 //!   vertices), low-poly enough for property tests.
 //! - [`cylinder`]: a closed cylinder along z (a rod).
+//! - [`quad_grid_triangles`]: the two triangles a quad of a grid of vertices (the benches'
+//!   tubes and spheres).
 
 use std::f64::consts::PI;
 
@@ -187,5 +189,41 @@ pub fn cylinder(radius: f64, z0: f64, z1: f64, segments: usize) -> Mesh {
         positions,
         triangles,
         colours: None,
+    }
+}
+
+/// The triangles of a grid of `rows x cols` quads, two a quad in the order `(i, j)`,
+/// `(i + 1, j)`, `(i + 1, j + 1)` then `(i, j)`, `(i + 1, j + 1)`, `(i, j + 1)`, quad after
+/// quad with `j` fastest. `vertex(i, j)` is the index of the grid vertex in row `i`
+/// (`0..=rows`) and column `j` (`0..=cols`); a `vertex` that wraps `i` or `j` round closes the
+/// grid into a tube (the benches' knot tube and UV sphere are made so).
+pub fn quad_grid_triangles(
+    rows: u32,
+    cols: u32,
+    vertex: impl Fn(u32, u32) -> u32,
+) -> Vec<[u32; 3]> {
+    let mut triangles = Vec::with_capacity(2 * rows as usize * cols as usize);
+    for i in 0..rows {
+        for j in 0..cols {
+            triangles.push([vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1)]);
+            triangles.push([vertex(i, j), vertex(i + 1, j + 1), vertex(i, j + 1)]);
+        }
+    }
+    triangles
+}
+
+#[cfg(test)]
+mod tests {
+    use super::quad_grid_triangles;
+
+    #[test]
+    fn quad_grid_two_triangles_a_quad_in_order() {
+        // A 1 x 2 grid of quads: vertices 0 1 2 in row 0, 3 4 5 in row 1.
+        let t = quad_grid_triangles(1, 2, |i, j| i * 3 + j);
+        assert_eq!(t, vec![[0, 3, 4], [0, 4, 1], [1, 4, 5], [1, 5, 2]]);
+        // Wrapping the columns closes a ring of two quads.
+        let ring = quad_grid_triangles(1, 2, |i, j| i * 2 + j % 2);
+        assert_eq!(ring, vec![[0, 2, 3], [0, 3, 1], [1, 3, 2], [1, 2, 0]]);
+        assert!(quad_grid_triangles(0, 5, |i, j| i + j).is_empty());
     }
 }

@@ -18,6 +18,7 @@ use std::f64::consts::{PI, TAU};
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use mosculp::mesh::shapes::quad_grid_triangles;
 use mosculp::mesh::{Mesh, Part, Scene};
 use mosculp::render::Style;
 use mosculp_xr::eyes::{eye_camera, EyeRenderer, EyeView};
@@ -44,15 +45,7 @@ fn sphere(centre: Point3<f64>, radius: f64, rings: u32, segments: u32) -> Mesh {
             );
         }
     }
-    let idx = |i: u32, j: u32| i * segments + j % segments;
-    for i in 0..rings {
-        for j in 0..segments {
-            m.triangles
-                .push([idx(i, j), idx(i + 1, j), idx(i + 1, j + 1)]);
-            m.triangles
-                .push([idx(i, j), idx(i + 1, j + 1), idx(i, j + 1)]);
-        }
-    }
+    m.triangles = quad_grid_triangles(rings, segments, |i, j| i * segments + j % segments);
     m
 }
 
