@@ -76,7 +76,9 @@ entry_points! {
     fn locate_space(space: sys::Space, base: sys::Space, _time: sys::Time,
         out: *mut sys::SpaceLocation) {
         with_rt(|rt| {
-            if !rt.spaces.contains_key(&space.into_raw()) || !rt.spaces.contains_key(&base.into_raw()) {
+            if !rt.spaces.contains_key(&space.into_raw())
+                || !rt.spaces.contains_key(&base.into_raw())
+            {
                 return sys::Result::ERROR_HANDLE_INVALID;
             }
             let o = &mut *out;
