@@ -6,7 +6,7 @@ use sys::Handle;
 
 use crate::ffi::entry_points;
 use crate::layer::take_layer;
-use crate::state::{log, with_rt, Event, PERIOD_NS, START_NS};
+use crate::state::{log, with_entry, with_rt, Event, PERIOD_NS, START_NS};
 
 entry_points! {
     fn poll_event(_instance: sys::Instance, buffer: *mut sys::EventDataBuffer) {
@@ -61,10 +61,7 @@ entry_points! {
     }
 
     fn begin_frame(session: sys::Session, _info: *const sys::FrameBeginInfo) {
-        with_rt(|rt| {
-            let Some(s) = rt.sessions.get_mut(&session.into_raw()) else {
-                return sys::Result::ERROR_HANDLE_INVALID;
-            };
+        with_entry(session.into_raw(), |rt| &mut rt.sessions, |s| {
             if !s.running {
                 return sys::Result::ERROR_SESSION_NOT_RUNNING;
             }

@@ -4,7 +4,7 @@ use openxr_sys as sys;
 use sys::Handle;
 
 use crate::ffi::entry_points;
-use crate::state::{log, with_rt, Event, SessionSt};
+use crate::state::{log, with_entry, with_rt, Event, SessionSt};
 use crate::system::SYSTEM_ID;
 use crate::vulkan::vk_session;
 
@@ -92,10 +92,7 @@ entry_points! {
     }
 
     fn request_exit(session: sys::Session) {
-        with_rt(|rt| {
-            let Some(s) = rt.sessions.get_mut(&session.into_raw()) else {
-                return sys::Result::ERROR_HANDLE_INVALID;
-            };
+        with_entry(session.into_raw(), |rt| &mut rt.sessions, |s| {
             if !s.running {
                 return sys::Result::ERROR_SESSION_NOT_RUNNING;
             }

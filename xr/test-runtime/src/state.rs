@@ -225,3 +225,17 @@ pub(crate) fn state_name(s: sys::SessionState) -> &'static str {
         _ => "UNKNOWN",
     }
 }
+
+/// `f` on the entry of `handle` in the table `table` picks out of the state (its sessions,
+/// its swapchains), under the lock; `ERROR_HANDLE_INVALID`, what OpenXR answers for a handle
+/// the runtime did not make, where there is none.
+pub(crate) fn with_entry<T>(
+    handle: u64,
+    table: impl FnOnce(&mut Rt) -> &mut HashMap<u64, T>,
+    f: impl FnOnce(&mut T) -> sys::Result,
+) -> sys::Result {
+    with_rt(|rt| match table(rt).get_mut(&handle) {
+        Some(entry) => f(entry),
+        None => sys::Result::ERROR_HANDLE_INVALID,
+    })
+}

@@ -6,7 +6,7 @@ use openxr_sys as sys;
 use sys::Handle;
 
 use crate::ffi::{count_out, entry_points, fill};
-use crate::state::{with_rt, SwapchainSt};
+use crate::state::{with_entry, with_rt, SwapchainSt};
 use crate::vulkan::memory_type;
 
 entry_points! {
@@ -126,10 +126,7 @@ entry_points! {
     fn swapchain_images(swapchain: sys::Swapchain, cap: u32, count: *mut u32,
         out: *mut sys::SwapchainImageBaseHeader) {
         use ash::vk::Handle as _;
-        with_rt(|rt| {
-            let Some(sc) = rt.swapchains.get(&swapchain.into_raw()) else {
-                return sys::Result::ERROR_HANDLE_INVALID;
-            };
+        with_entry(swapchain.into_raw(), |rt| &mut rt.swapchains, |sc| {
             if let Some(r) = count_out(cap, count, sc.images.len()) {
                 return r;
             }
@@ -147,10 +144,7 @@ entry_points! {
 
     fn acquire_image(swapchain: sys::Swapchain, _info: *const sys::SwapchainImageAcquireInfo,
         index: *mut u32) {
-        with_rt(|rt| {
-            let Some(sc) = rt.swapchains.get_mut(&swapchain.into_raw()) else {
-                return sys::Result::ERROR_HANDLE_INVALID;
-            };
+        with_entry(swapchain.into_raw(), |rt| &mut rt.swapchains, |sc| {
             if sc.acquired.len() == sc.images.len() {
                 return sys::Result::ERROR_CALL_ORDER_INVALID;
             }
@@ -163,18 +157,16 @@ entry_points! {
     }
 
     fn wait_image(swapchain: sys::Swapchain, _info: *const sys::SwapchainImageWaitInfo) {
-        with_rt(|rt| match rt.swapchains.get(&swapchain.into_raw()) {
-            Some(sc) if !sc.acquired.is_empty() => sys::Result::SUCCESS,
-            Some(_) => sys::Result::ERROR_CALL_ORDER_INVALID,
-            None => sys::Result::ERROR_HANDLE_INVALID,
+        with_entry(swapchain.into_raw(), |rt| &mut rt.swapchains, |sc| {
+            if sc.acquired.is_empty() {
+                return sys::Result::ERROR_CALL_ORDER_INVALID;
+            }
+            sys::Result::SUCCESS
         })
     }
 
     fn release_image(swapchain: sys::Swapchain, _info: *const sys::SwapchainImageReleaseInfo) {
-        with_rt(|rt| {
-            let Some(sc) = rt.swapchains.get_mut(&swapchain.into_raw()) else {
-                return sys::Result::ERROR_HANDLE_INVALID;
-            };
+        with_entry(swapchain.into_raw(), |rt| &mut rt.swapchains, |sc| {
             match sc.acquired.pop_front() {
                 Some(i) => {
                     sc.released = Some(i);
