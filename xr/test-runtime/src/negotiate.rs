@@ -10,7 +10,7 @@ use crate::actions::{
     attach_action_sets, bound_sources, create_action, create_action_set, current_profile,
     destroy_action, destroy_action_set, localized_name, suggest_bindings, sync_actions,
 };
-use crate::ffi::cstr;
+use crate::ffi::{cstr, entry_points};
 use crate::frames::{begin_frame, end_frame, poll_event, wait_frame};
 use crate::haptics::{apply_haptics, stop_haptics};
 use crate::instance::{
@@ -61,10 +61,12 @@ pub unsafe extern "system" fn xrNegotiateLoaderRuntimeInterface(
     sys::Result::SUCCESS
 }
 
+/// The function table: `Type => function` hands out `function` (of type `pfn::Type`) for the
+/// name `xrType`, the one name OpenXR gives a function of that type.
 macro_rules! functions {
-    ($name:expr, $out:expr, { $($xr:literal => $f:path as $ty:ident),* $(,)? }) => {
+    ($name:expr, $out:expr, { $($ty:ident => $f:path),* $(,)? }) => {
         match $name {
-            $($xr => {
+            $(concat!("xr", stringify!($ty)) => {
                 let f: pfn::$ty = $f;
                 *$out = Some(std::mem::transmute::<pfn::$ty, pfn::VoidFunction>(f));
                 sys::Result::SUCCESS
@@ -77,74 +79,74 @@ macro_rules! functions {
     };
 }
 
-pub(crate) unsafe extern "system" fn get_instance_proc_addr(
-    _instance: sys::Instance,
-    name: *const c_char,
-    out: *mut Option<pfn::VoidFunction>,
-) -> sys::Result {
-    if name.is_null() || out.is_null() {
-        return sys::Result::ERROR_VALIDATION_FAILURE;
+entry_points! {
+    fn get_instance_proc_addr(_instance: sys::Instance, name: *const c_char,
+        out: *mut Option<pfn::VoidFunction>) {
+        if name.is_null() || out.is_null() {
+            return sys::Result::ERROR_VALIDATION_FAILURE;
+        }
+        let name = cstr(name);
+        functions!(name.as_str(), out, {
+            GetInstanceProcAddr => get_instance_proc_addr,
+            EnumerateInstanceExtensionProperties => enumerate_extensions,
+            CreateInstance => create_instance,
+            DestroyInstance => destroy_instance,
+            GetInstanceProperties => instance_properties,
+            GetSystem => get_system,
+            GetSystemProperties => system_properties,
+            EnumerateViewConfigurations => view_configurations,
+            GetViewConfigurationProperties => view_configuration_properties,
+            EnumerateViewConfigurationViews => view_configuration_views,
+            EnumerateEnvironmentBlendModes => blend_modes,
+            StringToPath => string_to_path,
+            PathToString => path_to_string,
+            CreateActionSet => create_action_set,
+            DestroyActionSet => destroy_action_set,
+            CreateAction => create_action,
+            DestroyAction => destroy_action,
+            SuggestInteractionProfileBindings => suggest_bindings,
+            AttachSessionActionSets => attach_action_sets,
+            GetCurrentInteractionProfile => current_profile,
+            SyncActions => sync_actions,
+            CreateSession => create_session,
+            DestroySession => destroy_session,
+            BeginSession => begin_session,
+            EndSession => end_session,
+            RequestExitSession => request_exit,
+            EnumerateReferenceSpaces => reference_spaces,
+            CreateReferenceSpace => create_reference_space,
+            CreateActionSpace => create_action_space,
+            DestroySpace => destroy_space,
+            LocateSpace => locate_space,
+            PollEvent => poll_event,
+            WaitFrame => wait_frame,
+            BeginFrame => begin_frame,
+            EndFrame => end_frame,
+            LocateViews => locate_views,
+            EnumerateApiLayerProperties => api_layers,
+            EnumerateSwapchainFormats => swapchain_formats,
+            CreateSwapchain => create_swapchain,
+            DestroySwapchain => destroy_swapchain,
+            EnumerateSwapchainImages => swapchain_images,
+            AcquireSwapchainImage => acquire_image,
+            WaitSwapchainImage => wait_image,
+            ReleaseSwapchainImage => release_image,
+            ApplyHapticFeedback => apply_haptics,
+            StopHapticFeedback => stop_haptics,
+            GetReferenceSpaceBoundsRect => bounds_rect,
+            EnumerateBoundSourcesForAction => bound_sources,
+            GetInputSourceLocalizedName => localized_name,
+            GetVulkanGraphicsRequirements2KHR => vk_requirements,
+            CreateVulkanInstanceKHR => vk_create_instance,
+            GetVulkanGraphicsDevice2KHR => vk_graphics_device,
+            CreateVulkanDeviceKHR => vk_create_device,
+            // The generic ones: one instantiation a name.
+            ResultToString => name_to_string::<sys::Result>,
+            StructureTypeToString => name_to_string::<sys::StructureType>,
+            GetActionStateBoolean => action_state::<sys::ActionStateBoolean>,
+            GetActionStateFloat => action_state::<sys::ActionStateFloat>,
+            GetActionStateVector2f => action_state::<sys::ActionStateVector2f>,
+            GetActionStatePose => action_state::<sys::ActionStatePose>,
+        })
     }
-    let name = cstr(name);
-    functions!(name.as_str(), out, {
-        "xrGetInstanceProcAddr" => get_instance_proc_addr as GetInstanceProcAddr,
-        "xrEnumerateInstanceExtensionProperties" => enumerate_extensions as EnumerateInstanceExtensionProperties,
-        "xrCreateInstance" => create_instance as CreateInstance,
-        "xrDestroyInstance" => destroy_instance as DestroyInstance,
-        "xrGetInstanceProperties" => instance_properties as GetInstanceProperties,
-        "xrResultToString" => name_to_string::<sys::Result> as ResultToString,
-        "xrStructureTypeToString" => name_to_string::<sys::StructureType> as StructureTypeToString,
-        "xrGetSystem" => get_system as GetSystem,
-        "xrGetSystemProperties" => system_properties as GetSystemProperties,
-        "xrEnumerateViewConfigurations" => view_configurations as EnumerateViewConfigurations,
-        "xrGetViewConfigurationProperties" => view_configuration_properties as GetViewConfigurationProperties,
-        "xrEnumerateViewConfigurationViews" => view_configuration_views as EnumerateViewConfigurationViews,
-        "xrEnumerateEnvironmentBlendModes" => blend_modes as EnumerateEnvironmentBlendModes,
-        "xrStringToPath" => string_to_path as StringToPath,
-        "xrPathToString" => path_to_string as PathToString,
-        "xrCreateActionSet" => create_action_set as CreateActionSet,
-        "xrDestroyActionSet" => destroy_action_set as DestroyActionSet,
-        "xrCreateAction" => create_action as CreateAction,
-        "xrDestroyAction" => destroy_action as DestroyAction,
-        "xrSuggestInteractionProfileBindings" => suggest_bindings as SuggestInteractionProfileBindings,
-        "xrAttachSessionActionSets" => attach_action_sets as AttachSessionActionSets,
-        "xrGetCurrentInteractionProfile" => current_profile as GetCurrentInteractionProfile,
-        "xrSyncActions" => sync_actions as SyncActions,
-        "xrGetActionStateBoolean" => action_state::<sys::ActionStateBoolean> as GetActionStateBoolean,
-        "xrGetActionStateFloat" => action_state::<sys::ActionStateFloat> as GetActionStateFloat,
-        "xrGetActionStateVector2f" => action_state::<sys::ActionStateVector2f> as GetActionStateVector2f,
-        "xrGetActionStatePose" => action_state::<sys::ActionStatePose> as GetActionStatePose,
-        "xrCreateSession" => create_session as CreateSession,
-        "xrDestroySession" => destroy_session as DestroySession,
-        "xrBeginSession" => begin_session as BeginSession,
-        "xrEndSession" => end_session as EndSession,
-        "xrRequestExitSession" => request_exit as RequestExitSession,
-        "xrEnumerateReferenceSpaces" => reference_spaces as EnumerateReferenceSpaces,
-        "xrCreateReferenceSpace" => create_reference_space as CreateReferenceSpace,
-        "xrCreateActionSpace" => create_action_space as CreateActionSpace,
-        "xrDestroySpace" => destroy_space as DestroySpace,
-        "xrLocateSpace" => locate_space as LocateSpace,
-        "xrPollEvent" => poll_event as PollEvent,
-        "xrWaitFrame" => wait_frame as WaitFrame,
-        "xrBeginFrame" => begin_frame as BeginFrame,
-        "xrEndFrame" => end_frame as EndFrame,
-        "xrLocateViews" => locate_views as LocateViews,
-        "xrEnumerateApiLayerProperties" => api_layers as EnumerateApiLayerProperties,
-        "xrEnumerateSwapchainFormats" => swapchain_formats as EnumerateSwapchainFormats,
-        "xrCreateSwapchain" => create_swapchain as CreateSwapchain,
-        "xrDestroySwapchain" => destroy_swapchain as DestroySwapchain,
-        "xrEnumerateSwapchainImages" => swapchain_images as EnumerateSwapchainImages,
-        "xrAcquireSwapchainImage" => acquire_image as AcquireSwapchainImage,
-        "xrWaitSwapchainImage" => wait_image as WaitSwapchainImage,
-        "xrReleaseSwapchainImage" => release_image as ReleaseSwapchainImage,
-        "xrApplyHapticFeedback" => apply_haptics as ApplyHapticFeedback,
-        "xrStopHapticFeedback" => stop_haptics as StopHapticFeedback,
-        "xrGetReferenceSpaceBoundsRect" => bounds_rect as GetReferenceSpaceBoundsRect,
-        "xrEnumerateBoundSourcesForAction" => bound_sources as EnumerateBoundSourcesForAction,
-        "xrGetInputSourceLocalizedName" => localized_name as GetInputSourceLocalizedName,
-        "xrGetVulkanGraphicsRequirements2KHR" => vk_requirements as GetVulkanGraphicsRequirements2KHR,
-        "xrCreateVulkanInstanceKHR" => vk_create_instance as CreateVulkanInstanceKHR,
-        "xrGetVulkanGraphicsDevice2KHR" => vk_graphics_device as GetVulkanGraphicsDevice2KHR,
-        "xrCreateVulkanDeviceKHR" => vk_create_device as CreateVulkanDeviceKHR,
-    })
 }
