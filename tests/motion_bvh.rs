@@ -473,7 +473,10 @@ fn writer_reorders_a_breadth_first_skeleton() {
         })
         .collect();
     let bfs = Motion::new(
-        Skeleton { joints },
+        Skeleton {
+            joints,
+            part_overrides: Vec::new(),
+        },
         vec![vec![0.5, 10.0, 30.0, 20.0]],
         m.frame_time(),
         m.unit(),

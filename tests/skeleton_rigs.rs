@@ -479,3 +479,59 @@ fn inspect_takes_a_map_file_and_names_the_line_of_its_errors() {
         run.stderr
     );
 }
+
+/// A map file reaches every command that reads a motion, not only `inspect`: its unit makes
+/// the same rig's sculpture 100 times larger (cm read as m), its part bones decide what a
+/// part sweeps, and its errors name the file and line in `sculpt` too.
+#[test]
+fn sculpt_takes_the_map_file_too() {
+    let dir = TestDir::new();
+    let minimal = rig_path("minimal_16.bvh");
+    let size = |extra: &[&str]| -> f64 {
+        let mut args = vec![
+            "sculpt",
+            minimal.to_str().unwrap(),
+            "--parts",
+            "left-arm",
+            "--no-preview",
+            "--json",
+            "-o",
+            "arm.glb",
+        ];
+        args.extend_from_slice(extra);
+        let run = dir.run(&args);
+        run.assert_success();
+        let v: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+        v["size_m"].as_array().unwrap()[2].as_f64().unwrap()
+    };
+    let plain = size(&[]);
+    let map = dir.join("map.toml");
+    let map_arg = map.to_str().unwrap();
+    std::fs::write(&map, "units = \"m\"\n").unwrap();
+    let in_m = size(&["--map", map_arg]);
+    assert!(
+        (in_m / plain - 100.0).abs() < 0.5,
+        "cm read as m: {plain} m -> {in_m} m"
+    );
+    // The left arm given as the whole arm chain from the collar: a longer reach than the
+    // mapped upper arm, forearm and hand, so a taller sweep.
+    std::fs::write(
+        &map,
+        "[parts]\nleft-upper-arm = [\"LeftCollar\", \"LeftLowerArm\"]\n",
+    )
+    .unwrap();
+    let remapped = size(&["--map", map_arg]);
+    assert!(
+        (remapped - plain).abs() > 1e-3,
+        "the map's bone is swept: {plain} m both times"
+    );
+    std::fs::write(&map, "[parts]\nleft-hand = [\"LeftWrist\", \"Hips\"]\n").unwrap();
+    let run = dir.run(&["sculpt", minimal.to_str().unwrap(), "--map", map_arg]);
+    assert_eq!(run.code, Some(1));
+    assert!(
+        run.stderr
+            .contains("map.toml, line 2: left hand: no joint called 'LeftWrist'"),
+        "{}",
+        run.stderr
+    );
+}

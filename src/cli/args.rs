@@ -68,11 +68,6 @@ pub struct InspectArgs {
     /// The motion to read.
     #[command(flatten)]
     pub input: MotionArgs,
-    /// A map file (TOML) overriding the units, the up axis and the joints of any part:
-    /// `units = "cm"`, `up = "z"`, and under `[parts]` lines like
-    /// `head = ["Neck", "Neck End"]`.
-    #[arg(long, value_name = "FILE")]
-    pub map: Option<PathBuf>,
     /// Print the report as JSON on standard output.
     #[arg(long)]
     pub json: bool,
@@ -451,6 +446,11 @@ pub struct MotionArgs {
     /// which is otherwise left out with a note.
     #[arg(long)]
     pub keep_reference_frame: bool,
+    /// A map file (TOML) overriding the units, the up axis and the joints of any part:
+    /// `units = "cm"`, `up = "z"`, and under `[parts]` lines like
+    /// `head = ["Neck", "Neck End"]` (`mosculp inspect --map` shows the result).
+    #[arg(long, value_name = "FILE")]
+    pub map: Option<PathBuf>,
 }
 
 /// Sculpture style.

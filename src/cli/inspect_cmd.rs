@@ -1,38 +1,27 @@
 //! `mosculp inspect`: how a motion's joints map to body parts and why, its units and up axis
 //! as detected (or given) and why, and its frames, rate and duration; as text or `--json`.
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use serde_json::{json, Value};
 
 use super::args::InspectArgs;
-use super::motion_input::load_motion;
+use super::motion_input::{load_motion, read_map};
 use super::output::outln;
 use mosculp::motion::units::{implied_height, rest_extents};
-use mosculp::motion::{parse_map_file, MapMethod, MapOverrides, Motion, SideSource, SkeletonMap};
+use mosculp::motion::{MapMethod, MapOverrides, Motion, SideSource, SkeletonMap};
 
 /// Runs `mosculp inspect`.
 pub fn run(args: &InspectArgs) -> Result<()> {
-    let mut motion = load_motion(&args.input)?;
-    let overrides = match &args.map {
-        Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("reading --map {}", path.display()))?;
-            parse_map_file(&text, &path.display().to_string(), motion.skeleton())?
-        }
+    // load_motion applies the map file; it is read again here for the lines it names.
+    let motion = load_motion(&args.input)?;
+    let overrides = match &args.input.map {
+        Some(path) => read_map(path, &motion)?,
         None => MapOverrides::default(),
     };
-    if let Some((unit, _)) = overrides.unit {
-        motion = motion.with_unit(unit);
-    }
-    if let Some((up, _)) = overrides.up {
-        motion = motion.with_up(up);
-    }
-    let map = motion
-        .skeleton()
-        .map()
-        .overridden(motion.skeleton(), &overrides.bones);
+    let map = motion.skeleton().map();
     let mut report = report(&motion, &map, args);
     let file = args
+        .input
         .map
         .as_ref()
         .map(|p| p.display().to_string())

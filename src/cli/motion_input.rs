@@ -8,7 +8,8 @@ use anyhow::{bail, Context, Result};
 
 use super::args::MotionArgs;
 use mosculp::motion::{
-    default_motion, read_bvh_with, BvhOptions, FrameSpan, LengthUnit, Motion, UpAxis,
+    default_motion, parse_map_file, read_bvh_with, BvhOptions, FrameSpan, LengthUnit, MapOverrides,
+    Motion, UpAxis,
 };
 use mosculp::units::is_positive_finite;
 
@@ -35,6 +36,10 @@ pub fn load_motion(args: &MotionArgs) -> Result<Motion> {
     for warning in motion.warnings() {
         eprintln!("warning: {warning}");
     }
+    if let Some(path) = &args.map {
+        let overrides = read_map(path, &motion)?;
+        motion = with_map(motion, &overrides)?;
+    }
     if let Some(spec) = &args.frames {
         let span = FrameSpan::parse_frames(spec).with_context(|| format!("--frames {spec}"))?;
         motion = motion
@@ -56,6 +61,30 @@ pub fn load_motion(args: &MotionArgs) -> Result<Motion> {
             .with_context(|| format!("--fps {fps}"))?;
     }
     Ok(motion)
+}
+
+/// The overrides of the map file at `path` for `motion`'s skeleton.
+pub fn read_map(path: &Path, motion: &Motion) -> Result<MapOverrides> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("reading --map {}", path.display()))?;
+    Ok(parse_map_file(
+        &text,
+        &path.display().to_string(),
+        motion.skeleton(),
+    )?)
+}
+
+/// `motion` with a map file's units, up axis and part bones.
+fn with_map(mut motion: Motion, overrides: &MapOverrides) -> Result<Motion> {
+    if let Some((unit, _)) = overrides.unit {
+        motion = motion.with_unit(unit);
+    }
+    if let Some((up, _)) = overrides.up {
+        motion = motion.with_up(up);
+    }
+    let mut skeleton = motion.skeleton().clone();
+    skeleton.part_overrides = overrides.bones.clone();
+    Ok(motion.with_skeleton(skeleton)?)
 }
 
 fn parse_unit(s: &str) -> Result<LengthUnit> {

@@ -143,7 +143,11 @@ fn parse_hierarchy(cur: &mut Cursor<'_>) -> Result<(Skeleton, usize), MotionErro
                     return Err(cur.err(line, format!("unexpected '{rest}' after 'MOTION'")));
                 }
                 let joints = h.joints;
-                return Ok((Skeleton { joints }, cur.line + 1));
+                let skeleton = Skeleton {
+                    joints,
+                    part_overrides: Vec::new(),
+                };
+                return Ok((skeleton, cur.line + 1));
             }
             _ => return Err(cur.err(line, h.unexpected_message(tok))),
         }

@@ -47,6 +47,9 @@ pub struct Joint {
 pub struct Skeleton {
     /// Joints, parents before children; index 0 is the root.
     pub joints: Vec<Joint>,
+    /// Bones given by hand for some parts (a map file, `--map`); they win over the mapping
+    /// found from the structure and the names ([`Skeleton::bones`]). Default: none.
+    pub part_overrides: Vec<Bone>,
 }
 
 /// Which file axis points up. BVH files are usually Y-up; the library is Z-up.

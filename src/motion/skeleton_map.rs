@@ -134,16 +134,23 @@ impl Skeleton {
     /// # Errors
     /// As [`Skeleton::bone`], for the first part that cannot be found.
     pub fn bones(&self, parts: &[BodyPart]) -> Result<Vec<Bone>, MotionError> {
+        let given = |part: BodyPart| self.part_overrides.iter().find(|b| b.part == part).copied();
         match find_human(self) {
             Ok(human) => {
                 let found = StructuredParts::new(self, &human);
-                Ok(parts.iter().map(|&p| found.bone(p)).collect())
+                Ok(parts
+                    .iter()
+                    .map(|&p| given(p).unwrap_or_else(|| found.bone(p)))
+                    .collect())
             }
             Err(reason) => {
                 let finder = Finder::new(self);
                 parts
                     .iter()
-                    .map(|&p| finder.bone(p).map_err(|e| not_human(e, &reason)))
+                    .map(|&p| match given(p) {
+                        Some(bone) => Ok(bone),
+                        None => finder.bone(p).map_err(|e| not_human(e, &reason)),
+                    })
                     .collect()
             }
         }
@@ -169,11 +176,16 @@ impl Skeleton {
                 (bones, MapMethod::Names { not_human: reason })
             }
         };
-        SkeletonMap {
+        let map = SkeletonMap {
             joint_parts: joint_parts(self, &bones),
             bones,
             method,
             overridden: Vec::new(),
+        };
+        if self.part_overrides.is_empty() {
+            map
+        } else {
+            map.overridden(self, &self.part_overrides)
         }
     }
 

@@ -45,6 +45,9 @@ pub(crate) fn metre_motion(
     up: UpAxis,
     source: &str,
 ) -> Result<Motion, MotionError> {
-    let skeleton = Skeleton { joints };
+    let skeleton = Skeleton {
+        joints,
+        part_overrides: Vec::new(),
+    };
     Motion::new(skeleton, frames, frame_time, LengthUnit::Metre, up, source)
 }

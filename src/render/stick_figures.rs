@@ -232,6 +232,7 @@ mod tests {
         };
         let sk = Skeleton {
             joints: vec![joint(None), joint(Some(0)), joint(Some(1)), joint(Some(0))],
+            part_overrides: Vec::new(),
         };
         let pos = vec![
             Point3::new(0.0, 0.0, 1.0),
