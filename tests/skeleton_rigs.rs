@@ -27,6 +27,27 @@ fn rig(name: &str) -> Motion {
 /// The joints at both ends of every part, in [`BodyPart::ALL`] order, for every human rig.
 type Expected = (&'static str, [(&'static str, &'static str); 16]);
 
+/// The bones of the two unnamed rigs written facing back and Z-up: the same joints in the
+/// same order, so the same mapping, found from the rest pose in two different frames.
+const UNNAMED_TURNED: [(&str, &str); 16] = [
+    ("joint14", "joint14 End"),
+    ("joint12", "joint14"),
+    ("joint0", "joint12"),
+    ("joint5", "joint1"),
+    ("joint23", "joint24"),
+    ("joint24", "joint25"),
+    ("joint25", "joint27 End"),
+    ("joint16", "joint17"),
+    ("joint17", "joint18"),
+    ("joint18", "joint20 End"),
+    ("joint5", "joint6"),
+    ("joint6", "joint7"),
+    ("joint7", "joint8 End"),
+    ("joint1", "joint2"),
+    ("joint2", "joint3"),
+    ("joint3", "joint4 End"),
+];
+
 const HUMAN_RIGS: [Expected; 11] = [
     (
         "cmu.bvh",
@@ -217,48 +238,8 @@ const HUMAN_RIGS: [Expected; 11] = [
             ("joint7", "joint8 End"),
         ],
     ),
-    (
-        "unnamed_facing_back.bvh",
-        [
-            ("joint14", "joint14 End"),
-            ("joint12", "joint14"),
-            ("joint0", "joint12"),
-            ("joint5", "joint1"),
-            ("joint23", "joint24"),
-            ("joint24", "joint25"),
-            ("joint25", "joint27 End"),
-            ("joint16", "joint17"),
-            ("joint17", "joint18"),
-            ("joint18", "joint20 End"),
-            ("joint5", "joint6"),
-            ("joint6", "joint7"),
-            ("joint7", "joint8 End"),
-            ("joint1", "joint2"),
-            ("joint2", "joint3"),
-            ("joint3", "joint4 End"),
-        ],
-    ),
-    (
-        "unnamed_z_up.bvh",
-        [
-            ("joint14", "joint14 End"),
-            ("joint12", "joint14"),
-            ("joint0", "joint12"),
-            ("joint5", "joint1"),
-            ("joint23", "joint24"),
-            ("joint24", "joint25"),
-            ("joint25", "joint27 End"),
-            ("joint16", "joint17"),
-            ("joint17", "joint18"),
-            ("joint18", "joint20 End"),
-            ("joint5", "joint6"),
-            ("joint6", "joint7"),
-            ("joint7", "joint8 End"),
-            ("joint1", "joint2"),
-            ("joint2", "joint3"),
-            ("joint3", "joint4 End"),
-        ],
-    ),
+    ("unnamed_facing_back.bvh", UNNAMED_TURNED),
+    ("unnamed_z_up.bvh", UNNAMED_TURNED),
 ];
 
 #[test]
