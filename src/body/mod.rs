@@ -1,9 +1,11 @@
 //! The body surface used to sweep: limbs as round cones from the skeleton, and MoSculp's
-//! surface contours (the skeleton projected onto the back surface of each limb).
+//! surface contours (the skeleton projected onto the back surface of each limb); and the
+//! human body ([`human`]: the MakeHuman mesh, shaped, skinned and fitted to a skeleton).
 //!
-//! Imports `motion` only.
+//! Imports `motion` and `mesh` only.
 
 mod contour;
+pub mod human;
 mod limb_model;
 mod round_cone;
 
