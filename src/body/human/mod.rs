@@ -26,7 +26,7 @@ mod skinning;
 
 pub use asset::{BUNDLED_ASSET, BUNDLED_ASSET_SOURCE};
 pub use error::HumanError;
-pub use fit::{fit_shape, part_lengths, source_part_lengths, ShapeFit};
+pub use fit::{fit_shape, fit_to_motion, part_lengths, source_part_lengths, ShapeFit, FIT_PARTS};
 pub use model::{HumanJoint, HumanModel};
 pub use shape::HumanShape;
 pub use shaped_body::HumanBody;
