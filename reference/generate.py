@@ -23,6 +23,7 @@ Layout of the corpus (paths in a case's JSON are relative to that JSON's folder)
     swept/NAME.json                 swept volume of a moving capsule
     threemf/NAME.3mf + NAME.json    lib3mf-written 3MF files and lib3mf's reading of them
     rust/NAME.{obj,stl,3mf} + .json meshes written by the Rust side (hook: whatever is there)
+    human/NAME.f64 + NAME.json      numpy skinning of the bundled human body (human_lbs.py)
     index.json                      the list of cases and the library versions
 """
 
@@ -39,6 +40,8 @@ from importlib import metadata
 from pathlib import Path
 
 import numpy as np
+
+import human_lbs  # reference/human_lbs.py: numpy skinning of the bundled human body
 
 HERE = Path(__file__).resolve().parent
 DEFAULT_OUT = HERE / "corpus"
@@ -1410,7 +1413,7 @@ def main(argv=None) -> int:
     out = args.out.resolve()
     # the Rust-written inputs live in the committed corpus; keep them, rewrite the rest
     if out.exists():
-        for sub in ("meshes", "stl", "booleans", "grids", "smoothing", "swept", "threemf"):
+        for sub in ("meshes", "stl", "booleans", "grids", "smoothing", "swept", "threemf", "human"):
             shutil.rmtree(out / sub, ignore_errors=True)
         for stale in (out / "rust").glob("*.json") if (out / "rust").is_dir() else []:
             stale.unlink()
@@ -1427,6 +1430,7 @@ def main(argv=None) -> int:
         ("swept", lambda: gen_swept(corpus)),
         ("threemf", lambda: gen_threemf(corpus, meshes)),
         ("rust", lambda: gen_rust_hook(corpus, DEFAULT_OUT)),
+        ("human", lambda: human_lbs.write_cases(out / "human")),
     ]
     t_all = time.perf_counter()
     for label, step in steps:
