@@ -279,20 +279,24 @@ fn read_block(r: &mut ByteReader, h: &Header) -> Result<DeltaBlock, HumanError> 
     let joints = (0..h.joints)
         .map(|_| r.point("joint delta").map(|p| p.coords))
         .collect::<Result<Vec<_>, _>>()?;
-    let mut vertices = Vec::with_capacity(n);
-    for _ in 0..n {
-        let v = u32::from(r.u16("delta vertex")?);
-        if v as usize >= h.vertices || vertices.last().is_some_and(|&last| last >= v) {
-            return Err(r.error(format!("delta vertex {v}: out of range or not increasing")));
-        }
-        vertices.push(v);
+    // Bulk reads: these two arrays are most of the asset.
+    let vertices: Vec<u32> = r
+        .take(2 * n, "delta vertices")?
+        .chunks_exact(2)
+        .map(|c| u32::from(u16::from_le_bytes([c[0], c[1]])))
+        .collect();
+    let increasing = vertices.windows(2).all(|w| w[0] < w[1]);
+    if !increasing || vertices.last().is_some_and(|&v| v as usize >= h.vertices) {
+        return Err(r.error("delta vertices out of range or not increasing"));
     }
-    let deltas = (0..n)
-        .map(|_| {
-            let d = [r.i16("delta")?, r.i16("delta")?, r.i16("delta")?];
-            Ok(Vector3::from(d.map(|c| f64::from(c) * h.delta_unit)))
+    let deltas = r
+        .take(6 * n, "deltas")?
+        .chunks_exact(6)
+        .map(|c| {
+            let d = [0, 2, 4].map(|k| f64::from(i16::from_le_bytes([c[k], c[k + 1]])));
+            Vector3::from(d.map(|x| x * h.delta_unit))
         })
-        .collect::<Result<Vec<_>, HumanError>>()?;
+        .collect();
     Ok(DeltaBlock {
         joints,
         vertices,

@@ -63,11 +63,6 @@ impl<'a> ByteReader<'a> {
         Ok(u16::from_le_bytes(self.array(what)?))
     }
 
-    /// A little-endian i16.
-    pub(super) fn i16(&mut self, what: &str) -> Result<i16, HumanError> {
-        Ok(i16::from_le_bytes(self.array(what)?))
-    }
-
     /// A little-endian u32 as a count or index.
     pub(super) fn u32(&mut self, what: &str) -> Result<usize, HumanError> {
         Ok(u32::from_le_bytes(self.array(what)?) as usize)

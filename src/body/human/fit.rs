@@ -24,7 +24,7 @@ const OUTSIDE: f64 = 1.0;
 const PRIOR: f64 = 1e-8;
 /// Simplex steps of the first run and of the restarts, in parameter units.
 const STEPS: [f64; 3] = [0.15, 0.04, 0.01];
-const MAX_ITERS: u64 = 1000;
+const MAX_ITERS: u64 = 400;
 /// Nelder-Mead stops when the simplex's costs spread less than this (m²).
 const SD_TOLERANCE: f64 = 1e-15;
 
