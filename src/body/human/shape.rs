@@ -15,7 +15,8 @@ pub struct HumanShape {
     pub muscle: f64,
     /// Body mass: 0 thinnest, 0.5 average, 1 heaviest.
     pub weight: f64,
-    /// 0 shortest, 0.5 average, 1 tallest (about 1.5 m to 2.1 m for an average male).
+    /// 0 shortest, 0.5 average, 1 tallest: sole to skin top 1.36 / 1.73 / 2.45 m for a male
+    /// of average muscle and weight, 1.22 / 1.59 / 2.31 m for a female (MakeHuman's range).
     pub height: f64,
     /// 0 uncommon, 0.5 neutral, 1 ideal (classical) proportions.
     pub proportions: f64,

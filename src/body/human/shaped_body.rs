@@ -1,5 +1,6 @@
 //! [`HumanBody`]: the model at one shape, in its rest pose (the rig's A-pose): skin vertices
-//! and joints in metres, +Z up, facing -Y.
+//! and joints in metres, +Z up, facing -Y, the origin near the pelvis (MakeHuman's; the soles
+//! are at about z = -0.82 m whatever the shape).
 
 use nalgebra::Point3;
 
