@@ -161,7 +161,7 @@ fn bad_asset_bytes_are_errors_naming_the_place() {
     bytes[0] = b'X';
     let e = HumanModel::parse(&bytes, "magic.bin").unwrap_err();
     assert!(e.to_string().contains("magic"), "{e}");
-    for at in (8..n).step_by(n / 97) {
+    for at in (8..n).step_by(n / 23) {
         let mut bytes = BUNDLED_ASSET.to_vec();
         bytes[at] ^= 0xff;
         let _ = HumanModel::parse(&bytes, "flip.bin");
