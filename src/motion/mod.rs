@@ -1,5 +1,5 @@
 //! Skeletons and motions: BVH reading and writing, forward kinematics, canonical body parts,
-//! frame ranges, resampling and length units.
+//! frame ranges, resampling, retargeting onto another skeleton and length units.
 //!
 //! A [`Motion`] keeps the channel values exactly as the file had them (file units, file axes)
 //! and converts at the edge: [`Motion::joint_transforms`] and [`Motion::joint_positions`] give
@@ -111,6 +111,15 @@ mod part_aliases;
 mod part_list;
 mod reference_frame;
 mod resample;
+mod retarget;
+mod retarget_channels;
+mod retarget_error;
+mod retarget_feet;
+mod retarget_geometry;
+mod retarget_plan;
+mod retarget_pose;
+mod retarget_report;
+mod retarget_rig;
 pub mod rotation;
 mod skeleton_map;
 mod skeleton_structure;
@@ -130,6 +139,11 @@ pub use kinematics::FkPlan;
 pub use map_file::{parse_map_file, MapFileError, MapOverrides};
 pub use part_list::{parse_parts, part_words};
 pub use reference_frame::{ReferenceCheck, JUMP_FACTOR};
+pub use retarget::{retarget, RetargetOptions, Retargeted};
+pub use retarget_error::RetargetError;
+pub use retarget_plan::{MatchedChains, PartMatch};
+pub use retarget_report::{FrameError, RetargetReport};
+pub use retarget_rig::TargetRig;
 pub use skeleton_map::{MapMethod, SkeletonMap};
 pub use skeleton_structure::SideSource;
 
