@@ -60,6 +60,11 @@ pub enum Command {
     /// With no MOTION, inspects the bundled default motion.
     #[command(after_help = EXIT_CODES)]
     Inspect(InspectArgs),
+    /// Retarget a motion onto another skeleton: every mapped bone of the rig (`--onto`, a BVH
+    /// file) follows the motion's world bone directions, the root is scaled by the leg-length
+    /// ratio and the feet stay on the ground; written as BVH, with the joint-position error.
+    #[command(after_help = EXIT_CODES)]
+    Retarget(RetargetArgs),
 }
 
 /// Arguments of `mosculp inspect`.
@@ -68,6 +73,26 @@ pub struct InspectArgs {
     /// The motion to read.
     #[command(flatten)]
     pub input: MotionArgs,
+    /// Print the report as JSON on standard output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Arguments of `mosculp retarget`.
+#[derive(Debug, Args)]
+pub struct RetargetArgs {
+    /// The motion to retarget.
+    #[command(flatten)]
+    pub input: MotionArgs,
+    /// The BVH file whose skeleton plays the motion (its own motion is not used).
+    #[arg(long, value_name = "RIG.bvh")]
+    pub onto: PathBuf,
+    /// Output BVH file. Default: MOTION's name with `_retargeted.bvh`, in the current folder.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// Do not move the root to keep the feet on the ground where the source's are.
+    #[arg(long)]
+    pub no_foot_correction: bool,
     /// Print the report as JSON on standard output.
     #[arg(long)]
     pub json: bool,

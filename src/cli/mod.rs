@@ -11,6 +11,7 @@ mod print_cmd;
 mod progress;
 #[cfg(feature = "render")]
 mod render_cmd;
+mod retarget_cmd;
 mod sculpt_cmd;
 mod volumes_cmd;
 
@@ -58,6 +59,7 @@ fn run(cli: &Cli) -> anyhow::Result<ExitCode> {
         Command::Profiles(args) => print_cmd::run_profiles(args)?,
         Command::Volumes(args) => volumes_cmd::run(args)?,
         Command::Inspect(args) => inspect_cmd::run(args)?,
+        Command::Retarget(args) => retarget_cmd::run(args)?,
         #[cfg(feature = "render")]
         Command::Render(args) => render_cmd::run(args)?,
         #[cfg(not(feature = "render"))]

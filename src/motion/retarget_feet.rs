@@ -3,7 +3,8 @@
 //! (scaled) while they touch it.
 //!
 //! A foot's height is that of its lowest joint (ankle, toes, toe tip); the source's floor is
-//! the lowest foot height of the clip, the target's the same scaled by the leg-length ratio.
+//! the 5 % quantile of the frames' lowest foot heights (the lowest of all is often a toe dipping
+//! through the floor), the target's the same scaled by the leg-length ratio.
 //! A foot is in contact when it is less than `contact_height` over the floor and its joints'
 //! mean moves slower than `contact_speed`. At a frame with contacts the root moves up or down
 //! by the mean, over the feet in contact, of (wanted height - target height); between
@@ -38,6 +39,10 @@ pub(super) struct FootCorrection {
     pub floor: f64,
 }
 
+/// The quantile of the frames' lowest foot heights taken for the floor: low, but above the
+/// few frames where a toe dips through the floor.
+const FLOOR_QUANTILE: f64 = 0.05;
+
 /// Height of the lowest of `joints`.
 fn lowest(pos: &JointPositions, joints: &[usize]) -> f64 {
     joints
@@ -60,11 +65,9 @@ pub(super) fn foot_correction(
         .iter()
         .map(|pos| [lowest(pos, &feet.0[0]), lowest(pos, &feet.0[1])])
         .collect();
-    let floor = heights
-        .iter()
-        .flatten()
-        .copied()
-        .fold(f64::INFINITY, f64::min);
+    let mut lows: Vec<f64> = heights.iter().map(|h| h[0].min(h[1])).collect();
+    lows.sort_by(f64::total_cmp);
+    let floor = lows[((n - 1) as f64 * FLOOR_QUANTILE) as usize];
     let mean = |pos: &JointPositions, joints: &[usize]| {
         let sum = joints
             .iter()
@@ -164,7 +167,7 @@ mod tests {
             })
             .collect();
         let c = foot_correction(&frames, &target, (&feet, &feet), 1.0, rule);
-        assert_eq!(c.floor, 0.0);
+        assert!(c.floor.abs() < 1e-12);
         assert!(c.contacts.iter().all(|k| k[0]));
         assert!(c.contacts.iter().all(|k| !k[1]));
         for lift in c.lift {

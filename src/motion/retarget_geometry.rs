@@ -1,7 +1,7 @@
 //! Small rotation helpers of retargeting: orthonormal frames from a direction and a reference
 //! axis, the shortest rotation between two directions and the file-to-world axis matrix.
 
-use nalgebra::{Matrix3, Rotation3, Vector3};
+use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 
 use super::UpAxis;
 
@@ -16,21 +16,26 @@ pub(super) fn frame(d: &Vector3<f64>, r: &Vector3<f64>) -> Option<Matrix3<f64>> 
 /// The shortest rotation taking the direction of `a` to that of `b` (a half turn about an axis
 /// perpendicular to `a` when they are opposite; the identity when either is zero).
 pub(super) fn rotation_between(a: &Vector3<f64>, b: &Vector3<f64>) -> Matrix3<f64> {
-    if a.norm() < 1e-300 || b.norm() < 1e-300 {
+    let (Some(a), Some(b)) = (a.try_normalize(1e-300), b.try_normalize(1e-300)) else {
+        return Matrix3::identity();
+    };
+    let axis = a.cross(&b);
+    let (sin, cos) = (axis.norm(), a.dot(&b));
+    if sin > 1e-15 {
+        // atan2 keeps the angle exact near 0 and 180 degrees (acos of a rounded dot is not)
+        let axis = Unit::new_unchecked(axis / sin);
+        return Rotation3::from_axis_angle(&axis, sin.atan2(cos)).into_inner();
+    }
+    if cos > 0.0 {
         return Matrix3::identity();
     }
-    match Rotation3::rotation_between(a, b) {
-        Some(r) => r.into_inner(),
-        None => {
-            let side = if a.x.abs() < 0.9 {
-                Vector3::x()
-            } else {
-                Vector3::y()
-            };
-            let axis = nalgebra::Unit::new_normalize(a.cross(&side));
-            Rotation3::from_axis_angle(&axis, std::f64::consts::PI).into_inner()
-        }
-    }
+    let side = if a.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
+    let axis = Unit::new_normalize(a.cross(&side));
+    Rotation3::from_axis_angle(&axis, std::f64::consts::PI).into_inner()
 }
 
 /// The matrix `C` that maps file axes to world axes (+Z up) for files whose up axis is `up`:
@@ -65,6 +70,10 @@ mod tests {
         assert!((r * a.normalize() - b.normalize()).norm() < 1e-12);
         let r = rotation_between(&a, &(-a));
         assert!((r * a + a).norm() < 1e-12);
+        // nearly parallel: no NaN from a rounded cosine
+        let c = Vector3::new(0.1, 0.2, 0.3);
+        let r = rotation_between(&c, &(c * 3.0 + Vector3::new(1e-17, 0.0, 0.0)));
+        assert!(r.iter().all(|v| v.is_finite()));
     }
 
     #[test]

@@ -2,13 +2,15 @@
 //!
 //! - **Parts.** For every part found in both skeletons as a chain (start above end), the
 //!   target's chain joints follow the source's. Chains of the same joint count are matched
-//!   joint by joint (each bone follows its counterpart, then the whole chain is swung so the
-//!   part's start-to-end direction is the source's exactly); chains of different counts
+//!   joint by joint (each bone follows its counterpart, a bone of no length turns as its
+//!   source joint; then the whole chain is swung so the part's start-to-end direction is the
+//!   source's exactly); chains of different counts
 //!   (extra spine joints, split or twist bones on the chain) move as one rigid bone whose
 //!   start-to-end direction follows the source part's: the rotation is spread evenly, every
 //!   extra joint carrying the part's rotation with no bend of its own.
 //! - **Pelvis.** The joint where the two legs fork (the hips, or the pelvis under a floor
-//!   root) turns as the source's fork does, after the rest alignment.
+//!   root) turns as the source's fork does, after the rest alignment of the hip lines; a
+//!   target root that nothing else drives (a floor root) turns as the source's root.
 //! - **Links.** A clavicle or hip joint between the body and a limb's root follows the
 //!   source's link to that limb root (the clavicle, or the spine joint the arm hangs from).
 //! - Every other target joint keeps its rest orientation relative to its parent.
@@ -188,22 +190,27 @@ impl Plan {
         let sc = src.chain(&sb).ok_or_else(|| point(src))?;
         let tc = tgt.chain(&tb).ok_or_else(|| point(tgt))?;
         let (m_s, m_t) = (sc.len() - 1, tc.len() - 1);
-        let mut by_joint = Vec::new();
-        if m_s == m_t {
-            for i in 0..m_t {
-                match segment(src, tgt, (sc[i], sc[i + 1]), (tc[i], tc[i + 1]), axis) {
-                    Some(s) => by_joint.push(s),
-                    None => break,
-                }
-            }
-        }
-        let joint_by_joint = by_joint.len() == m_t;
+        let whole = segment(src, tgt, (sc[0], sc[m_s]), (tc[0], tc[m_t]), axis);
+        let joint_by_joint = m_s == m_t;
         let free = tc[..m_t]
             .iter()
             .all(|&j| matches!(self.drivers[j], Driver::Rest));
         if joint_by_joint {
-            for (k, s) in by_joint.into_iter().enumerate() {
-                self.drive(tc[k], s);
+            // a bone of no length (or along the axis) turns as its source joint, aligned
+            // like the whole part
+            let align = whole.as_ref().map_or(Matrix3::identity(), |s| s.align);
+            for i in 0..m_t {
+                let driver = match segment(src, tgt, (sc[i], sc[i + 1]), (tc[i], tc[i + 1]), axis) {
+                    Some(s) => {
+                        self.segments.push(s);
+                        Driver::Segment(self.segments.len() - 1)
+                    }
+                    None => Driver::Aligned {
+                        source: sc[i],
+                        align,
+                    },
+                };
+                self.drive(tc[i], driver);
             }
             if m_t > 1 && free {
                 self.fixes.push(ChainFix {
@@ -213,13 +220,10 @@ impl Plan {
             }
         } else {
             let why = || "its start and end meet or line up with the body's axis".to_string();
-            let s = segment(src, tgt, (sc[0], sc[m_s]), (tc[0], tc[m_t]), axis).ok_or_else(why)?;
-            let index = self.segments.len();
-            self.segments.push(s);
+            self.segments.push(whole.ok_or_else(why)?);
+            let index = self.segments.len() - 1;
             for &j in &tc[..m_t] {
-                if matches!(self.drivers[j], Driver::Rest) {
-                    self.drivers[j] = Driver::Segment(index);
-                }
+                self.drive(j, Driver::Segment(index));
             }
         }
         for pair in [(tb.start, sb.start), (tb.end, sb.end)] {
@@ -238,27 +242,24 @@ impl Plan {
         })
     }
 
-    /// Drives target joint `j` by `segment` unless something drives it already.
-    fn drive(&mut self, j: usize, segment: Segment) {
+    /// Drives target joint `j` by `driver` unless something drives it already.
+    fn drive(&mut self, j: usize, driver: Driver) {
         if matches!(self.drivers[j], Driver::Rest) {
-            self.drivers[j] = Driver::Segment(self.segments.len());
-            self.segments.push(segment);
+            self.drivers[j] = driver;
         }
     }
 
     /// Drives the target's legs fork by the source's, aligned by the hip lines.
     fn pelvis(&mut self, src: &RigView, tgt: &RigView) {
-        let fork = tgt.hips_fork();
-        if !matches!(self.drivers[fork], Driver::Rest) {
-            return;
-        }
         let hip_line = |rig: &RigView| rig.rest[rig.hips[1]] - rig.rest[rig.hips[0]];
         let up = Vector3::z();
         if let (Some(fs), Some(ft)) = (frame(&hip_line(src), &up), frame(&hip_line(tgt), &up)) {
-            self.drivers[fork] = Driver::Aligned {
-                source: src.hips_fork(),
-                align: fs * ft.transpose(),
-            };
+            let align = fs * ft.transpose();
+            for (t, s) in [(tgt.hips_fork(), src.hips_fork()), (0, 0)] {
+                if matches!(self.drivers[t], Driver::Rest) {
+                    self.drivers[t] = Driver::Aligned { source: s, align };
+                }
+            }
         }
         for k in 0..2 {
             if !self.mapped.iter().any(|&(t, _)| t == tgt.hips[k]) {
@@ -281,7 +282,8 @@ impl Plan {
             return;
         }
         if let Some(s) = segment(src, tgt, (cs, sb.start), (ct, tb.start), RefAxis::Forward) {
-            self.drive(ct, s);
+            self.segments.push(s);
+            self.drive(ct, Driver::Segment(self.segments.len() - 1));
         }
     }
 }
