@@ -86,14 +86,13 @@ fn identity_gives_the_same_world_joint_positions() {
             assert_eq!(t, s);
             for (f, (fa, fb)) in a.iter().zip(&b).enumerate() {
                 let d = (fa[*s] - fb[*t]).norm();
-                if d > 1e-9 {
-                    eprintln!("{} frame {f}: {d}", walk.skeleton().joints[*t].name);
-                }
+                assert!(
+                    d < 1e-9,
+                    "{} frame {f}: {d} m",
+                    walk.skeleton().joints[*t].name
+                );
                 worst = worst.max(d);
             }
-        }
-        for m in &out.report.parts {
-            eprintln!("{m:?}");
         }
         assert!(worst < 1e-9, "{worst}");
     }
@@ -211,23 +210,16 @@ fn t_pose_and_a_pose_sources_and_targets_give_the_same_result() {
         assert!(same < 1e-9, "the A-pose source moves alike: {same}");
         for target in &targets {
             let from_t = onto(t_source, target);
-            let from_a = onto(&a_source, target);
-            let gap = max_gap(&from_t.motion, &from_a.motion, 1.0);
-            assert!(
-                gap < 1e-6,
-                "{} onto {}: {gap} m",
-                t_source.source(),
-                target.source()
-            );
             let a_target = a_pose(target, Vector3::z(), 40.0);
-            let onto_a = onto(t_source, &a_target);
-            let gap = max_gap(&from_t.motion, &onto_a.motion, 1.0);
-            assert!(
-                gap < 1e-6,
-                "{} onto A-pose {}: {gap} m",
-                t_source.source(),
-                target.source()
-            );
+            let others = [
+                ("", onto(&a_source, target)),
+                ("A-pose ", onto(t_source, &a_target)),
+            ];
+            for (what, other) in others {
+                let gap = max_gap(&from_t.motion, &other.motion, 1.0);
+                let pair = format!("{} onto {what}{}", t_source.source(), target.source());
+                assert!(gap < 1e-6, "{pair}: {gap} m");
+            }
         }
     }
 }
@@ -344,28 +336,6 @@ fn full_cmu_clips_onto_mixamo_and_minimal_rigs_report() {
             for line in r.summary() {
                 println!("    {line}");
             }
-            let pos = source.all_joint_positions();
-            let mut h: Vec<f64> = pos
-                .iter()
-                .map(|p| foot_height(&source, p, BodyPart::LeftFoot))
-                .collect();
-            h.sort_by(f64::total_cmp);
-            let q = |x: f64| h[((h.len() - 1) as f64 * x) as usize];
-            println!("    floor {:.4}; left foot height quantiles 0 {:.4} .01 {:.4} .05 {:.4} .25 {:.4} .5 {:.4}", r.floor_m, q(0.0), q(0.01), q(0.05), q(0.25), q(0.5));
-            let dt = source.frame_period();
-            let mut v: Vec<f64> = pos
-                .windows(3)
-                .map(|w| (w[2][4] - w[0][4]).norm() / (2.0 * dt))
-                .collect();
-            v.sort_by(f64::total_cmp);
-            let q = |x: f64| v[((v.len() - 1) as f64 * x) as usize];
-            println!(
-                "    joint 4 ({}) speed quantiles .05 {:.3} .25 {:.3} .5 {:.3}",
-                source.skeleton().joints[4].name,
-                q(0.05),
-                q(0.25),
-                q(0.5)
-            );
             assert_eq!(out.motion.frame_count(), source.frame_count());
             assert!(r.mean_error_m.is_finite() && r.worst_error_m < 1.0);
         }
@@ -377,16 +347,14 @@ fn the_retarget_command_writes_bvh_and_reports_and_refuses_a_quadruped() {
     let dir = TestDir::new();
     let rigs = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/rigs");
     let (src, onto_rig) = (rigs.join("cmu.bvh"), rigs.join("minimal_16.bvh"));
+    let command = |onto: &std::path::Path, out: &std::path::Path| {
+        let words = ["retarget", src.to_str().unwrap(), "--onto"];
+        let mut args: Vec<&str> = words.to_vec();
+        args.extend([onto.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+        dir.run(&args)
+    };
     let out = dir.join("walk.bvh");
-    let args = [
-        "retarget",
-        src.to_str().unwrap(),
-        "--onto",
-        onto_rig.to_str().unwrap(),
-        "-o",
-        out.to_str().unwrap(),
-    ];
-    let run = dir.run(&args);
+    let run = command(&onto_rig, &out);
     run.assert_success();
     assert!(
         run.stdout.contains("joint-position error"),
@@ -395,19 +363,9 @@ fn the_retarget_command_writes_bvh_and_reports_and_refuses_a_quadruped() {
     );
     let back = read_bvh(&out).unwrap();
     assert_eq!(back.frame_count(), 48);
-    assert_eq!(
-        back.skeleton().joints.len(),
-        rig("minimal_16.bvh").skeleton().joints.len()
-    );
-    let quadruped = rigs.join("quadruped.bvh");
-    let bad = dir.run(&[
-        "retarget",
-        src.to_str().unwrap(),
-        "--onto",
-        quadruped.to_str().unwrap(),
-        "-o",
-        dir.join("no.bvh").to_str().unwrap(),
-    ]);
+    let joints = rig("minimal_16.bvh").skeleton().joints.len();
+    assert_eq!(back.skeleton().joints.len(), joints);
+    let bad = command(&rigs.join("quadruped.bvh"), &dir.join("no.bvh"));
     assert_eq!(bad.code, Some(1), "{}", bad.stderr);
     assert!(bad.stderr.contains("quadruped.bvh"), "{}", bad.stderr);
     assert!(!dir.join("no.bvh").exists());

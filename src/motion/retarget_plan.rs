@@ -103,25 +103,6 @@ pub(super) struct Plan {
     pub mapped: Vec<(usize, usize)>,
 }
 
-/// The parts whose chains drive target joints, the body's core first.
-const CHAIN_PARTS: [BodyPart; 15] = [
-    BodyPart::Torso,
-    BodyPart::Neck,
-    BodyPart::Head,
-    BodyPart::LeftUpperArm,
-    BodyPart::LeftForearm,
-    BodyPart::LeftHand,
-    BodyPart::RightUpperArm,
-    BodyPart::RightForearm,
-    BodyPart::RightHand,
-    BodyPart::LeftThigh,
-    BodyPart::LeftShin,
-    BodyPart::LeftFoot,
-    BodyPart::RightThigh,
-    BodyPart::RightShin,
-    BodyPart::RightFoot,
-];
-
 /// The limb roots whose parent joint may be a link (clavicle, hip joint).
 const LIMBS: [BodyPart; 4] = [
     BodyPart::LeftUpperArm,
@@ -156,12 +137,11 @@ impl Plan {
             parts: Vec::new(),
             mapped: Vec::new(),
         };
-        for part in CHAIN_PARTS {
+        // the pelvis is no chain (its ends are the two hips): it is driven below
+        for part in BodyPart::ALL.into_iter().filter(|&p| p != BodyPart::Pelvis) {
             let matched = plan.part(src, tgt, part);
             plan.parts.push(PartMatch { part, matched });
         }
-        plan.parts
-            .sort_by_key(|m| BodyPart::ALL.iter().position(|&p| p == m.part));
         plan.pelvis(src, tgt);
         for limb in LIMBS {
             plan.link(src, tgt, limb);
