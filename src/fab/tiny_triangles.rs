@@ -4,8 +4,9 @@
 //! onto the other, the two triangles on that edge disappear, and the rest of the fan follows.
 //! An edge is collapsed only when it is shorter than a length limit (so the surface moves by
 //! less than that) and when the two ends share exactly the two neighbours opposite the edge
-//! (the link condition), so a closed, oriented, edge-manifold mesh stays one. Lengths are in
-//! the mesh's units (mm for a print job).
+//! (the link condition), so a closed, oriented, edge-manifold mesh stays one; and only when
+//! no triangle that stays turns over (the end that moves is chosen for that), so that no two
+//! triangles come to cross. Lengths are in the mesh's units (mm for a print job).
 
 use crate::mesh::Mesh;
 use rayon::prelude::*;
@@ -91,6 +92,34 @@ fn flip_caps(mesh: &mut Mesh, min_area: f64, max_edge: f64) -> usize {
     flipped
 }
 
+/// Whether moving vertex `u` onto `v` turns a triangle of `fan` (the live triangles of `u`)
+/// over: one that keeps at least `min_area` and whose normal then points against its normal
+/// before, or, where it was tiny before (its normal is noise), against the mean normal of
+/// the fan. A turned-over triangle folds onto its neighbours and crosses them (seen: a
+/// sphere and a thin capsule joined by a strut, for the Form 3, where a second collapse
+/// turned over a 7e-6 mm^2 sliver that the first had left). The two triangles on the edge
+/// (those with `v` too) disappear and are not asked.
+fn folds(mesh: &Mesh, fan: &[u32], u: u32, v: u32, min_area: f64) -> bool {
+    let mean: nalgebra::Vector3<f64> = fan
+        .iter()
+        .map(|&s| normal(mesh, &mesh.triangles[s as usize]))
+        .sum();
+    fan.iter().any(|&s| {
+        let before = mesh.triangles[s as usize];
+        if before.contains(&v) {
+            return false;
+        }
+        let after = before.map(|w| if w == u { v } else { w });
+        let (n_before, n_after) = (normal(mesh, &before), normal(mesh, &after));
+        let reference = if 0.5 * n_before.norm() >= min_area {
+            n_before
+        } else {
+            mean
+        };
+        0.5 * n_after.norm() >= min_area && n_after.dot(&reference) <= 0.0
+    })
+}
+
 /// Collapses the shortest edge of the triangles of `mesh` with less area than `min_area`, or
 /// with an edge under `min_edge` (<= `max_edge`), where that edge is under `max_edge`; flips
 /// away the tiny ones whose edges are all longer (caps, see [`flip_caps`]);
@@ -173,6 +202,15 @@ pub(crate) fn collapse_tiny_triangles(
         if shared != 2 {
             continue;
         }
+        // u moves onto v, or v onto u where that would turn a triangle over (the link
+        // condition is the same both ways); neither when both would.
+        let (u, v, fu) = if !folds(mesh, &fu, u, v, min_area) {
+            (u, v, fu)
+        } else if !folds(mesh, &fv, v, u, min_area) {
+            (v, u, fv)
+        } else {
+            continue;
+        };
         for &s in &on_edge {
             removed[s as usize] = true;
             count += 1;
