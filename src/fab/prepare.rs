@@ -124,6 +124,9 @@ pub fn prepare_with(
     let life = unite(scene, &mut notes, &mut clock)?;
     // 2. Orient; 3. scale.
     let (mut solid, k) = orient_and_scale(&life, profile, options, &mut notes)?;
+    // The engine holds a whole copy of the solid per step: each is dropped as soon as the
+    // next is made (the life-size union here, the solid before placement below).
+    drop(life);
     clock.lap("orient_scale");
     // 4. Thicken thin walls.
     let (wall_before, measured) = if options.thicken_walls {
@@ -138,12 +141,13 @@ pub fn prepare_with(
     let added = connect_floating(&mut solid, profile, options, strut_d, &mut notes)?;
     clock.lap("connect");
     // 6. Place on the tray.
-    let placed = place_on_tray(&solid, profile, &mut notes)?;
+    let before = bounds(&solid);
+    let placed = place_on_tray(solid, profile, &mut notes)?;
     clock.lap("place");
     // The walls are measured during the check (its step time includes them).
     let mesh = &placed.mesh;
     let mut report = check_with_wall(mesh, profile, || {
-        walls_on_tray(measured, &solid, &placed, &added, strut_d, profile)
+        walls_on_tray(measured, before, &placed, &added, strut_d, profile)
     });
     clock.lap("check");
     report.wall_before = wall_before;
@@ -403,8 +407,8 @@ fn connect_floating(
 
 /// The solid placed on the tray (step 6).
 struct Placed {
-    /// The engine's solid, placed.
-    solid: Manifold,
+    /// The bounds (mm) of the engine's solid, placed.
+    bounds: Option<Aabb>,
     /// Its mesh as the engine gives it.
     engine_mesh: Mesh,
     /// The mesh to print: cavities and slivers dropped, tiny triangles collapsed.
@@ -415,13 +419,17 @@ struct Placed {
 /// slivers (under 5% of a cube of the printer's minimum feature) and collapses the tiny
 /// triangles the booleans leave (they would become zero-area facets in a float STL).
 fn place_on_tray(
-    solid: &Manifold,
+    solid: Manifold,
     profile: &Profile,
     notes: &mut Vec<String>,
 ) -> Result<Placed, PrepareError> {
-    let (placed, _) = place(solid, &Matrix3::identity(), &profile.tray());
+    let (placed, _) = place(&solid, &Matrix3::identity(), &profile.tray());
+    drop(solid);
     engine_ok(&placed, "placement")?;
     let engine_mesh = to_mesh(&placed);
+    // Only the mesh and the bounds are needed from here on.
+    let placed_bounds = bounds(&placed);
+    drop(placed);
     debug_assert_solid(&engine_mesh, "placement");
     let (mut mesh, cavities, slivers) =
         drop_cavities_and_slivers(engine_mesh.clone(), 0.05 * profile.min_feature_mm.powi(3));
@@ -450,26 +458,26 @@ fn place_on_tray(
         ));
     }
     Ok(Placed {
-        solid: placed,
+        bounds: placed_bounds,
         engine_mesh,
         mesh,
     })
 }
 
 /// The wall thickness of the placed mesh. The walls `measured` before (or after thickening)
-/// on `before` still hold, moved with the solid, except near what struts, a base (`added`)
+/// on the solid whose bounds (mm) were `before` still hold, moved with the solid, except near what struts, a base (`added`)
 /// or the clean-up changed (struts and bases only add material, like thickening: see
 /// `walls_after_change`); without earlier samples every wall is measured.
 fn walls_on_tray(
     measured: Option<Walls>,
-    before: &Manifold,
+    before: Option<Aabb>,
     placed: &Placed,
     added: &[Aabb],
     strut_d: f64,
     profile: &Profile,
 ) -> WallThickness {
     let mesh = &placed.mesh;
-    let walls_after = match (measured, bounds(before), bounds(&placed.solid)) {
+    let walls_after = match (measured, before, placed.bounds) {
         (Some(w), Some(a), Some(b)) => {
             let shift = b.min - a.min;
             let mut changed = changed_triangles(&placed.engine_mesh, mesh);

@@ -72,20 +72,17 @@ pub fn self_intersections(mesh: &Mesh) -> SelfIntersections {
 /// [`self_intersections`] with the triangles searched in `groups` slabs.
 fn self_intersections_in(mesh: &Mesh, groups: usize) -> SelfIntersections {
     let p = &mesh.positions;
-    let tris: Vec<[Point3<f64>; 3]> = mesh
-        .triangles
-        .iter()
-        .map(|t| t.map(|i| p[i as usize]))
-        .collect();
-    if tris.len() < 2 {
+    // Corners are looked up per test rather than copied out (72 bytes a triangle).
+    let tri = |t: usize| mesh.triangles[t].map(|i| p[i as usize]);
+    let n = mesh.triangles.len();
+    if n < 2 {
         return SelfIntersections {
             pairs: 0,
             examples: vec![],
         };
     }
-    let boxes: Vec<Aabb> = tris
-        .iter()
-        .map(|t| Aabb::from_points(t.iter().copied()))
+    let boxes: Vec<Aabb> = (0..n)
+        .map(|t| Aabb::from_points(tri(t).iter().copied()))
         .collect();
     let lo = boxes
         .iter()
@@ -95,7 +92,7 @@ fn self_intersections_in(mesh: &Mesh, groups: usize) -> SelfIntersections {
         .fold(Point3::from([f64::NEG_INFINITY; 3]), |m, b| m.sup(&b.maxs));
     let tol = 1e-9 * (hi - lo).norm();
     // One tree per slab of triangles, built in parallel (see `spatial_groups`).
-    let all: Vec<u32> = (0..tris.len() as u32).collect();
+    let all: Vec<u32> = (0..n as u32).collect();
     let trees: Vec<(Bvh, Vec<u32>)> = spatial_groups(mesh, &all, groups)
         .into_par_iter()
         .map(|group| {
@@ -103,10 +100,11 @@ fn self_intersections_in(mesh: &Mesh, groups: usize) -> SelfIntersections {
             (Bvh::from_leaves(BvhBuildStrategy::Binned, &leaves), group)
         })
         .collect();
-    let mut pairs: Vec<[u32; 2]> = (0..tris.len())
+    let mut pairs: Vec<[u32; 2]> = (0..n)
         .into_par_iter()
         .flat_map_iter(|i| {
             let ti = mesh.triangles[i];
+            let corners = tri(i);
             let query = &boxes[i];
             trees
                 .iter()
@@ -119,7 +117,7 @@ fn self_intersections_in(mesh: &Mesh, groups: usize) -> SelfIntersections {
                     let tj = mesh.triangles[j as usize];
                     !ti.iter().any(|v| tj.contains(v))
                 })
-                .filter(|&j| triangles_cross(&tris[i], &tris[j as usize], tol))
+                .filter(move |&j| triangles_cross(&corners, &tri(j as usize), tol))
                 .map(move |j| [i as u32, j])
                 .collect::<Vec<_>>()
         })
