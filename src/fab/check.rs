@@ -122,25 +122,20 @@ pub fn check_mesh_mm(mesh_mm: &Mesh, profile: &Profile) -> PrintReport {
 }
 
 /// [`check_mesh_mm`] with the wall thickness measured by `measure_wall` (which may reuse
-/// earlier measurements). The self-intersection test, whose tree is built on one thread,
-/// runs beside the other measurements.
+/// earlier measurements). The wall measurement and the self-intersection test (its search
+/// trees built in parallel, one per slab of triangles) run one after the other.
 pub(crate) fn check_with_wall(
     mesh: &Mesh,
     profile: &Profile,
     measure_wall: impl FnOnce() -> WallThickness + Send,
 ) -> PrintReport {
-    let (si, (wall, (r, degenerate))) = rayon::join(
-        || self_intersections(mesh),
-        || {
-            (
-                measure_wall(),
-                (
-                    mesh.report(),
-                    mesh.degenerate_triangles(DEGENERATE_AREA_MM2).len(),
-                ),
-            )
-        },
-    );
+    // One after the other: each runs in parallel inside, and side by side the wall samples
+    // and the crossing test's search trees held the peak memory of a print (full CMU 01_01
+    // for the J750: about 90 MB more).
+    let wall = measure_wall();
+    let si = self_intersections(mesh);
+    let r = mesh.report();
+    let degenerate = mesh.degenerate_triangles(DEGENERATE_AREA_MM2).len();
     let size = r.bbox_size.unwrap_or([0.0; 3]);
     let lo = r.bbox_min.unwrap_or([0.0; 3]);
     let mut checks = surface_checks(&r, &si, degenerate);

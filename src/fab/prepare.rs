@@ -272,17 +272,17 @@ fn thicken_thin_walls(
 ) -> Result<(WallThickness, Walls), PrepareError> {
     let target_wall = profile.min_wall_mm * options.wall_margin;
     let mut mesh = cleaned_mesh(solid, profile);
-    let first_map = thickness_map(&mesh, profile.min_wall_mm);
-    // The map of the last round, near its pieces.
-    let mut latest: Option<ThicknessMap> = None;
-    let wall_before = summarise(&first_map, profile.min_wall_mm);
+    // The map the next round thickens from: the first, then the last round's, near its
+    // pieces (each replaces the one before, which nothing reads again).
+    let mut map: ThicknessMap = thickness_map(&mesh, profile.min_wall_mm);
+    let wall_before = summarise(&map, profile.min_wall_mm);
     // Walls only just over the minimum are grown too: the clean-up after the booleans
     // turns facets near the tiny triangles it collapses, which moves a ray's exit by a
     // fraction of a percent.
     let thin_below = profile.min_wall_mm * (1.0 + THIN_ALLOWANCE);
-    let mut summary = summarise(&first_map, thin_below);
+    let mut summary = summarise(&map, thin_below);
     let measured = Walls {
-        samples: first_map.samples().copied().collect(),
+        samples: map.samples().copied().collect(),
     };
     clock.lap("walls");
     // Every region any round changed, and the widest margin a round measured around its
@@ -298,11 +298,13 @@ fn thicken_thin_walls(
         // 01_01 clip for the J750 takes 2 rounds, against 4 at 1x), and later rounds by
         // more, so that they swallow those spots.
         let grown = target_wall * (1.5 + 0.5 * round as f64);
-        let map = latest.as_ref().unwrap_or(&first_map);
-        let Some(t) = thicken(solid, &mesh, map, thin_below, grown) else {
+        let Some(t) = thicken(solid, &mesh, &map, thin_below, grown) else {
             break;
         };
         engine_ok(&t.solid, "thickening")?;
+        // The solid before this round is not read again: dropped before the cavities are
+        // filled (which copies the new one), so that three copies are never held.
+        *solid = Manifold::empty();
         // Pieces that meet around a pocket of air enclose it: made solid before the
         // walls are measured again or pieces are counted.
         let (filled, pockets) = fill_cavities(t.solid);
@@ -321,9 +323,8 @@ fn thicken_thin_walls(
         ));
         *solid = filled;
         mesh = cleaned_mesh(solid, profile);
-        let map = thickness_map_near(&mesh, &t.regions, 2.0 * grown, profile.min_wall_mm);
+        map = thickness_map_near(&mesh, &t.regions, 2.0 * grown, profile.min_wall_mm);
         summary = summarise(&map, thin_below);
-        latest = Some(map);
         changed.extend(t.regions);
         changed_margin = 2.0 * grown;
         clock.lap("thicken");
