@@ -41,6 +41,8 @@ fn bench_dir() -> PathBuf {
 /// (bytes). Panics when it cannot start or fails: a bench of a failing print means nothing.
 fn run_child(bin: &Path, args: &[String], dir: &Path) -> (Duration, u64) {
     let start = Instant::now();
+    // Waited for by `wait4` below, which also gives the peak RSS (`Child::wait` does not).
+    #[allow(clippy::zombie_processes)]
     let child = Command::new(bin)
         .args(args)
         .current_dir(dir)
