@@ -294,14 +294,24 @@ pub struct VolumesArgs {
     /// Take ranges of one long file, frames, half-open: 0..300,310..620.
     #[arg(long, value_name = "RANGES", conflicts_with = "segment")]
     pub takes: Option<String>,
-    /// Find the repeats of one long file automatically (from the pelvis height). The default
-    /// when a single file is given without --takes.
+    /// Find the repeats of one long file automatically (the action of the part that carries
+    /// it: a hand, a foot, or the pelvis for jumps). The default when a single file is given
+    /// without --takes.
     #[arg(long)]
     pub segment: bool,
-    /// Key frames per take, e.g. 40,95,150;38,90,151 (one list per take). Default: detected
-    /// (a jump's crouch, apex and landing from the pelvis height).
+    /// The part whose action is repeated (right-hand, left-foot, pelvis, ...), instead of the
+    /// one found; implies --segment (with several files: the part the key timings follow).
+    #[arg(long, value_name = "PART", conflicts_with = "takes")]
+    pub segment_by: Option<String>,
+    /// Key timings: N (that many significant points of the carrier's motion, aligned across
+    /// takes), auto, a detector (pelvis:height:min,max,min), or frames per take, e.g.
+    /// 40,95,150;38,90,151. Default auto: a jump's crouch, apex and landing for jumps, else
+    /// every significant point (speed peaks, farthest reach).
     #[arg(long, value_name = "KEYS")]
     pub keys: Option<String>,
+    /// Skeleton map (TOML) for the BVH files: part bones, units and up axis.
+    #[arg(long, value_name = "FILE.toml")]
+    pub map: Option<PathBuf>,
     /// Body parts with volumes: default pelvis, torso (chest), head, both hands, both feet.
     #[arg(long, value_name = "PARTS")]
     pub parts: Option<String>,

@@ -75,7 +75,7 @@ pub fn read_map(path: &Path, motion: &Motion) -> Result<MapOverrides> {
 }
 
 /// `motion` with a map file's units, up axis and part bones.
-fn with_map(mut motion: Motion, overrides: &MapOverrides) -> Result<Motion> {
+pub fn with_map(mut motion: Motion, overrides: &MapOverrides) -> Result<Motion> {
     if let Some((unit, _)) = overrides.unit {
         motion = motion.with_unit(unit);
     }

@@ -18,4 +18,7 @@ pub mod volumes;
 pub use error::PipelineError;
 pub use preview::{preview_path, print_preview_scene, write_preview, PreviewOptions};
 pub use print::{prepare_scene, print_motion, sculpt_for_print, PrintOptions, SculptureForPrint};
-pub use volumes::{takes_of_one_motion, volumes_of_takes, TakeCuts, VolumesRun};
+pub use volumes::{
+    cut_takes, onto_body, resolve_keys, takes_of_one_motion, volumes_of_takes, BodyTake, CutTakes,
+    KeyChoice, ResolvedKeys, TakeCuts, VolumesRun,
+};

@@ -1,13 +1,18 @@
 //! Takes of one motion made into motion volumes (Oshita et al.), optionally compared with
-//! other takes, in one scene.
+//! other takes, in one scene: the takes cut ([`cut_takes`]: ranges, or the repeats of the
+//! action found by [`segment_form`]), their key timings chosen ([`resolve_keys`]: given,
+//! the jump detector, or the significant points of any form), the takes put on one body
+//! ([`onto_body`], the seam where retargeting will plug in), then the volumes and the
+//! comparison ([`volumes_of_takes`]).
 
 use std::ops::Range;
 
 use crate::mesh::Scene;
-use crate::motion::Motion;
+use crate::motion::{BodyPart, Motion, Skeleton};
 use crate::volumes::{
-    compare, motion_volumes, segment_repeats, takes_from_ranges, Comparison, MotionVolumes,
-    SegmentOptions, VolumeOptions,
+    choose_carrier, compare, form_keys, motion_volumes, segment_form, takes_from_ranges,
+    Comparison, FormKeyOptions, FormKeys, FormSegmentOptions, KeySource, MotionVolumes,
+    Segmentation, VolumeOptions,
 };
 
 use super::PipelineError;
@@ -15,10 +20,56 @@ use super::PipelineError;
 /// Where the takes of one long file start and end.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum TakeCuts {
-    /// Found by segmenting the repeats of the motion ([`segment_repeats`], default options).
+    /// The repeats of the motion's action, the carrying part found ([`segment_form`]).
     Segmented,
+    /// The repeats of the action of this part ([`segment_form`]).
+    SegmentedBy(BodyPart),
     /// Frame ranges, half-open.
     Ranges(Vec<Range<usize>>),
+}
+
+/// The takes cut from one long motion, and how.
+#[derive(Clone, Debug)]
+pub struct CutTakes {
+    /// The takes, in time order.
+    pub takes: Vec<Motion>,
+    /// Their frame ranges in the long motion (half-open).
+    pub ranges: Vec<Range<usize>>,
+    /// What segmentation found (carrier, form, left-out actions); `None` for given ranges.
+    pub segmentation: Option<Segmentation>,
+}
+
+/// How the key timings of a set are chosen.
+#[derive(Clone, Debug, PartialEq)]
+pub enum KeyChoice {
+    /// By the form: the jump detector for jumps (carried by the pelvis), else every
+    /// significant point of the carrier's motion curve ([`form_keys`]).
+    Auto,
+    /// This many significant points of the carrier's motion curve ([`form_keys`]).
+    Count(usize),
+    /// As given (explicit frames or a detector).
+    Given(KeySource),
+}
+
+/// The key source of a set and, when found by [`form_keys`], what it found.
+#[derive(Clone, Debug)]
+pub struct ResolvedKeys {
+    /// What the volumes use.
+    pub source: KeySource,
+    /// The part whose motion the keys follow; `None` for given keys.
+    pub carrier: Option<BodyPart>,
+    /// The significant points and their alignment, for keys found by [`form_keys`].
+    pub form: Option<FormKeys>,
+}
+
+/// A take as it enters the volumes: put on the set's body, and whether that needed
+/// retargeting.
+#[derive(Clone, Debug)]
+pub struct BodyTake {
+    /// The take.
+    pub motion: Motion,
+    /// Whether it was retargeted onto the set's body (its skeleton differed).
+    pub retargeted: bool,
 }
 
 /// Motion volumes of a set of takes and, where other takes were compared, the comparison.
@@ -28,35 +79,132 @@ pub struct VolumesRun {
     pub volumes: MotionVolumes,
     /// The comparison of the other takes with them.
     pub comparison: Option<Comparison>,
+    /// Per compared take, whether it was retargeted onto the set's body.
+    pub retargeted: Vec<bool>,
     /// The volumes' parts, then the comparison's.
     pub scene: Scene,
+}
+
+/// The takes of one long `motion`, cut as `cuts` says, with their ranges and what the
+/// segmentation found.
+///
+/// # Errors
+/// [`PipelineError::Volumes`] when segmenting finds no repeats or a range is out of the
+/// motion.
+pub fn cut_takes(motion: &Motion, cuts: &TakeCuts) -> Result<CutTakes, PipelineError> {
+    let segment = |part: Option<BodyPart>| {
+        segment_form(
+            motion,
+            &FormSegmentOptions {
+                part,
+                ..FormSegmentOptions::default()
+            },
+        )
+        .map_err(|cause| PipelineError::Volumes {
+            doing: format!("segmenting the repeats of {}", motion.source()),
+            cause,
+        })
+    };
+    let segmentation = match cuts {
+        TakeCuts::Ranges(_) => None,
+        TakeCuts::Segmented => Some(segment(None)?),
+        TakeCuts::SegmentedBy(part) => Some(segment(Some(*part))?),
+    };
+    let ranges = match (cuts, &segmentation) {
+        (TakeCuts::Ranges(ranges), _) => ranges.clone(),
+        (_, Some(s)) => s.takes.clone(),
+        (_, None) => Vec::new(),
+    };
+    let takes = takes_from_ranges(motion, &ranges).map_err(|cause| PipelineError::Volumes {
+        doing: format!("cutting takes from {}", motion.source()),
+        cause,
+    })?;
+    Ok(CutTakes {
+        takes,
+        ranges,
+        segmentation,
+    })
 }
 
 /// The takes of one long `motion`, cut as `cuts` says.
 ///
 /// # Errors
-/// [`PipelineError::Volumes`] when segmenting finds no repeats or a range is out of the
-/// motion.
+/// As [`cut_takes`].
 pub fn takes_of_one_motion(motion: &Motion, cuts: &TakeCuts) -> Result<Vec<Motion>, PipelineError> {
-    let ranges = match cuts {
-        TakeCuts::Ranges(ranges) => ranges.clone(),
-        TakeCuts::Segmented => {
-            segment_repeats(motion, &SegmentOptions::default()).map_err(|cause| {
-                PipelineError::Volumes {
-                    doing: format!("segmenting the repeats of {}", motion.source()),
-                    cause,
-                }
-            })?
-        }
-    };
-    takes_from_ranges(motion, &ranges).map_err(|cause| PipelineError::Volumes {
-        doing: format!("cutting takes from {}", motion.source()),
+    cut_takes(motion, cuts).map(|c| c.takes)
+}
+
+/// The key timings of `takes` as `choice` says; `carrier` is the part that carries their
+/// action (found from the first take when `None`).
+///
+/// # Errors
+/// [`PipelineError::Volumes`] when the carrier cannot be found or the keys cannot be.
+pub fn resolve_keys(
+    takes: &[Motion],
+    carrier: Option<BodyPart>,
+    choice: &KeyChoice,
+) -> Result<ResolvedKeys, PipelineError> {
+    let wrap = |cause| PipelineError::Volumes {
+        doing: "finding the key timings".to_owned(),
         cause,
+    };
+    let count = match choice {
+        KeyChoice::Given(source) => {
+            return Ok(ResolvedKeys {
+                source: source.clone(),
+                carrier: None,
+                form: None,
+            })
+        }
+        KeyChoice::Auto => None,
+        KeyChoice::Count(n) => Some(*n),
+    };
+    let first = takes
+        .first()
+        .ok_or_else(|| wrap(crate::volumes::VolumeError::NoTakes))?;
+    let part = match carrier {
+        Some(p) => p,
+        None => choose_carrier(first).map_err(wrap)?,
+    };
+    if part == BodyPart::Pelvis && count.is_none() {
+        return Ok(ResolvedKeys {
+            source: KeySource::default(),
+            carrier: Some(part),
+            form: None,
+        });
+    }
+    let form = form_keys(
+        takes,
+        &FormKeyOptions {
+            count,
+            ..FormKeyOptions::new(part)
+        },
+    )
+    .map_err(wrap)?;
+    Ok(ResolvedKeys {
+        source: KeySource::Explicit(form.frames.clone()),
+        carrier: Some(part),
+        form: Some(form),
     })
 }
 
-/// Motion volumes of `takes` with `options`, and their comparison with `compared` when it
-/// is not empty, in one scene.
+/// `takes` put on the body of `skeleton`, the seam of issue 18's item 3: a take whose
+/// skeleton differs will be retargeted onto it (`motion::retarget`, in progress) and marked
+/// `retargeted`. Until then every take keeps its own skeleton and is marked as not
+/// retargeted; volumes of takes from different rigs are then measured on their own bodies.
+pub fn onto_body(skeleton: &Skeleton, takes: &[Motion]) -> Vec<BodyTake> {
+    let _ = skeleton;
+    takes
+        .iter()
+        .map(|t| BodyTake {
+            motion: t.clone(),
+            retargeted: false,
+        })
+        .collect()
+}
+
+/// Motion volumes of `takes` with `options`, and their comparison with `compared` (put on
+/// the set's body by [`onto_body`]) when it is not empty, in one scene.
 ///
 /// # Errors
 /// [`PipelineError::Volumes`] from the volumes or the comparison.
@@ -70,19 +218,22 @@ pub fn volumes_of_takes(
         cause,
     })?;
     let mut scene = volumes.scene.clone();
-    let comparison = if compared.is_empty() {
-        None
+    let (comparison, retargeted) = if compared.is_empty() {
+        (None, Vec::new())
     } else {
-        let c = compare(&volumes, compared, options).map_err(|cause| PipelineError::Volumes {
+        let body = onto_body(takes[0].skeleton(), compared);
+        let others: Vec<Motion> = body.iter().map(|b| b.motion.clone()).collect();
+        let c = compare(&volumes, &others, options).map_err(|cause| PipelineError::Volumes {
             doing: "comparison".to_owned(),
             cause,
         })?;
         scene.parts.extend(c.scene.parts.iter().cloned());
-        Some(c)
+        (Some(c), body.iter().map(|b| b.retargeted).collect())
     };
     Ok(VolumesRun {
         volumes,
         comparison,
+        retargeted,
         scene,
     })
 }

@@ -13,6 +13,16 @@ pub enum VolumeError {
     #[error("no takes: motion volumes need at least one take")]
     NoTakes,
 
+    /// Segmentation found no repeated action in a motion (nothing moved, or the actions
+    /// found are all unlike each other).
+    #[error("{source_name}: no repeated action found: {message}")]
+    NoRepeats {
+        /// The motion's source name.
+        source_name: String,
+        /// What was found instead, e.g. "4 actions of the right hand, no two alike".
+        message: String,
+    },
+
     /// A take list (`--takes`) could not be parsed.
     #[error("bad take list '{spec}': {message}")]
     BadTakeList {

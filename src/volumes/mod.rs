@@ -7,8 +7,9 @@
 //!
 //! 1. **Takes and keys.** Takes come as separate motions, or cut from one long motion by
 //!    frame ranges ([`takes_from_ranges`], [`parse_take_ranges`]) or by finding the repeats
-//!    of an action ([`segment_repeats`]). Every take has the same number of key timings, given
-//!    or detected ([`KeySource`], [`detect_keys`], [`parse_keys`]). Takes are placed by
+//!    of an action of any form ([`segment_form`]; jumps by [`segment_repeats`]). Every take
+//!    has the same number of key timings, given or detected ([`KeySource`], [`detect_keys`]
+//!    for jumps, [`form_keys`] for any form, [`parse_keys`]). Takes are placed by
 //!    [`Alignment`] (pelvis and heading matched at the first key by default) and lined up in
 //!    time piecewise linearly between their keys (see [`part_track`]'s docs below).
 //! 2. **Keyposes** ([`keypose_select`]): at each key, the primary pose (eq. 1) and `m`
@@ -59,16 +60,25 @@
 //!   and its keyposes; `part_volume`: one part's volume, centre take and hulls;
 //!   `scene_parts`: the scene's parts, their names and roles; `solids`: stick figures, tubes
 //!   and [`spatial_volume`];
+//! - segmentation of any form: [`form_segment`] ([`segment_form`]) from [`carrier`] (the
+//!   part that carries the action), [`action_bursts`] (actions between rests),
+//!   [`repeat_motifs`] (which actions repeat each other) and [`dtw`];
+//! - key timings of any form: [`form_keys`] (significant points aligned by [`dtw`]);
 //! - [`takes`], [`keys`], [`part_track`] (with `part_rig`, the joints of a part),
 //!   [`pose_distance`](mod@pose_distance), [`keypose_select`],
 //!   [`capsule_field`](mod@capsule_field), [`flat_arrow`], [`colours`],
 //!   [`compare`](mod@compare); `error`: [`VolumeError`].
 
+pub mod action_bursts;
 pub mod capsule_field;
+pub mod carrier;
 pub mod colours;
 pub mod compare;
+pub mod dtw;
 mod error;
 pub mod flat_arrow;
+pub mod form_keys;
+pub mod form_segment;
 pub mod keypose_select;
 pub mod keys;
 mod options;
@@ -78,24 +88,31 @@ mod part_volume;
 mod pipeline;
 mod placed_set;
 pub mod pose_distance;
+pub mod repeat_motifs;
 mod results;
 mod scene_parts;
 mod solids;
 pub mod takes;
 
 pub use crate::mesh::Smoothing;
+pub use action_bursts::{action_bursts, BurstOptions};
 pub use capsule_field::{capsule_field, capsule_solid, Capsule, MAX_GRID_SAMPLES};
+pub use carrier::{choose_carrier, holds_jumps, CarrierTrack, FormKind, CARRIER_CANDIDATES};
 pub use compare::{
     compare, Comparison, ComparisonReport, Deviation, PartDeviation, REPORT_THRESHOLD,
 };
+pub use dtw::{dtw, Warp};
 pub use error::VolumeError;
 pub use flat_arrow::{arrow_corners, convex_contains, convex_hull_mesh, ArrowSize};
+pub use form_keys::{form_keys, FormKeyOptions, FormKeys, KeyEvent};
+pub use form_segment::{segment_form, FormSegmentOptions, Segmentation};
 pub use keypose_select::{select_keyposes, KeyposeChoice, DEFAULT_BRUTE_FORCE_LIMIT};
 pub use keys::{detect_keys, parse_keys, Extremum, KeyOptions, KeySource, Signal};
 pub use options::{Outputs, VolumeOptions, DEFAULT_PARTS, LAPLACIAN_TOLERANCE, SMOOTHED_TOLERANCE};
 pub use part_track::{Alignment, Anchor};
 pub use pipeline::motion_volumes;
 pub use pose_distance::{kabsch, pose_distance, pose_distance_matrix};
+pub use repeat_motifs::{repeat_group, REPEAT_TOLERANCE};
 pub use results::{MotionVolumes, OrientationHull, PartSummary, PartVolume, VolumeSummary};
 pub use solids::{spatial_volume, SIMPLIFY_TOLERANCE};
 pub use takes::{parse_take_ranges, segment_repeats, takes_from_ranges, SegmentOptions};
