@@ -10,7 +10,10 @@
 //! - `motion_volumes_8x7_volumes_hulls`: the whole analysis (forward kinematics, key
 //!   detection, keyposes, spatial volumes, centre trajectories, arrows and orientational
 //!   hulls), without the printable stick figures and tubes;
-//! - `motion_volumes_8x7_full_scene`: the same plus the stick figures and tubes as solids.
+//! - `motion_volumes_8x7_full_scene`: the same plus the stick figures and tubes as solids;
+//! - `segment_and_keys_30s`: repeat segmentation and key timings of any form (issue 18:
+//!   target under 50 ms) of a 30 s take: Boxing_Toes (30.7 s of punches at 100 fps) when
+//!   installed, else the bundled jump repeated for 30 s.
 
 use std::hint::black_box;
 use std::path::Path;
@@ -19,6 +22,7 @@ use std::time::Duration;
 use criterion::{criterion_group, criterion_main, Criterion};
 use mosculp::mesh::marching_cubes;
 use mosculp::motion::{default_motion, read_bvh, Motion};
+use mosculp::pipeline::{cut_takes, resolve_keys, KeyChoice, TakeCuts};
 use mosculp::volumes::capsule_field::simplify_polyline;
 use mosculp::volumes::{
     capsule_field, motion_volumes, segment_repeats, spatial_volume, takes_from_ranges, Capsule,
@@ -49,6 +53,36 @@ fn eight_takes() -> Vec<Motion> {
                 .expect("shifted copies stay finite")
         })
         .collect()
+}
+
+/// 30 s of repeated action (see the module docs).
+fn thirty_seconds() -> Motion {
+    let boxing = Path::new("/usr/share/assimp/models/BVH/Boxing_Toes.bvh");
+    if let Ok(m) = read_bvh(boxing) {
+        return m;
+    }
+    eprintln!(
+        "note: {} not usable; benchmarking the bundled jump repeated for 30 s",
+        boxing.display()
+    );
+    let one = default_motion();
+    let frames = (30.0 * one.frame_rate()).round() as usize;
+    one.with_frames(one.frames().iter().cycle().take(frames).cloned().collect())
+        .expect("repeated frames stay valid")
+}
+
+fn bench_forms(c: &mut Criterion) {
+    let long = thirty_seconds();
+    let mut g = c.benchmark_group("volumes");
+    g.sample_size(20).measurement_time(Duration::from_secs(6));
+    g.bench_function("segment_and_keys_30s", |b| {
+        b.iter(|| {
+            let cut = cut_takes(black_box(&long), &TakeCuts::Segmented).expect("takes");
+            let carrier = cut.segmentation.as_ref().map(|s| s.carrier);
+            resolve_keys(&cut.takes, carrier, &KeyChoice::Auto).map(|k| k.carrier)
+        })
+    });
+    g.finish();
 }
 
 fn bench(c: &mut Criterion) {
@@ -149,5 +183,5 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+criterion_group!(benches, bench_forms, bench);
 criterion_main!(benches);

@@ -272,9 +272,9 @@ fn report_text(made: &Made) -> Result<()> {
     if let Some(s) = &made.cut.segmentation {
         let ranges: Vec<String> = s.takes.iter().map(|r| format!("{r:?}")).collect();
         outln!(
-            "  takes: {} {}s of the {} (frames {})",
+            "  takes: {} {} of the {} (frames {})",
             takes,
-            s.kind.word(),
+            s.kind.plural(),
             s.carrier,
             ranges.join(", ")
         )?;

@@ -1,8 +1,9 @@
 //! Actions as bursts of a carrier's speed between rests ([`action_bursts`]): the frames where
 //! the speed rises above a high threshold, widened while it stays above a low one (so a burst
-//! starts where the part leaves its rest), bursts closer than a short gap joined, and, for a
-//! reach, a burst that returns near the rest pose between two strong reaches split there (two
-//! punches thrown without a pause).
+//! starts where the part leaves its rest), bursts closer than a short gap joined. A reach
+//! (a hand, which seldom stands still) is then found by its distance from the rest pose
+//! instead: the frames far from it, widened back to the rest or to the valley between two
+//! reaches thrown without a pause (see `reach_runs`).
 
 use std::ops::Range;
 
@@ -22,9 +23,9 @@ pub struct BurstOptions {
     pub join_gap: f64,
     /// Shorter bursts are dropped (seconds). Default 0.15 s.
     pub min_duration: f64,
-    /// A reach splits where its distance from the rest falls below this fraction of the
-    /// smaller of the two reaches around it. Default 0.5.
-    pub split_depth: f64,
+    /// A reach holds a frame farther from the rest than this fraction of the 99 % quantile
+    /// of that distance. Default 0.5.
+    pub reach_high: f64,
 }
 
 impl Default for BurstOptions {
@@ -34,7 +35,7 @@ impl Default for BurstOptions {
             low: 0.05,
             join_gap: 0.1,
             min_duration: 0.15,
-            split_depth: 0.5,
+            reach_high: 0.5,
         }
     }
 }
@@ -82,9 +83,8 @@ pub fn action_bursts(track: &CarrierTrack, fps: f64, options: &BurstOptions) -> 
     if track.kind == FormKind::Reach {
         let rest = rest_point(&track.points, &out);
         let reach: Vec<f64> = track.points.iter().map(|p| (p - rest).norm()).collect();
-        out = out
+        out = reach_runs(&reach, a, options.reach_high, lo)
             .into_iter()
-            .flat_map(|r| split_reaches(&reach, r, options.split_depth))
             .filter(|r| r.len() >= min_len)
             .collect();
     }
@@ -109,39 +109,45 @@ pub(crate) fn rest_point(points: &[Vector3<f64>], bursts: &[Range<usize>]) -> Ve
     Vector3::new(median(0), median(1), median(2))
 }
 
-/// Splits one burst at the deepest returns towards the rest between strong reaches: a local
-/// minimum of `reach` below `depth` times the smaller of the highest reaches before and after
-/// it (within the burst), where both of those are at least half the burst's highest.
-fn split_reaches(reach: &[f64], burst: Range<usize>, depth: f64) -> Vec<Range<usize>> {
-    let top = burst.clone().map(|i| reach[i]).fold(0.0, f64::max);
-    if burst.len() < 5 || top <= 0.0 {
-        return vec![burst];
+/// The reaches of a reach track: runs where `reach` (the distance from the rest) is above
+/// `high` times its 99 % quantile, each widened while the reach keeps falling (by at most
+/// [`REACH_SLACK`] m on the way) and the speed stays above `low_speed`: from the last rest
+/// before to the first rest after, or to the valley between two reaches thrown without a
+/// pause. Consecutive reaches do not overlap.
+fn reach_runs(reach: &[f64], speed: &[f64], high: f64, low_speed: f64) -> Vec<Range<usize>> {
+    let n = reach.len();
+    let top = quantile(reach, 0.99);
+    if n < 3 || !(top > 1e-6) {
+        return Vec::new();
     }
-    let mut cuts = Vec::new();
-    let mut start = burst.start;
-    let mut i = burst.start + 1;
-    while i + 1 < burst.end {
-        let is_min = reach[i] < reach[i - 1] && reach[i] <= reach[i + 1];
-        if is_min {
-            let before = (start..i).map(|k| reach[k]).fold(0.0, f64::max);
-            let after = (i..burst.end).map(|k| reach[k]).fold(0.0, f64::max);
-            let strong = before >= 0.5 * top && after >= 0.5 * top;
-            if strong && reach[i] < depth * before.min(after) {
-                cuts.push(i);
-                start = i;
-            }
+    let hi = high * top;
+    let mut out: Vec<Range<usize>> = Vec::new();
+    let mut i = 0;
+    while i < n {
+        if reach[i] <= hi {
+            i += 1;
+            continue;
         }
-        i += 1;
+        let mut e = i + 1;
+        while e < n && reach[e] > hi {
+            e += 1;
+        }
+        let mut s = i;
+        let floor = out.last().map_or(0, |r| r.end);
+        while s > floor && speed[s - 1] > low_speed && reach[s - 1] <= reach[s] + REACH_SLACK {
+            s -= 1;
+        }
+        while e < n && speed[e] > low_speed && reach[e] <= reach[e - 1] + REACH_SLACK {
+            e += 1;
+        }
+        out.push(s.max(floor)..e);
+        i = e;
     }
-    let mut out = Vec::with_capacity(cuts.len() + 1);
-    let mut s = burst.start;
-    for c in cuts {
-        out.push(s..c);
-        s = c;
-    }
-    out.push(s..burst.end);
     out
 }
+
+/// How far (metres) the reach may rise again while a reach is widened towards its rest.
+pub const REACH_SLACK: f64 = 0.001;
 
 #[cfg(test)]
 mod tests {
@@ -190,13 +196,21 @@ mod tests {
     }
 
     #[test]
-    fn splits_two_reaches_without_a_pause() {
-        // Out, back near the rest, out again: one burst of speed, two reaches.
-        let reach: Vec<f64> = (0..100)
+    fn two_reaches_without_a_pause_are_two() {
+        // Out, back to the rest, out again at once: two reaches meeting at the valley.
+        let reach: Vec<f64> = (0..=100)
             .map(|f| (std::f64::consts::TAU * f as f64 / 100.0).sin().abs())
             .collect();
-        let parts = split_reaches(&reach, 1..99, 0.5);
+        let speed: Vec<f64> = (0..=100)
+            .map(|f| (std::f64::consts::TAU * f as f64 / 100.0).cos().abs() + 0.1)
+            .collect();
+        let parts = reach_runs(&reach, &speed, 0.5, 0.05);
         assert_eq!(parts.len(), 2, "{parts:?}");
-        assert!(parts[0].end.abs_diff(50) <= 1, "{parts:?}");
+        assert_eq!(parts[0].start, 0);
+        assert!(
+            parts[0].end.abs_diff(50) <= 1 && parts[1].start.abs_diff(50) <= 1,
+            "{parts:?}"
+        );
+        assert_eq!(parts[1].end, 101);
     }
 }

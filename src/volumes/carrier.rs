@@ -45,6 +45,15 @@ impl FormKind {
             FormKind::Step => "step",
         }
     }
+
+    /// The word's plural: "jumps", "reaches", "steps".
+    pub fn plural(self) -> &'static str {
+        match self {
+            FormKind::Jump => "jumps",
+            FormKind::Reach => "reaches",
+            FormKind::Step => "steps",
+        }
+    }
 }
 
 /// Width of the moving average applied to a carrier's speed (seconds).

@@ -127,8 +127,8 @@ mod tests {
     #[test]
     fn aligns_a_stretched_copy() {
         // b is a with its middle sample repeated: the path matches a[1] twice, at no cost.
-        let a = [0.0, 1.0, 3.0];
-        let b = [0.0, 1.0, 1.0, 3.0];
+        let a: [f64; 3] = [0.0, 1.0, 3.0];
+        let b: [f64; 4] = [0.0, 1.0, 1.0, 3.0];
         let w = dtw(3, 4, |i, j| (a[i] - b[j]).abs()).unwrap();
         assert_eq!(w.total, 0.0);
         assert_eq!(w.path, vec![(0, 0), (1, 1), (1, 2), (2, 3)]);

@@ -95,7 +95,7 @@ mod solids;
 pub mod takes;
 
 pub use crate::mesh::Smoothing;
-pub use action_bursts::{action_bursts, BurstOptions};
+pub use action_bursts::{action_bursts, BurstOptions, REACH_SLACK};
 pub use capsule_field::{capsule_field, capsule_solid, Capsule, MAX_GRID_SAMPLES};
 pub use carrier::{choose_carrier, holds_jumps, CarrierTrack, FormKind, CARRIER_CANDIDATES};
 pub use compare::{
@@ -112,7 +112,7 @@ pub use options::{Outputs, VolumeOptions, DEFAULT_PARTS, LAPLACIAN_TOLERANCE, SM
 pub use part_track::{Alignment, Anchor};
 pub use pipeline::motion_volumes;
 pub use pose_distance::{kabsch, pose_distance, pose_distance_matrix};
-pub use repeat_motifs::{repeat_group, REPEAT_TOLERANCE};
+pub use repeat_motifs::{repeat_group, REPEAT_DURATION_RATIO, REPEAT_TOLERANCE};
 pub use results::{MotionVolumes, OrientationHull, PartSummary, PartVolume, VolumeSummary};
 pub use solids::{spatial_volume, SIMPLIFY_TOLERANCE};
 pub use takes::{parse_take_ranges, segment_repeats, takes_from_ranges, SegmentOptions};

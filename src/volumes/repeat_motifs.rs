@@ -1,6 +1,7 @@
-//! Which actions are repeats of one another ([`repeat_group`]): every pair of actions is
-//! compared by dynamic time warping of the carrier's path (resampled to a fixed count of
-//! samples, so a slow repeat matches a quick one), and the repeats are the largest group of
+//! Which actions are repeats of one another ([`repeat_group`]): every pair of actions of
+//! similar duration (within [`REPEAT_DURATION_RATIO`]) is compared by dynamic time warping
+//! of the carrier's path (resampled to a fixed count of samples, so a slow repeat matches a
+//! quick one), and the repeats are the largest group of
 //! actions close to one of them (the motif), everything else (a turn, a wave, a fidget) left
 //! out.
 
@@ -10,6 +11,9 @@ use nalgebra::Vector3;
 
 use super::carrier::{quantile, CarrierTrack, FormKind};
 use super::dtw::{dtw, row_distance};
+
+/// Two actions are repeats only when the longer lasts at most this many times the shorter.
+pub const REPEAT_DURATION_RATIO: f64 = 1.6;
 
 /// Samples per action in the comparison.
 const SAMPLES: usize = 32;
@@ -77,6 +81,12 @@ pub fn repeat_group(
     let mut d = vec![vec![0.0; b]; b];
     for i in 0..b {
         for j in i + 1..b {
+            let (li, lj) = (bursts[i].len() as f64, bursts[j].len() as f64);
+            if li.max(lj) > REPEAT_DURATION_RATIO * li.min(lj) {
+                d[i][j] = f64::INFINITY;
+                d[j][i] = f64::INFINITY;
+                continue;
+            }
             let w = dtw(SAMPLES, SAMPLES, |x, y| {
                 row_distance(&feats[i], &feats[j], 3, x, y)
             });
