@@ -14,8 +14,8 @@ use super::progress::spinner;
 use mosculp::export::{ensure_not_input, write_glb, GlbMetadata};
 use mosculp::motion::{parse_parts, read_bvh_with, BodyPart, BvhOptions, LengthUnit, Motion};
 use mosculp::pipeline::{
-    cut_takes, resolve_keys, volumes_of_takes, CutTakes, KeyChoice, ResolvedKeys, TakeCuts,
-    VolumesRun,
+    cut_takes, resolve_keys, volumes_of_takes, write_key_pictures, CutTakes, KeyChoice,
+    PreviewOptions, ResolvedKeys, TakeCuts, VolumesRun,
 };
 use mosculp::units::mm_to_m;
 use mosculp::volumes::{parse_keys, parse_take_ranges, VolumeOptions};
@@ -179,6 +179,21 @@ pub fn run(args: &VolumesArgs) -> Result<()> {
     )?;
     bar.set_message("rendering the preview");
     let preview = write_beside(&output, &inputs, scene, &args.out.preview);
+    let key_pictures = if args.out.preview.no_preview {
+        Vec::new()
+    } else {
+        bar.set_message("rendering a picture per key timing");
+        let options = PreviewOptions {
+            size: args.out.preview.preview_size,
+        };
+        write_key_pictures(&run, &output, &inputs, &options).unwrap_or_else(|e| {
+            eprintln!(
+                "warning: no key timing pictures: {:#}",
+                anyhow::Error::from(e)
+            );
+            Vec::new()
+        })
+    };
     bar.finish_and_clear();
     let seconds = started.elapsed().as_secs_f64();
     let made = Made {
@@ -187,6 +202,7 @@ pub fn run(args: &VolumesArgs) -> Result<()> {
         keys: &keys,
         output: &output,
         preview: preview.as_deref(),
+        key_pictures: &key_pictures,
         seconds,
     };
     if args.out.json {
@@ -203,6 +219,7 @@ struct Made<'a> {
     keys: &'a ResolvedKeys,
     output: &'a Path,
     preview: Option<&'a Path>,
+    key_pictures: &'a [PathBuf],
     seconds: f64,
 }
 
@@ -244,6 +261,7 @@ fn report_json(made: &Made) -> Result<()> {
     let json = serde_json::json!({
         "output": made.output,
         "preview": made.preview,
+        "key_pictures": made.key_pictures,
         "seconds": made.seconds,
         "form": form_json(made),
         "summary": volumes.summary(),
@@ -321,6 +339,9 @@ fn report_text(made: &Made) -> Result<()> {
     outln!("wrote {} in {:.2} s", made.output.display(), made.seconds)?;
     if let Some(p) = made.preview {
         outln!("preview {}", p.display())?;
+    }
+    for p in made.key_pictures {
+        outln!("key timing picture {}", p.display())?;
     }
     Ok(())
 }

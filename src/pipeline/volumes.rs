@@ -3,11 +3,13 @@
 //! action found by [`segment_form`]), their key timings chosen ([`resolve_keys`]: given,
 //! the jump detector, or the significant points of any form), the takes put on one body
 //! ([`onto_body`], the seam where retargeting will plug in), then the volumes and the
-//! comparison ([`volumes_of_takes`]).
+//! comparison ([`volumes_of_takes`]), and for the coach one picture per key timing
+//! ([`key_scene`], [`write_key_pictures`]).
 
 use std::ops::Range;
+use std::path::{Path, PathBuf};
 
-use crate::mesh::Scene;
+use crate::mesh::{PartKind, PartSet, Scene};
 use crate::motion::{BodyPart, Motion, Skeleton};
 use crate::volumes::{
     choose_carrier, compare, form_keys, motion_volumes, segment_form, takes_from_ranges,
@@ -15,6 +17,7 @@ use crate::volumes::{
     Segmentation, VolumeOptions,
 };
 
+use super::preview::{write_preview, PreviewOptions};
 use super::PipelineError;
 
 /// Where the takes of one long file start and end.
@@ -236,4 +239,50 @@ pub fn volumes_of_takes(
         retargeted,
         scene,
     })
+}
+
+/// The part of a volumes scene that shows key timing `key` (from 0) to a coach: the set's
+/// volumes, the keyposes at that key (the set's and the compared takes'), and the compared
+/// takes' tubes coloured by how far they leave the volumes (the deviation heat map).
+pub fn key_scene(scene: &Scene, key: usize) -> Scene {
+    let parts = scene
+        .parts
+        .iter()
+        .filter(|p| match &p.role.kind {
+            PartKind::Volume { .. } => p.role.set == PartSet::Reference,
+            PartKind::Keypose { key: k, .. } => *k == key,
+            PartKind::Tube { .. } => p.role.set == PartSet::Compared,
+            _ => false,
+        })
+        .cloned()
+        .collect();
+    Scene { parts }
+}
+
+/// One picture per key timing of a comparison, beside `output`: `<stem>_key<k>.png` (keys
+/// from 1) of [`key_scene`]; none when nothing was compared or the build has no renderer.
+///
+/// # Errors
+/// As [`write_preview`]: a picture that would overwrite an input, or rendering failed.
+pub fn write_key_pictures(
+    run: &VolumesRun,
+    output: &Path,
+    inputs: &[&Path],
+    options: &PreviewOptions,
+) -> Result<Vec<PathBuf>, PipelineError> {
+    if run.comparison.is_none() {
+        return Ok(Vec::new());
+    }
+    let stem = output
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "volumes".into());
+    let mut written = Vec::new();
+    for k in 0..run.volumes.keyposes.len() {
+        let named = output.with_file_name(format!("{stem}_key{}.glb", k + 1));
+        if let Some(p) = write_preview(&key_scene(&run.scene, k), &named, inputs, options)? {
+            written.push(p);
+        }
+    }
+    Ok(written)
 }
