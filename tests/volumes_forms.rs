@@ -11,10 +11,10 @@ use std::ops::Range;
 use std::path::Path;
 
 use mosculp::motion::{read_bvh, BodyPart, Motion};
-use mosculp::pipeline::{resolve_keys, KeyChoice};
+use mosculp::pipeline::{compared_keys, resolve_keys, volumes_of_takes_keyed, KeyChoice};
 use mosculp::volumes::{
     detect_keys, form_keys, segment_form, takes_from_ranges, FormKeyOptions, FormSegmentOptions,
-    KeyEvent, KeyOptions, KeySource, VolumeError,
+    KeyEvent, KeyOptions, KeySource, Outputs, VolumeError, VolumeOptions,
 };
 
 const FPS: f64 = 100.0;
@@ -366,4 +366,34 @@ fn a_given_part_a_single_take_and_no_repeats() {
         panic!("explicit keys expected");
     };
     assert!(frames.iter().all(|k| k.len() == 2 && k[0] < k[1]));
+}
+
+#[test]
+fn punches_compared_with_other_punches() {
+    // The compared takes get the set's key timings carried along DTW: same count, same
+    // events, and a report per key.
+    let cut = |n, seed| {
+        let (m, _, ranges) = check_segments(Form::Punch, n, seed);
+        takes_from_ranges(&m, &ranges).unwrap()
+    };
+    let (set, other) = (cut(4, 30), cut(2, 31));
+    let keys = resolve_keys(&set, Some(BodyPart::RightHand), &KeyChoice::Auto).unwrap();
+    let carried = compared_keys(&set, &keys, &other).unwrap();
+    let KeySource::Explicit(frames) = &carried else {
+        panic!("explicit keys expected");
+    };
+    assert!(frames
+        .iter()
+        .all(|k| k.len() == 3 && k[0] < k[1] && k[1] < k[2]));
+    let options = VolumeOptions {
+        keys: keys.source.clone(),
+        parts: vec![BodyPart::RightHand, BodyPart::Pelvis],
+        outputs: Outputs::volumes_only(),
+        ..VolumeOptions::default()
+    };
+    let run = volumes_of_takes_keyed(&set, &other, &options, Some(&carried)).unwrap();
+    let report = &run.comparison.unwrap().report;
+    assert_eq!(report.parts.len(), 2);
+    assert!(report.parts.iter().all(|p| p.keys.len() == 3));
+    assert_eq!(run.retargeted, vec![false, false]);
 }

@@ -14,8 +14,8 @@ use super::progress::spinner;
 use mosculp::export::{ensure_not_input, write_glb, GlbMetadata};
 use mosculp::motion::{parse_parts, read_bvh_with, BodyPart, BvhOptions, LengthUnit, Motion};
 use mosculp::pipeline::{
-    cut_takes, resolve_keys, volumes_of_takes, write_key_pictures, CutTakes, KeyChoice,
-    PreviewOptions, ResolvedKeys, TakeCuts, VolumesRun,
+    compared_keys, cut_takes, resolve_keys, volumes_of_takes_keyed, write_key_pictures, CutTakes,
+    KeyChoice, PreviewOptions, ResolvedKeys, TakeCuts, VolumesRun,
 };
 use mosculp::units::mm_to_m;
 use mosculp::volumes::{parse_keys, parse_take_ranges, VolumeOptions};
@@ -165,7 +165,12 @@ pub fn run(args: &VolumesArgs) -> Result<()> {
     options.keys = keys.source.clone();
     bar.set_message(format!("motion volumes of {} takes", cut.takes.len()));
     let compared = read_all(&args.compare, &bvh, map)?;
-    let run = volumes_of_takes(&cut.takes, &compared, &options)?;
+    let compared_keys = if compared.is_empty() {
+        None
+    } else {
+        Some(compared_keys(&cut.takes, &keys, &compared)?)
+    };
+    let run = volumes_of_takes_keyed(&cut.takes, &compared, &options, compared_keys.as_ref())?;
     let scene = &run.scene;
     bar.set_message(format!("writing {}", output.display()));
     write_glb(

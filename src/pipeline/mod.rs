@@ -19,6 +19,7 @@ pub use error::PipelineError;
 pub use preview::{preview_path, print_preview_scene, write_preview, PreviewOptions};
 pub use print::{prepare_scene, print_motion, sculpt_for_print, PrintOptions, SculptureForPrint};
 pub use volumes::{
-    cut_takes, key_scene, onto_body, resolve_keys, takes_of_one_motion, volumes_of_takes,
-    write_key_pictures, BodyTake, CutTakes, KeyChoice, ResolvedKeys, TakeCuts, VolumesRun,
+    compared_keys, cut_takes, key_scene, onto_body, resolve_keys, takes_of_one_motion,
+    volumes_of_takes, volumes_of_takes_keyed, write_key_pictures, BodyTake, CutTakes, KeyChoice,
+    ResolvedKeys, TakeCuts, VolumesRun,
 };

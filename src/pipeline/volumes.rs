@@ -12,9 +12,9 @@ use std::path::{Path, PathBuf};
 use crate::mesh::{PartKind, PartSet, Scene};
 use crate::motion::{BodyPart, Motion, Skeleton};
 use crate::volumes::{
-    choose_carrier, compare, form_keys, motion_volumes, segment_form, takes_from_ranges,
-    Comparison, FormKeyOptions, FormKeys, FormSegmentOptions, KeySource, MotionVolumes,
-    Segmentation, VolumeOptions,
+    carry_form_keys, choose_carrier, compare, form_keys, motion_volumes, segment_form,
+    takes_from_ranges, Comparison, FormKeyOptions, FormKeys, FormSegmentOptions, KeySource,
+    MotionVolumes, Segmentation, VolumeOptions,
 };
 
 use super::preview::{write_preview, PreviewOptions};
@@ -206,6 +206,37 @@ pub fn onto_body(skeleton: &Skeleton, takes: &[Motion]) -> Vec<BodyTake> {
         .collect()
 }
 
+/// The key source for `compared` takes that matches the set's `keys`: keys found by
+/// [`form_keys`] are the reference take's carried to each compared take
+/// ([`carry_form_keys`]); a detector is used as it is; explicit frames are the caller's.
+///
+/// # Errors
+/// [`PipelineError::Volumes`] when the keys cannot be carried (a part missing, a take too
+/// short).
+pub fn compared_keys(
+    takes: &[Motion],
+    keys: &ResolvedKeys,
+    compared: &[Motion],
+) -> Result<KeySource, PipelineError> {
+    let (Some(form), Some(part)) = (&keys.form, keys.carrier) else {
+        return Ok(keys.source.clone());
+    };
+    let reference = &takes[form.reference];
+    let frames = &form.frames[form.reference];
+    carry_form_keys(
+        reference,
+        frames,
+        &form.events,
+        compared,
+        &FormKeyOptions::new(part),
+    )
+    .map(KeySource::Explicit)
+    .map_err(|cause| PipelineError::Volumes {
+        doing: "carrying the key timings to the compared takes".to_owned(),
+        cause,
+    })
+}
+
 /// Motion volumes of `takes` with `options`, and their comparison with `compared` (put on
 /// the set's body by [`onto_body`]) when it is not empty, in one scene.
 ///
@@ -215,6 +246,20 @@ pub fn volumes_of_takes(
     takes: &[Motion],
     compared: &[Motion],
     options: &VolumeOptions,
+) -> Result<VolumesRun, PipelineError> {
+    volumes_of_takes_keyed(takes, compared, options, None)
+}
+
+/// [`volumes_of_takes`] with the compared takes keyed by `compared_keys` (see
+/// [`compared_keys`]) instead of `options.keys`.
+///
+/// # Errors
+/// As [`volumes_of_takes`].
+pub fn volumes_of_takes_keyed(
+    takes: &[Motion],
+    compared: &[Motion],
+    options: &VolumeOptions,
+    compared_keys: Option<&KeySource>,
 ) -> Result<VolumesRun, PipelineError> {
     let volumes = motion_volumes(takes, options).map_err(|cause| PipelineError::Volumes {
         doing: "motion volumes".to_owned(),
@@ -226,7 +271,11 @@ pub fn volumes_of_takes(
     } else {
         let body = onto_body(takes[0].skeleton(), compared);
         let others: Vec<Motion> = body.iter().map(|b| b.motion.clone()).collect();
-        let c = compare(&volumes, &others, options).map_err(|cause| PipelineError::Volumes {
+        let mut keyed = options.clone();
+        if let Some(k) = compared_keys {
+            keyed.keys = k.clone();
+        }
+        let c = compare(&volumes, &others, &keyed).map_err(|cause| PipelineError::Volumes {
             doing: "comparison".to_owned(),
             cause,
         })?;

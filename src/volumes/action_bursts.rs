@@ -24,7 +24,7 @@ pub struct BurstOptions {
     /// Shorter bursts are dropped (seconds). Default 0.15 s.
     pub min_duration: f64,
     /// A reach holds a frame farther from the rest than this fraction of the 99 % quantile
-    /// of that distance. Default 0.5.
+    /// of that distance. Default 0.6.
     pub reach_high: f64,
 }
 
@@ -35,7 +35,7 @@ impl Default for BurstOptions {
             low: 0.05,
             join_gap: 0.1,
             min_duration: 0.15,
-            reach_high: 0.5,
+            reach_high: 0.6,
         }
     }
 }

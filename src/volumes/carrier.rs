@@ -177,7 +177,7 @@ pub(crate) fn quantile(x: &[f64], q: f64) -> f64 {
 }
 
 /// Whether `motion` holds jumps: at least one flight (both feet at least 0.10 m above their
-/// standing height, the 10 % quantile of each foot's height) of 0.05 to 1 s, and no flight
+/// standing height, the median of each foot's height) of 0.05 to 1 s, and no flight
 /// longer than 1 s (a motion that hangs or climbs is not a set of jumps). False when the
 /// skeleton lacks a foot.
 pub fn holds_jumps(motion: &Motion) -> bool {
@@ -193,7 +193,7 @@ pub(crate) fn holds_jumps_in(skeleton: &Skeleton, all: &[JointPositions], fps: f
     };
     let heights = |rig: &PartRig| -> Vec<f64> { all.iter().map(|j| rig.point(j).z).collect() };
     let (hl, hr) = (heights(&l), heights(&r));
-    let (sl, sr) = (quantile(&hl, 0.1), quantile(&hr, 0.1));
+    let (sl, sr) = (quantile(&hl, 0.5), quantile(&hr, 0.5));
     let (mut short, mut long, mut run) = (0, 0, 0usize);
     let mut close = |run: usize| {
         let t = run as f64 / fps;

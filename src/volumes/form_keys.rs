@@ -275,6 +275,61 @@ pub fn form_keys(takes: &[Motion], options: &FormKeyOptions) -> Result<FormKeys,
     })
 }
 
+/// The signals of take number `t`, `m`, for `part`.
+fn take_signals(m: &Motion, t: usize, part: BodyPart) -> Result<TakeSignals, VolumeError> {
+    if m.frame_count() < 3 {
+        return Err(VolumeError::BadKeys {
+            take: t,
+            source_name: m.source().to_string(),
+            message: "a take needs at least 3 frames for key timings".into(),
+        });
+    }
+    let track = CarrierTrack::new(m, part).map_err(|e| match e {
+        VolumeError::Part { source, .. } => VolumeError::Part { take: t, source },
+        other => other,
+    })?;
+    Ok(TakeSignals::of(&track))
+}
+
+/// The keys `frames` (what each marks: `events`) of the take `reference` carried to each of
+/// `others` as [`form_keys`] carries them (along the DTW alignment, then to the nearest peak
+/// of the same signal): the keys of compared takes that mean the same moments as the set's.
+///
+/// # Errors
+/// [`VolumeError::Part`] when a skeleton lacks the part or the pelvis; [`VolumeError::BadKeys`]
+/// when a take has under 3 frames or `frames` and `events` differ in length.
+pub fn carry_form_keys(
+    reference: &Motion,
+    frames: &[usize],
+    events: &[KeyEvent],
+    others: &[Motion],
+    options: &FormKeyOptions,
+) -> Result<Vec<Vec<usize>>, VolumeError> {
+    if frames.len() != events.len() || frames.is_empty() {
+        return Err(VolumeError::BadKeys {
+            take: 0,
+            source_name: reference.source().to_string(),
+            message: format!(
+                "{} key frames for {} key events",
+                frames.len(),
+                events.len()
+            ),
+        });
+    }
+    let r = take_signals(reference, 0, options.part)?;
+    let points: Vec<(usize, KeyEvent)> =
+        frames.iter().copied().zip(events.iter().copied()).collect();
+    let snap = (options.snap * reference.frame_rate()).round() as usize;
+    others
+        .iter()
+        .enumerate()
+        .map(|(t, m)| {
+            let s = take_signals(m, t, options.part)?;
+            Ok(carry_keys(&points, r.warp(&s).as_ref(), &s, snap))
+        })
+        .collect()
+}
+
 /// The reference keys `points` carried to take `s` along `warp` (reference first), each
 /// moved to its signal's highest value within `snap` frames, kept increasing.
 fn carry_keys(

@@ -104,7 +104,7 @@ pub use compare::{
 pub use dtw::{dtw, Warp};
 pub use error::VolumeError;
 pub use flat_arrow::{arrow_corners, convex_contains, convex_hull_mesh, ArrowSize};
-pub use form_keys::{form_keys, FormKeyOptions, FormKeys, KeyEvent};
+pub use form_keys::{carry_form_keys, form_keys, FormKeyOptions, FormKeys, KeyEvent};
 pub use form_segment::{segment_form, FormSegmentOptions, Segmentation};
 pub use keypose_select::{select_keyposes, KeyposeChoice, DEFAULT_BRUTE_FORCE_LIMIT};
 pub use keys::{detect_keys, parse_keys, Extremum, KeyOptions, KeySource, Signal};

@@ -1,8 +1,8 @@
 //! Which actions are repeats of one another ([`repeat_group`]): every pair of actions of
 //! similar duration (within [`REPEAT_DURATION_RATIO`]) is compared by dynamic time warping
 //! of the carrier's path (resampled to a fixed count of samples, so a slow repeat matches a
-//! quick one), and the repeats are the largest group of
-//! actions close to one of them (the motif), everything else (a turn, a wave, a fidget) left
+//! quick one), and the repeats are the largest group of actions close to one of them (the
+//! motif) with those close to any of these, everything else (a turn, a wave, a fidget) left
 //! out.
 
 use std::ops::Range;
@@ -20,7 +20,7 @@ const SAMPLES: usize = 32;
 
 /// Two actions are repeats when their mean warped distance is under this fraction of the
 /// typical action's size (the median over the actions of the carrier's farthest excursion).
-pub const REPEAT_TOLERANCE: f64 = 0.35;
+pub const REPEAT_TOLERANCE: f64 = 0.25;
 
 /// The carrier's path over `burst` as [`SAMPLES`] rows of 3 numbers: a reach relative to
 /// `rest` (body frame); a step as its horizontal distance from and rise above its first
@@ -55,7 +55,8 @@ pub(crate) fn action_features(
 
 /// The repeats among `bursts` of `track` (indices into `bursts`, increasing): the burst with
 /// the most others within [`REPEAT_TOLERANCE`] and those others (fewest summed distance on
-/// a tie). One burst is its own group; no bursts give none.
+/// a tie), grown once by the bursts within the tolerance of any of them (so the repeats at
+/// either end of the form's range join). One burst is its own group; no bursts give none.
 pub fn repeat_group(
     track: &CarrierTrack,
     bursts: &[Range<usize>],
@@ -96,6 +97,11 @@ pub fn repeat_group(
         }
     }
     let group = |i: usize| -> Vec<usize> { (0..b).filter(|&j| d[i][j] <= tolerance).collect() };
+    let grown = |g: Vec<usize>| -> Vec<usize> {
+        (0..b)
+            .filter(|&j| g.iter().any(|&k| k == j || d[k][j] <= tolerance))
+            .collect()
+    };
     let best = (0..b)
         .map(|i| {
             let g = group(i);
@@ -104,5 +110,5 @@ pub fn repeat_group(
         })
         .max_by(|x, y| x.0.cmp(&y.0).then(y.1.total_cmp(&x.1)).then(y.2.cmp(&x.2)))
         .map_or(0, |(_, _, i)| i);
-    group(best)
+    grown(group(best))
 }
