@@ -97,16 +97,65 @@ fn boxing_gives_its_punches() {
         seg.carrier, seg.takes, seg.left_out
     );
     assert_eq!(seg.carrier, BodyPart::RightHand);
-    // Every punch is in one take, and every take holds a punch.
+    assert_eq!(punches.len(), 8, "{punches:?}");
+    // Every punch is in a take of its own.
     for p in &punches {
-        assert!(seg.takes.iter().any(|r| r.contains(p)), "punch at {p}");
+        let holding: Vec<_> = seg.takes.iter().filter(|r| r.contains(p)).collect();
+        assert_eq!(holding.len(), 1, "punch at {p}");
+        let others = punches.iter().filter(|q| holding[0].contains(q)).count();
+        assert_eq!(others, 1, "{:?} holds several punches", holding[0]);
     }
-    for r in &seg.takes {
-        assert!(
-            punches.iter().any(|p| r.contains(p)),
-            "{r:?} holds no punch"
-        );
-    }
+    // At most two takes are reaches of the same shape that stop short of the counter's
+    // 0.6 m (hooks or short punches); the T-pose and the stretches are left out.
+    let short = seg
+        .takes
+        .iter()
+        .filter(|r| !punches.iter().any(|p| r.contains(p)))
+        .count();
+    assert!(short <= 2, "{:?}", seg.takes);
+}
+
+#[test]
+fn boxing_on_the_command_line() {
+    let Some(path) = common::bvh::cmu_path("Boxing_Toes.bvh") else {
+        return;
+    };
+    let dir = common::cli::TestDir::new();
+    let clip = path.to_str().unwrap();
+    let run = dir.run(&["volumes", clip, "--json", "--no-preview", "-o", "box.glb"]);
+    run.assert_success();
+    let json: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+    assert_eq!(json["form"]["carrier"], "right-hand", "{json}");
+    assert_eq!(json["form"]["kind"], "reach", "{json}");
+    assert_eq!(
+        json["form"]["key_events"],
+        serde_json::json!(["speed peak", "farthest reach", "speed peak"]),
+        "{json}"
+    );
+    let two = dir.run(&[
+        "volumes",
+        clip,
+        "--keys",
+        "2",
+        "--json",
+        "--no-preview",
+        "-o",
+        "two.glb",
+    ]);
+    two.assert_success();
+    let json: serde_json::Value = serde_json::from_str(&two.stdout).unwrap();
+    assert_eq!(json["summary"]["keyposes"].as_array().unwrap().len(), 2);
+    let none = dir.run(&[
+        "volumes",
+        clip,
+        "--segment-by",
+        "head",
+        "--takes",
+        "0..10",
+        "-o",
+        "x.glb",
+    ]);
+    assert_eq!(none.code, Some(2), "{}", none.stderr);
 }
 
 #[test]
