@@ -46,7 +46,7 @@ pub fn action_bursts(track: &CarrierTrack, fps: f64, options: &BurstOptions) -> 
     let a = &track.speed;
     let n = a.len();
     let peak = quantile(a, 0.99);
-    if n < 3 || !(peak > 1e-6) {
+    if n < 3 || peak.is_nan() || peak <= 1e-6 {
         return Vec::new();
     }
     let (hi, lo) = (options.high * peak, options.low * peak);
@@ -117,7 +117,7 @@ pub(crate) fn rest_point(points: &[Vector3<f64>], bursts: &[Range<usize>]) -> Ve
 fn reach_runs(reach: &[f64], speed: &[f64], high: f64, low_speed: f64) -> Vec<Range<usize>> {
     let n = reach.len();
     let top = quantile(reach, 0.99);
-    if n < 3 || !(top > 1e-6) {
+    if n < 3 || top.is_nan() || top <= 1e-6 {
         return Vec::new();
     }
     let hi = high * top;

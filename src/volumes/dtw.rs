@@ -53,21 +53,7 @@ pub fn dtw(n: usize, m: usize, cost: impl Fn(usize, usize) -> f64) -> Option<War
             let best = if i == 0 && j == 0 {
                 0.0
             } else {
-                let up = if i > 0 {
-                    d[(i - 1) * m + j]
-                } else {
-                    f64::INFINITY
-                };
-                let left = if j > 0 {
-                    d[i * m + j - 1]
-                } else {
-                    f64::INFINITY
-                };
-                let diag = if i > 0 && j > 0 {
-                    d[(i - 1) * m + j - 1]
-                } else {
-                    f64::INFINITY
-                };
+                let (diag, up, left) = before(&d, m, i, j);
                 diag.min(up).min(left)
             };
             d[i * m + j] = best + cost(i, j);
@@ -77,21 +63,7 @@ pub fn dtw(n: usize, m: usize, cost: impl Fn(usize, usize) -> f64) -> Option<War
     let (mut i, mut j) = (n - 1, m - 1);
     let mut path = vec![(i, j)];
     while i > 0 || j > 0 {
-        let diag = if i > 0 && j > 0 {
-            d[(i - 1) * m + j - 1]
-        } else {
-            f64::INFINITY
-        };
-        let up = if i > 0 {
-            d[(i - 1) * m + j]
-        } else {
-            f64::INFINITY
-        };
-        let left = if j > 0 {
-            d[i * m + j - 1]
-        } else {
-            f64::INFINITY
-        };
+        let (diag, up, left) = before(&d, m, i, j);
         if diag <= up && diag <= left {
             i -= 1;
             j -= 1;
@@ -107,6 +79,17 @@ pub fn dtw(n: usize, m: usize, cost: impl Fn(usize, usize) -> f64) -> Option<War
         total: d[n * m - 1],
         path,
     })
+}
+
+/// The cumulative costs of the cells before `(i, j)` of a table `m` wide: diagonal, up and
+/// left (infinite off the table).
+fn before(d: &[f64], m: usize, i: usize, j: usize) -> (f64, f64, f64) {
+    let at = |a: Option<usize>, b: Option<usize>| match (a, b) {
+        (Some(a), Some(b)) => d[a * m + b],
+        _ => f64::INFINITY,
+    };
+    let (pi, pj) = (i.checked_sub(1), j.checked_sub(1));
+    (at(pi, pj), at(pi, Some(j)), at(Some(i), pj))
 }
 
 /// Euclidean distance between row `i` of `a` and row `j` of `b`, rows of `dim` numbers laid
