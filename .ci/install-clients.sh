@@ -13,6 +13,7 @@ if [ "$(id -u)" = 0 ]; then
     apt-get install -y -qq --no-install-recommends $pkgs > /dev/null
 fi
 bash "$root/.ci/install-python.sh"
+bash "$root/.ci/install-video.sh"
 if [ ! -f "$root/.ci/node/node_modules/gltf-validator/package.json" ]; then
     npm install --silent --no-audit --no-fund --prefix "$root/.ci/node" gltf-validator@2.0.0-dev.3.10 > /dev/null
 fi
