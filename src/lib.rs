@@ -10,6 +10,7 @@
 //!         body (limb capsules) -> sculpt (one motion) / volumes (a set of takes)
 //!                                   -> fab (print preparation) -> export (STL, 3MF, GLB)
 //!                                   -> render (previews)
+//! video (feature `video`: frames -> 2D body keypoints, MoSculp's HMM)
 //! pipeline: what a run means (motion -> print job, takes -> volumes, previews)
 //! ```
 //!
@@ -37,4 +38,6 @@ pub mod pipeline;
 pub mod render;
 pub mod sculpt;
 pub mod units;
+#[cfg(feature = "video")]
+pub mod video;
 pub mod volumes;

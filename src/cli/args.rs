@@ -60,6 +60,11 @@ pub enum Command {
     /// With no MOTION, inspects the bundled default motion.
     #[command(after_help = EXIT_CODES)]
     Inspect(InspectArgs),
+    /// Track a person through a video: 2D body keypoints per frame (MediaPipe BlazePose,
+    /// smoothed by MoSculp's HMM, left/right repaired) to a keypoints JSON file.
+    #[cfg(feature = "video")]
+    #[command(after_help = EXIT_CODES)]
+    Track(super::track_cmd::TrackArgs),
 }
 
 /// Arguments of `mosculp inspect`.

@@ -12,6 +12,8 @@ mod progress;
 #[cfg(feature = "render")]
 mod render_cmd;
 mod sculpt_cmd;
+#[cfg(feature = "video")]
+mod track_cmd;
 mod volumes_cmd;
 
 use std::process::ExitCode;
@@ -58,6 +60,8 @@ fn run(cli: &Cli) -> anyhow::Result<ExitCode> {
         Command::Profiles(args) => print_cmd::run_profiles(args)?,
         Command::Volumes(args) => volumes_cmd::run(args)?,
         Command::Inspect(args) => inspect_cmd::run(args)?,
+        #[cfg(feature = "video")]
+        Command::Track(args) => track_cmd::run(args)?,
         #[cfg(feature = "render")]
         Command::Render(args) => render_cmd::run(args)?,
         #[cfg(not(feature = "render"))]
