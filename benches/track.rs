@@ -66,6 +66,7 @@ fn bench_track(c: &mut Criterion) {
         smooth: SmoothOptions::default(),
         labels_file: None,
         max_frames: None,
+        stabilise: false,
     };
     let mut group = c.benchmark_group("track");
     group

@@ -21,6 +21,8 @@ use opencv::prelude::*;
 use opencv::videoio::VideoWriter;
 
 const VTEST: &str = "/usr/share/doc/opencv-doc/examples/data/vtest.avi";
+/// A footballer, whole body, in front of a crowd (opencv-doc).
+const MESSI: &str = "/usr/share/doc/opencv-doc/examples/data/messi5.jpg";
 
 /// Whether the models and the footage are there (else skipped, or failed on CI).
 fn ready() -> bool {
@@ -59,6 +61,45 @@ fn write_video(path: &Path, frames: usize) {
         w.write(&img).unwrap();
     }
     w.release().unwrap();
+}
+
+/// A camera panning right over `MESSI`, scaled to 800 px wide: `frames` frames of 640 x
+/// 400, the window moving `step` px right per frame (the scene moves left in the image).
+fn write_pan(path: &Path, frames: usize, step: i32) {
+    let img = opencv::imgcodecs::imread(MESSI, opencv::imgcodecs::IMREAD_COLOR).unwrap();
+    let mut big = Mat::default();
+    let h = (800.0 * img.rows() as f64 / img.cols() as f64).round() as i32;
+    opencv::imgproc::resize(
+        &img,
+        &mut big,
+        Size::new(800, h),
+        0.0,
+        0.0,
+        opencv::imgproc::INTER_AREA,
+    )
+    .unwrap();
+    let fourcc = VideoWriter::fourcc('m', 'p', '4', 'v').unwrap();
+    let mut w = VideoWriter::new(
+        path.to_str().unwrap(),
+        fourcc,
+        25.0,
+        Size::new(640, 400),
+        true,
+    )
+    .unwrap();
+    for t in 0..frames as i32 {
+        let window = opencv::core::Rect::new(20 + step * t, (h - 400) / 2, 640, 400);
+        let crop = Mat::roi(&big, window).unwrap().try_clone().unwrap();
+        w.write(&crop).unwrap();
+    }
+    w.release().unwrap();
+}
+
+/// The median over confident joints of `f(joint)`.
+fn median(values: impl Iterator<Item = f64>) -> f64 {
+    let mut v: Vec<f64> = values.collect();
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
 }
 
 fn read_keypoints(path: &PathBuf) -> Keypoints {
@@ -133,6 +174,62 @@ fn real_footage_gives_keypoints_and_overlays() {
         .file_name()
         .to_string_lossy()
         .contains(".tmp")));
+}
+
+/// A person standing still while the camera pans: tracked in every frame, the keypoints
+/// following the pan in the image (the model is close to translation-equivariant), and
+/// still in the stabilised frame, whose homographies are the pan.
+#[test]
+fn a_panning_camera_is_followed_and_stabilised() {
+    if !ready() || !Path::new(MESSI).exists() {
+        return;
+    }
+    let dir = TestDir::new();
+    let (frames, step) = (8, 4);
+    write_pan(&dir.join("pan.mp4"), frames, step);
+    let run = dir.run(&[
+        "track",
+        "pan.mp4",
+        "-o",
+        "pan.json",
+        "--stabilise",
+        "--overlay",
+        "pan.png",
+    ]);
+    run.assert_success();
+    let k = read_keypoints(&dir.join("pan.json"));
+    assert_eq!(k.frames.len(), frames);
+    assert!(k.stabilisation.is_some());
+    let first = &k.frames[0];
+    assert!(k
+        .frames
+        .iter()
+        .all(|f| f.person && f.points.len() == 33 && f.stable_points.len() == 33));
+    // a standing person: nose above the hips, shoulders above the knees
+    assert!(first.points[0][1] < first.points[23][1] && first.points[11][1] < first.points[25][1]);
+    let confident: Vec<usize> = (0..33).filter(|&j| first.points[j][2] > 0.5).collect();
+    assert!(confident.len() >= 10, "{confident:?}");
+    for f in &k.frames[1..] {
+        let shift = (step * f.index as i32) as f64;
+        let image_err = median(confident.iter().map(|&j| {
+            (f.points[j][0] + shift - first.points[j][0]).hypot(f.points[j][1] - first.points[j][1])
+        }));
+        let stable_err = median(confident.iter().map(|&j| {
+            let (a, b) = (f.stable_points[j], first.stable_points[j]);
+            (a[0] - b[0]).hypot(a[1] - b[1])
+        }));
+        let h = f.homography.unwrap();
+        assert!(
+            (h[0][2] - shift).abs() < 1.5 && h[1][2].abs() < 1.5,
+            "frame {}: {h:?}",
+            f.index
+        );
+        assert!(
+            image_err < 6.0 && stable_err < 6.0,
+            "frame {}: {image_err} {stable_err}",
+            f.index
+        );
+    }
 }
 
 #[test]

@@ -41,6 +41,10 @@ pub struct TrackArgs {
     /// The HMM's transition standard deviation, pixels.
     #[arg(long, default_value_t = 3.0, value_name = "PX")]
     pub sigma: f64,
+    /// Register every frame to the first (ORB + RANSAC homography), for a moving camera:
+    /// keypoints also in the stabilised frame.
+    #[arg(long)]
+    pub stabilise: bool,
     /// Track only the first N frames.
     #[arg(long, value_name = "N")]
     pub frames: Option<usize>,
@@ -126,6 +130,7 @@ pub fn run(args: &TrackArgs) -> Result<()> {
         },
         labels_file: args.labels.clone(),
         max_frames: args.frames,
+        stabilise: args.stabilise,
     };
     let bar = progress_bar(args.json);
     let outcome = track_video(&args.video, &options, &mut |done, total| {

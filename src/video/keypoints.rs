@@ -38,9 +38,9 @@ pub struct Keypoints {
     pub skeleton: Vec<[usize; 2]>,
     /// How the raw model output was smoothed and repaired.
     pub smoothing: Smoothing,
-    /// Camera stabilisation: `null`, as frames are not registered (the image and the
-    /// stabilised frame are the same).
-    pub stabilisation: Option<serde_json::Value>,
+    /// Camera stabilisation (`--stabilise`): how the frames were registered; `null` when
+    /// they were not (the image and the stabilised frame are then the same).
+    pub stabilisation: Option<Stabilisation>,
     /// One entry per decoded frame, in order.
     pub frames: Vec<FrameKeypoints>,
 }
@@ -54,6 +54,17 @@ pub struct Smoothing {
     pub flip_repair: bool,
     /// How many user labels it was given.
     pub labels: usize,
+}
+
+/// How the frames were registered to a fixed one.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Stabilisation {
+    /// The frame whose image coordinates are the stabilised frame's.
+    pub reference_frame: usize,
+    /// How: features, matching, fit.
+    pub method: String,
+    /// Frames that could not be registered to the one before (taken as not moved).
+    pub failed_frames: usize,
 }
 
 /// One frame's keypoints.
@@ -77,6 +88,14 @@ pub struct FrameKeypoints {
     pub raw: Vec<[f64; 3]>,
     /// The joints interpolated in this frame (not detected by the model).
     pub interpolated: Vec<usize>,
+    /// Per joint `[x, y]` in the stabilised frame (the reference frame's pixels), where
+    /// the frames were registered; else absent.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub stable_points: Vec<[f64; 2]>,
+    /// The homography (row-major 3 x 3) from this frame's pixels to the stabilised frame's,
+    /// where the frames were registered; else absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub homography: Option<[[f64; 3]; 3]>,
 }
 
 /// MoSculp's sparse user labels: `{"swapped": [frames...], "correct": [frames...]}`, frame

@@ -6,7 +6,8 @@
 //! ONNX Runtime ([`models`]); the person is followed from frame to frame as MediaPipe does
 //! ([`tracker`]); each joint's track is chosen by MoSculp's HMM among the heatmap's peaks
 //! ([`hmm`], after [`interpolate`] fills undetected joints), and left and right are
-//! repaired, with the user's sparse labels where given ([`flip`]). [`track_video`] runs it
+//! repaired, with the user's sparse labels where given ([`flip`]); a moving camera's frames
+//! can be registered to the first ([`stabilise`]). [`track_video`] runs it
 //! all and gives a [`Keypoints`] file ([`keypoints`], README "The keypoints file").
 //!
 //! Image coordinates are pixels of the upright frame, x right, y down, from the top-left
@@ -27,6 +28,7 @@ pub mod models;
 pub mod overlay;
 pub mod roi;
 pub mod smooth;
+pub mod stabilise;
 mod track;
 pub mod tracker;
 

@@ -175,6 +175,8 @@ pub fn smooth_poses(
                 } else {
                     Vec::new()
                 },
+                stable_points: Vec::new(),
+                homography: None,
             }
         })
         .collect()

@@ -49,7 +49,9 @@ pub struct Stabiliser {
 
 impl std::fmt::Debug for Stabiliser {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Stabiliser").field("failed", &self.failed).finish()
+        f.debug_struct("Stabiliser")
+            .field("failed", &self.failed)
+            .finish()
     }
 }
 
@@ -77,7 +79,9 @@ impl Stabiliser {
             gray = frame.clone();
         }
         // features on the person move with the person, not with the camera
-        let mut mask = Mat::new_rows_cols_with_default(gray.rows(), gray.cols(), CV_8UC1, Scalar::all(255.0)).map_err(e)?;
+        let mut mask =
+            Mat::new_rows_cols_with_default(gray.rows(), gray.cols(), CV_8UC1, Scalar::all(255.0))
+                .map_err(e)?;
         if let Some(r) = person {
             let half = r.size / 2.0;
             let rect = core::Rect::new(
@@ -86,14 +90,18 @@ impl Stabiliser {
                 r.size.max(0.0) as i32,
                 r.size.max(0.0) as i32,
             );
-            imgproc::rectangle(&mut mask, rect, Scalar::all(0.0), -1, imgproc::LINE_8, 0).map_err(e)?;
+            imgproc::rectangle(&mut mask, rect, Scalar::all(0.0), -1, imgproc::LINE_8, 0)
+                .map_err(e)?;
         }
         let mut points = Vector::new();
         let mut descriptors = Mat::default();
         self.orb
             .detect_and_compute_def(&gray, &mask, &mut points, &mut descriptors)
             .map_err(e)?;
-        Ok(Features { points, descriptors })
+        Ok(Features {
+            points,
+            descriptors,
+        })
     }
 
     /// The homography from `frame` to the reference frame; `person` is the region to leave
@@ -115,7 +123,11 @@ impl Stabiliser {
     }
 
     /// The homography from `current` to `prev`, if enough features match.
-    fn to_previous(&self, prev: &Features, current: &Features) -> Result<Option<Homography>, String> {
+    fn to_previous(
+        &self,
+        prev: &Features,
+        current: &Features,
+    ) -> Result<Option<Homography>, String> {
         let e = |e: opencv::Error| e.message;
         if prev.descriptors.empty() || current.descriptors.empty() {
             return Ok(None);
@@ -136,7 +148,8 @@ impl Stabiliser {
             dst.push(b.pt());
         }
         let mut inliers = Mat::default();
-        let h = calib3d::find_homography(&src, &dst, &mut inliers, calib3d::RANSAC, 3.0).map_err(e)?;
+        let h =
+            calib3d::find_homography(&src, &dst, &mut inliers, calib3d::RANSAC, 3.0).map_err(e)?;
         if h.rows() != 3 || h.cols() != 3 {
             return Ok(None);
         }
@@ -165,7 +178,8 @@ mod tests {
 
     /// A textured frame: blurred noise, the same for every seed-free call.
     fn texture() -> Mat {
-        let mut noise = Mat::new_rows_cols_with_default(240, 320, CV_8UC3, Scalar::all(0.0)).unwrap();
+        let mut noise =
+            Mat::new_rows_cols_with_default(240, 320, CV_8UC3, Scalar::all(0.0)).unwrap();
         core::set_rng_seed(5).unwrap();
         core::randu(&mut noise, &Scalar::all(0.0), &Scalar::all(255.0)).unwrap();
         let mut smooth = Mat::default();
@@ -194,7 +208,10 @@ mod tests {
         assert_eq!(s.failed, 0);
         // a point of frame 3 is in the reference 18 px right and 6 px up
         let p = apply(&h, [150.0, 100.0]);
-        assert!((p[0] - 168.0).abs() < 0.5 && (p[1] - 94.0).abs() < 0.5, "{p:?}");
+        assert!(
+            (p[0] - 168.0).abs() < 0.5 && (p[1] - 94.0).abs() < 0.5,
+            "{p:?}"
+        );
     }
 
     #[test]

@@ -8,10 +8,13 @@ use opencv::prelude::*;
 use super::decode::VideoReader;
 use super::error::VideoError;
 use super::joints::{JOINT_NAMES, SKELETON};
-use super::keypoints::{read_labels, Keypoints, Smoothing, KEYPOINTS_FORMAT, KEYPOINTS_VERSION};
+use super::keypoints::{
+    read_labels, Keypoints, Smoothing, Stabilisation, KEYPOINTS_FORMAT, KEYPOINTS_VERSION,
+};
 use super::models::PoseModels;
 use super::overlay::{draw_keypoints, encode_png, OverlayVideo};
 use super::smooth::{smooth_poses, SmoothOptions};
+use super::stabilise::{apply, Stabiliser};
 use super::tracker::{PersonChoice, Tracker};
 
 /// The model named in every keypoints file.
@@ -33,6 +36,9 @@ pub struct TrackOptions {
     pub labels_file: Option<PathBuf>,
     /// Stop after this many frames.
     pub max_frames: Option<usize>,
+    /// Register every frame to the first (a moving camera): keypoints also in the
+    /// stabilised frame.
+    pub stabilise: bool,
 }
 
 /// A tracked video.
@@ -69,7 +75,16 @@ pub fn track_video(
     let info = reader.info().clone();
     let models = PoseModels::load(&options.models_dir, options.threads)?;
     let mut tracker = Tracker::new(models, options.person);
-    let (mut poses, mut times) = (Vec::new(), Vec::new());
+    let (mut poses, mut times, mut homographies) = (Vec::new(), Vec::new(), Vec::new());
+    let mut stabiliser = if options.stabilise {
+        Some(Stabiliser::new().map_err(|reason| VideoError::Frame {
+            path: path.to_path_buf(),
+            frame: 0,
+            reason,
+        })?)
+    } else {
+        None
+    };
     let (mut width, mut height) = (0, 0);
     let limit = options.max_frames.unwrap_or(usize::MAX);
     while poses.len() < limit {
@@ -80,13 +95,19 @@ pub fn track_video(
             frame.image.cols().max(0) as u32,
             frame.image.rows().max(0) as u32,
         );
-        let pose = tracker
-            .step(&frame.image)
-            .map_err(|reason| VideoError::Frame {
-                path: path.to_path_buf(),
-                frame: frame.index,
-                reason,
-            })?;
+        let frame_error = |reason| VideoError::Frame {
+            path: path.to_path_buf(),
+            frame: frame.index,
+            reason,
+        };
+        let pose = tracker.step(&frame.image).map_err(frame_error)?;
+        if let Some(s) = stabiliser.as_mut() {
+            let person = pose.as_ref().map(|p| p.next_roi);
+            homographies.push(
+                s.register(&frame.image, person.as_ref())
+                    .map_err(frame_error)?,
+            );
+        }
         poses.push(pose);
         times.push(frame.time);
         progress(poses.len(), info.frame_count);
@@ -116,7 +137,18 @@ pub fn track_video(
     if let Some(labels) = &options.labels_file {
         smooth.labels = read_labels(labels, poses.len())?;
     }
-    let frames = smooth_poses(&poses, &times, &smooth);
+    let mut frames = smooth_poses(&poses, &times, &smooth);
+    for (f, h) in frames.iter_mut().zip(&homographies) {
+        f.stable_points = f.points.iter().map(|p| apply(h, [p[0], p[1]])).collect();
+        f.homography = Some(*h);
+    }
+    let stabilisation = stabiliser.map(|s| Stabilisation {
+        reference_frame: 0,
+        method: "ORB features away from the person, cross-checked Hamming matches, RANSAC \
+                 homography (3 px), chained frame to frame"
+            .into(),
+        failed_frames: s.failed,
+    });
     let keypoints = Keypoints {
         format: KEYPOINTS_FORMAT.into(),
         version: KEYPOINTS_VERSION,
@@ -133,7 +165,7 @@ pub fn track_video(
             flip_repair: smooth.flip_repair,
             labels: smooth.labels.len(),
         },
-        stabilisation: None,
+        stabilisation,
         frames,
     };
     Ok(TrackOutcome {
