@@ -8,8 +8,6 @@ use opencv::features2d::{BFMatcher, ORB};
 use opencv::prelude::*;
 use opencv::{calib3d, imgproc};
 
-use super::roi::Roi;
-
 /// A 3 x 3 homography, row-major: `[x', y', w'] = H [x, y, 1]`.
 pub type Homography = [[f64; 3]; 3];
 
@@ -70,7 +68,7 @@ impl Stabiliser {
         })
     }
 
-    fn features(&mut self, frame: &Mat, person: Option<&Roi>) -> Result<Features, String> {
+    fn features(&mut self, frame: &Mat, person: Option<[f64; 4]>) -> Result<Features, String> {
         let e = |e: opencv::Error| e.message;
         let mut gray = Mat::default();
         if frame.channels() == 3 {
@@ -82,13 +80,12 @@ impl Stabiliser {
         let mut mask =
             Mat::new_rows_cols_with_default(gray.rows(), gray.cols(), CV_8UC1, Scalar::all(255.0))
                 .map_err(e)?;
-        if let Some(r) = person {
-            let half = r.size / 2.0;
+        if let Some([x0, y0, x1, y1]) = person {
             let rect = core::Rect::new(
-                (r.cx - half) as i32,
-                (r.cy - half) as i32,
-                r.size.max(0.0) as i32,
-                r.size.max(0.0) as i32,
+                x0.floor() as i32,
+                y0.floor() as i32,
+                (x1 - x0).max(0.0).ceil() as i32,
+                (y1 - y0).max(0.0).ceil() as i32,
             );
             imgproc::rectangle(&mut mask, rect, Scalar::all(0.0), -1, imgproc::LINE_8, 0)
                 .map_err(e)?;
@@ -104,13 +101,17 @@ impl Stabiliser {
         })
     }
 
-    /// The homography from `frame` to the reference frame; `person` is the region to leave
-    /// out of the matching.
+    /// The homography from `frame` to the reference frame; `person` is the box
+    /// `[xmin, ymin, xmax, ymax]` (pixels) to leave out of the matching.
     ///
     /// # Errors
     /// OpenCV's message when it fails outright (too few matches is not an error: the frame
     /// is taken as not moved and counted in `failed`).
-    pub fn register(&mut self, frame: &Mat, person: Option<&Roi>) -> Result<Homography, String> {
+    pub fn register(
+        &mut self,
+        frame: &Mat,
+        person: Option<[f64; 4]>,
+    ) -> Result<Homography, String> {
         let current = self.features(frame, person)?;
         if let Some(prev) = &self.previous {
             match self.to_previous(prev, &current)? {

@@ -102,11 +102,8 @@ pub fn track_video(
         };
         let pose = tracker.step(&frame.image).map_err(frame_error)?;
         if let Some(s) = stabiliser.as_mut() {
-            let person = pose.as_ref().map(|p| p.next_roi);
-            homographies.push(
-                s.register(&frame.image, person.as_ref())
-                    .map_err(frame_error)?,
-            );
+            let person = pose.as_ref().map(person_box);
+            homographies.push(s.register(&frame.image, person).map_err(frame_error)?);
         }
         poses.push(pose);
         times.push(frame.time);
@@ -173,6 +170,21 @@ pub fn track_video(
         warnings,
         runs: tracker.runs,
     })
+}
+
+/// The box around a pose's joints, a tenth of its size larger on each side (pixels).
+fn person_box(pose: &super::landmarks::Pose) -> [f64; 4] {
+    let mut b = [
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NEG_INFINITY,
+    ];
+    for j in &pose.joints {
+        b = [b[0].min(j.x), b[1].min(j.y), b[2].max(j.x), b[3].max(j.y)];
+    }
+    let m = 0.1 * (b[2] - b[0]).max(b[3] - b[1]);
+    [b[0] - m, b[1] - m, b[2] + m, b[3] + m]
 }
 
 /// The frame an overlay PNG shows: the one with the most confident keypoints.
