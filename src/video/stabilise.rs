@@ -95,6 +95,13 @@ impl Stabiliser {
         self.orb
             .detect_and_compute_def(&gray, &mask, &mut points, &mut descriptors)
             .map_err(e)?;
+        if person.is_some() && points.len() < 4 * MIN_MATCHES {
+            // the person fills the frame: too little background, so match everything
+            // (RANSAC keeps the majority motion)
+            self.orb
+                .detect_and_compute_def(&gray, &core::no_array(), &mut points, &mut descriptors)
+                .map_err(e)?;
+        }
         Ok(Features {
             points,
             descriptors,
