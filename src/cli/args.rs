@@ -65,6 +65,11 @@ pub enum Command {
     /// ratio and the feet stay on the ground; written as BVH, with the joint-position error.
     #[command(after_help = EXIT_CODES)]
     Retarget(RetargetArgs),
+    /// Track a person through a video: 2D body keypoints per frame (MediaPipe BlazePose,
+    /// smoothed by MoSculp's HMM, left/right repaired) to a keypoints JSON file.
+    #[cfg(feature = "video")]
+    #[command(after_help = EXIT_CODES)]
+    Track(super::track_cmd::TrackArgs),
 }
 
 /// Arguments of `mosculp inspect`.

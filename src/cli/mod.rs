@@ -13,6 +13,8 @@ mod progress;
 mod render_cmd;
 mod retarget_cmd;
 mod sculpt_cmd;
+#[cfg(feature = "video")]
+mod track_cmd;
 mod volumes_cmd;
 
 use std::process::ExitCode;
@@ -60,6 +62,8 @@ fn run(cli: &Cli) -> anyhow::Result<ExitCode> {
         Command::Volumes(args) => volumes_cmd::run(args)?,
         Command::Inspect(args) => inspect_cmd::run(args)?,
         Command::Retarget(args) => retarget_cmd::run(args)?,
+        #[cfg(feature = "video")]
+        Command::Track(args) => track_cmd::run(args)?,
         #[cfg(feature = "render")]
         Command::Render(args) => render_cmd::run(args)?,
         #[cfg(not(feature = "render"))]
