@@ -115,7 +115,7 @@ def gltf_doc(buffer_uri, blen, plen, clen, ilen):
         ],
         "meshes": [{"name": "tetra", "primitives": [
             {"attributes": {"POSITION": 0, "COLOR_0": 1}, "indices": 2, "material": 0, "mode": 4},
-            {"attributes": {"POSITION": 0}, "material": 1},
+            {"attributes": {"POSITION": 0}, "indices": 2, "material": 1},
         ]}],
         "materials": [
             {"pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.25, 1]}},

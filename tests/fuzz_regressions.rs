@@ -18,7 +18,9 @@ static ALLOCATOR: counting_alloc::CountingAllocator = counting_alloc::CountingAl
 
 /// The files of `fuzz/FOLDER/TARGET/`, sorted, for every target that has such a folder.
 fn inputs(folder: &str) -> Vec<(&'static str, PathBuf)> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz").join(folder);
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("fuzz")
+        .join(folder);
     let mut found = Vec::new();
     for target in targets::TARGETS {
         let Ok(entries) = std::fs::read_dir(root.join(target)) else {
@@ -40,8 +42,13 @@ fn replay(folder: &str) -> usize {
     let all = inputs(folder);
     for (target, path) in &all {
         let data = std::fs::read(path).expect("read the committed input");
-        let name = path.file_stem().and_then(|s| s.to_str()).expect("file name");
-        match targets::read_input(target, &data, name) {
+        let name = path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .expect("file name");
+        let result = targets::read_input(target, &data, name);
+        println!("{target} {}: {result:?}", path.display());
+        match result {
             Ok(_) => {}
             Err(message) => assert!(
                 message.contains(name),
@@ -60,5 +67,8 @@ fn fuzz_findings_are_read_or_refused_with_a_clear_error() {
 
 #[test]
 fn fuzz_seeds_are_read_or_refused_with_a_clear_error() {
-    assert!(replay("seeds") >= 7, "the hand-made seeds of fuzz/seeds/ are missing");
+    assert!(
+        replay("seeds") >= 7,
+        "the hand-made seeds of fuzz/seeds/ are missing"
+    );
 }

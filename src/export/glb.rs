@@ -14,6 +14,7 @@ use gltf_json as json;
 use json::validation::{Checked::Valid, USize64};
 use nalgebra::{Matrix3, Matrix4, Point3, Vector3};
 
+use super::glb_instances::check_instancing;
 use super::validate::check_mesh;
 use super::{write_atomic, ExportError, STREAM_LABEL};
 use crate::mesh::{Mesh, Part, PartRole, Rgba, Scene};
@@ -467,6 +468,7 @@ pub fn read_glb_with_metadata(path: &Path) -> Result<(Scene, GlbMetadata), Expor
                 .collect()
         }
     };
+    check_instancing(&document, &roots, path)?;
     let mut parts = Vec::new();
     // Explicit stack instead of recursion; the depth bound stops cyclic node graphs (which
     // the spec forbids but a file may contain).

@@ -23,6 +23,8 @@
 
 mod atomic;
 mod glb;
+mod glb_instances;
+mod instance_count;
 mod obj;
 mod srgb;
 mod stl;

@@ -10,6 +10,7 @@ use quick_xml::name::ResolveResult;
 
 use super::names::{CORE_NS, MATERIAL_NS};
 use super::xml_attrs::{line_of, Attrs};
+use crate::export::instance_count::{InstanceCounter, MAX_INSTANCED_ELEMENTS};
 use crate::export::srgb::linear_from_hex;
 use crate::export::{ExportError, DEFAULT_PART_COLOUR};
 use crate::mesh::{Mesh, Rgba};
@@ -365,6 +366,7 @@ impl Model {
     /// Every build item's printable objects as one mesh in millimetres (see
     /// [`super::read_3mf`]); `label` names the part in errors.
     pub(super) fn flatten(&self, label: &Path) -> Result<Mesh, ExportError> {
+        self.check_instancing(label)?;
         let mut out = Mesh::default();
         let mut sums: Vec<[f32; 5]> = Vec::new();
         let mut any_colour = false;
@@ -388,6 +390,47 @@ impl Model {
             );
         }
         Ok(out)
+    }
+
+    /// Refuses, naming the build item, a model whose items and components would expand it
+    /// past [`MAX_INSTANCED_ELEMENTS`] vertices and triangles and past what it stores.
+    fn check_instancing(&self, label: &Path) -> Result<(), ExportError> {
+        let own = |id: u32| match self.objects.get(&id) {
+            Some(Object {
+                printable: true,
+                body:
+                    ObjectBody::Mesh {
+                        positions,
+                        triangles,
+                    },
+            }) => (positions.len() + triangles.len()) as u64,
+            _ => 0,
+        };
+        let children = |id: u32| match self.objects.get(&id) {
+            Some(Object {
+                body: ObjectBody::Components(c),
+                ..
+            }) => c.iter().map(|&(cid, _)| cid).collect(),
+            _ => Vec::new(),
+        };
+        let stored = self.objects.keys().map(|&id| own(id)).sum::<u64>();
+        let limit = stored.max(MAX_INSTANCED_ELEMENTS);
+        let mut counter = InstanceCounter::new();
+        let mut total = 0u64;
+        for &(id, _, line) in &self.items {
+            total = total.saturating_add(counter.count(id, &own, &children));
+            if total > limit {
+                return Err(ExportError::parse(
+                    label,
+                    line,
+                    format!(
+                        "build items and components expand the model to more than {limit} \
+                         vertices and triangles (the file stores {stored}): refused"
+                    ),
+                ));
+            }
+        }
+        Ok(())
     }
 
     #[allow(clippy::too_many_arguments)]
