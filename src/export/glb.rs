@@ -14,6 +14,7 @@ use gltf_json as json;
 use json::validation::{Checked::Valid, USize64};
 use nalgebra::{Matrix3, Matrix4, Point3, Vector3};
 
+use super::glb_buffers::check_buffer_uris;
 use super::glb_instances::check_instancing;
 use super::validate::check_mesh;
 use super::{write_atomic, ExportError, STREAM_LABEL};
@@ -445,6 +446,7 @@ pub fn read_glb_with_metadata(path: &Path) -> Result<(Scene, GlbMetadata), Expor
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
+    check_buffer_uris(&document, base, path)?;
     let buffers = gltf::import_buffers(&document, Some(base), blob)
         .map_err(|e| ExportError::malformed(path, "buffers", e.to_string()))?;
 

@@ -23,6 +23,7 @@
 
 mod atomic;
 mod glb;
+mod glb_buffers;
 mod glb_instances;
 mod instance_count;
 mod obj;

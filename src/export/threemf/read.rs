@@ -106,6 +106,14 @@ fn find_ci(zip: &zip::ZipArchive<Cursor<Vec<u8>>>, name: &str) -> Option<usize> 
     })
 }
 
+/// How many times its packed size an entry may unpack to: deflate reaches about 1000:1 on
+/// repeated bytes, so a 1 MB file could unpack to a gigabyte; model XML packs about 5:1.
+const MAX_UNPACK_RATIO: u64 = 100;
+/// Bytes an entry may always unpack to, whatever its packed size (64 MiB).
+const MIN_UNPACK_LIMIT: u64 = 64 << 20;
+
+/// An entry's bytes, unpacked (at most [`MAX_UNPACK_RATIO`] times its packed size, or
+/// [`MIN_UNPACK_LIMIT`]); `None` when the archive has no entry of that name.
 fn read_entry(
     zip: &mut zip::ZipArchive<Cursor<Vec<u8>>>,
     name: &str,
@@ -117,9 +125,23 @@ fn read_entry(
     let mut entry = zip
         .by_index(i)
         .map_err(|e| ExportError::malformed(path, name.to_owned(), e.to_string()))?;
+    let limit = MIN_UNPACK_LIMIT.max(entry.compressed_size().saturating_mul(MAX_UNPACK_RATIO));
     let mut data = Vec::new();
-    entry.read_to_end(&mut data).map_err(|e| {
-        ExportError::malformed(path, name.to_owned(), format!("cannot unpack: {e}"))
-    })?;
+    (&mut entry)
+        .take(limit.saturating_add(1))
+        .read_to_end(&mut data)
+        .map_err(|e| {
+            ExportError::malformed(path, name.to_owned(), format!("cannot unpack: {e}"))
+        })?;
+    if data.len() as u64 > limit {
+        return Err(ExportError::malformed(
+            path,
+            name.to_owned(),
+            format!(
+                "unpacks to more than {limit} bytes from {} packed: refused (a zip bomb?)",
+                entry.compressed_size()
+            ),
+        ));
+    }
     Ok(Some(data))
 }
