@@ -28,6 +28,7 @@
 #![warn(missing_docs)]
 
 pub mod body;
+pub mod cues;
 pub mod export;
 pub mod fab;
 pub mod mesh;
