@@ -363,3 +363,164 @@ pub fn analyse(motion: &Motion, options: &CueOptions) -> Result<Cues, CueError> 
     cues.positions = positions;
     Ok(cues)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::test_rig::Rig;
+    use super::*;
+
+    fn options(level: usize) -> CueOptions {
+        CueOptions {
+            level,
+            th_min: Some(0.02),
+            th_max: Some(0.15),
+            ..CueOptions::default()
+        }
+    }
+
+    fn verdict(cues: &Cues, node: &str) -> NodeVerdict {
+        cues.nodes.iter().find(|n| n.node == node).expect(node).verdict
+    }
+
+    #[test]
+    fn a_straight_hand_translation_gives_one_arrow() {
+        // The left arm slides 0.5 m along (1, 2, 0.5) from its shoulder, eased.
+        let dir = Vector3::new(1.0, 2.0, 0.5).normalize();
+        let mut rig = Rig::new(61);
+        for f in 0..61 {
+            let s = 0.5 * (1.0 - (std::f64::consts::PI * f as f64 / 60.0).cos()) / 2.0;
+            let p = dir * s;
+            rig.set_position(f, "LeftArm", [p.x, p.y, p.z]);
+        }
+        let m = rig.motion();
+        let cues = analyse(&m, &options(3)).unwrap();
+        assert_eq!(cues.translation_arrows.len(), 1, "{:?}", cues.nodes);
+        assert!(cues.rotation_arrows.is_empty() && cues.noise_waves.is_empty());
+        let a = &cues.translation_arrows[0];
+        assert_eq!(a.node, "left arm");
+        assert!(a.direction().angle(&dir).to_degrees() < 1.0);
+        // The true ends: the point at gamma 0.75 of the 0.63 m arm from the shoulder (0.2 m).
+        let start = Point3::new(0.2 + 0.75 * 0.63, 0.0, 1.5);
+        assert!((a.arc.tail - start).norm() < 0.01, "{}", a.arc.tail);
+        assert!((a.arc.head - (start + dir * 0.5)).norm() < 0.01, "{}", a.arc.head);
+        assert!(a.arc.arc_angle().to_degrees() < 1.0);
+        // Eased motion: slow at the ends, fastest in the middle.
+        assert!(a.saturation(0.5) > 0.99 && a.saturation(0.0) < 0.1);
+    }
+
+    #[test]
+    fn a_quarter_forearm_arc_gives_its_sweep_and_curvature() {
+        // The left forearm turns 90 degrees about Z at the elbow.
+        let mut rig = Rig::new(61);
+        for f in 0..61 {
+            rig.set_rotation(f, "LeftForeArm", [1.5 * f as f64, 0.0, 0.0]);
+        }
+        let m = rig.motion();
+        let cues = analyse(&m, &options(4)).unwrap();
+        assert_eq!(cues.translation_arrows.len(), 1, "{:?}", cues.nodes);
+        let a = &cues.translation_arrows[0];
+        assert_eq!(a.node, "left forearm");
+        let elbow = Point3::new(0.48, 0.0, 1.5);
+        assert!((a.sweep_about(&elbow).to_degrees() - 90.0).abs() < 2.0);
+        assert!((a.arc.arc_angle().to_degrees() - 90.0).abs() < 2.0, "{}", a.arc.arc_angle().to_degrees());
+        assert_eq!(verdict(&cues, "left upper arm"), NodeVerdict::None);
+        assert!(cues.rotation_arrows.is_empty());
+    }
+
+    #[test]
+    fn a_sixty_degree_roll_gives_a_rotation_arrow_only() {
+        // The left forearm rolls 60 degrees about its own axis (X).
+        let mut rig = Rig::new(61);
+        for f in 0..61 {
+            rig.set_rotation(f, "LeftForeArm", [0.0, f as f64, 0.0]);
+        }
+        let m = rig.motion();
+        for level in [3, 4] {
+            let cues = analyse(&m, &options(level)).unwrap();
+            assert!(cues.translation_arrows.is_empty(), "{:?}", cues.nodes);
+            if level == 4 {
+                assert_eq!(cues.rotation_arrows.len(), 1, "{:?}", cues.nodes);
+                let r = &cues.rotation_arrows[0];
+                assert_eq!(r.node, "left forearm");
+                assert!((r.roll.angle.to_degrees() - 60.0).abs() < 2.0);
+                assert!((r.arc - r.roll.angle).abs() < 1e-12);
+                assert!(r.axis.x > 0.999);
+                assert!(r.roll.from_frame == 0 && r.roll.to_frame == 60);
+            }
+        }
+    }
+
+    /// The rig with its left arm oscillating along X with box diagonal `d` (two cycles),
+    /// or creeping one way by `d` when `creep`.
+    fn wiggle(d: f64, creep: bool) -> Motion {
+        let mut rig = Rig::new(121);
+        for f in 0..121 {
+            let t = f as f64 / 120.0;
+            let x = if creep {
+                d * t
+            } else {
+                0.5 * d * (2.0 * std::f64::consts::TAU * t).sin()
+            };
+            rig.set_position(f, "LeftArm", [x, 0.0, 0.0]);
+        }
+        rig.motion()
+    }
+
+    #[test]
+    fn amplitudes_around_the_thresholds_are_classified() {
+        let (lo, hi) = (0.02, 0.15);
+        let grid = [
+            (0.5 * lo, NodeVerdict::None),
+            (0.9 * lo, NodeVerdict::None),
+            (1.1 * lo, NodeVerdict::NoiseWave),
+            (0.5 * (lo + hi), NodeVerdict::NoiseWave),
+            (0.95 * hi, NodeVerdict::NoiseWave),
+            (1.05 * hi, NodeVerdict::Translation),
+            (2.0 * hi, NodeVerdict::Translation),
+        ];
+        for (d, want) in grid {
+            for creep in [false, true] {
+                let cues = analyse(&wiggle(d, creep), &options(3)).unwrap();
+                assert_eq!(verdict(&cues, "left arm"), want, "d = {d}, creep {creep}");
+                for other in ["right arm", "left leg", "torso", "head"] {
+                    assert_eq!(verdict(&cues, other), NodeVerdict::None, "{other}");
+                }
+                if want == NodeVerdict::NoiseWave {
+                    let w = &cues.noise_waves[0];
+                    assert_eq!(w.bidirectional, !creep, "d = {d}");
+                    assert_eq!(w.directions.len(), if creep { 1 } else { 2 });
+                    assert!(w.directions[0].x.abs() > 0.999);
+                    assert_eq!(w.count, 3);
+                    let outlines = w.outlines(&Vector3::y());
+                    assert_eq!(outlines.len(), 3 * w.directions.len());
+                    assert!(outlines.iter().all(|(_, a)| (a - 1.0).abs() < 1e-12));
+                    // Seen along the motion, the waves fade out.
+                    assert!(NoiseWave::visibility(&w.directions[0], &Vector3::x()) < 1e-12);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_chosen_parameters_come_from_the_motion() {
+        let m = wiggle(0.0, false);
+        let cues = analyse(&m, &CueOptions::default()).unwrap();
+        let c = &cues.chosen;
+        assert_eq!(c.pose, 60);
+        assert!((c.body_size_m - 1.81).abs() < 0.01, "{}", c.body_size_m);
+        assert!((c.th_min_m - 0.01).abs() < 1e-12);
+        assert!((c.th_max_m - 0.08 * c.body_size_m).abs() < 1e-12);
+        assert_eq!(cues.ghosts.len(), 4);
+        assert_eq!(c.strobe_step, 15);
+        let bad = CueOptions {
+            gamma: 1.5,
+            ..CueOptions::default()
+        };
+        assert!(matches!(analyse(&m, &bad), Err(CueError::BadOption { name: "gamma", .. })));
+        let late = CueOptions {
+            pose: Some(500),
+            ..CueOptions::default()
+        };
+        assert!(matches!(analyse(&m, &late), Err(CueError::BadPose { .. })));
+    }
+}

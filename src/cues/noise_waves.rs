@@ -54,15 +54,18 @@ fn principal_direction(points: &[Point3<f64>]) -> Vector3<f64> {
     }
 }
 
-/// Whether the points `range` of `curve` travel one way: their fitted displacement is at
-/// least half their extent. Returns the fitted displacement when they do.
+/// Whether the points `range` of `curve` travel one way: from the first to the last they
+/// move at least half their extent, the way their least-squares velocity goes. Returns the
+/// displacement when they do.
 fn one_way(curve: &MotionCurve, range: std::ops::Range<usize>) -> Option<Vector3<f64>> {
     if range.len() < 3 {
         return None;
     }
-    let v = curve.fitted_velocity(range.clone()) * (curve.frame_time * (range.len() - 1) as f64);
-    let extent = box_diagonal(&curve.global[range]);
-    (extent > 0.0 && v.norm() >= 0.5 * extent).then_some(v)
+    let pts = &curve.global[range.clone()];
+    let net = pts[pts.len() - 1] - pts[0];
+    let fitted = curve.fitted_velocity(range);
+    let extent = box_diagonal(pts);
+    (extent > 0.0 && net.norm() >= 0.5 * extent && fitted.dot(&net) > 0.0).then_some(net)
 }
 
 impl NoiseWave {

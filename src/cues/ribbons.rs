@@ -19,6 +19,9 @@ pub struct Ribbon {
     /// Unit width direction at each centre point, perpendicular to the view (where not
     /// degenerate) and to the curve.
     pub sides: Vec<Vector3<f64>>,
+    /// Unit width direction of each body segment (sample `i` to `i + 1`): `tangent x view`,
+    /// the paper's construction; `sides` are their means at the samples.
+    pub segment_sides: Vec<Vector3<f64>>,
     /// Shade at each centre point in `[0, 1]` (speed over the arrow's top speed).
     pub shade: Vec<f64>,
     /// Half the body width, metres.
@@ -42,7 +45,7 @@ impl Ribbon {
     /// tangent and to its width direction.
     pub fn segment_normal(&self, i: usize) -> Vector3<f64> {
         let t = self.centre[i + 1] - self.centre[i];
-        self.sides[i].cross(&t).normalize()
+        self.segment_sides[i].cross(&t).normalize()
     }
 
     /// The whole outline as one closed polygon: left edge tail to head, the head, right
@@ -109,23 +112,20 @@ pub fn arrow_ribbon(
         (c.norm() > DEGENERATE).then(|| c.normalize())
     };
     let n = centre.len();
-    let tangents: Vec<Vector3<f64>> = (0..n)
-        .map(|i| {
-            let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
-            if a == b {
-                head_dir
-            } else {
-                centre[b] - centre[a]
-            }
-        })
-        .collect();
+    // Segment tangents (a body of one point has the head's direction).
+    let tangents: Vec<Vector3<f64>> = if n < 2 {
+        vec![head_dir]
+    } else {
+        centre.windows(2).map(|w| w[1] - w[0]).collect()
+    };
     let mut last = side_of(&head_dir)
         .or_else(|| tangents.iter().rev().find_map(side_of))
         .unwrap_or_else(|| any_perpendicular(&head_dir));
     let head_side = last;
     let mut frozen = side_of(&head_dir).is_none();
-    let mut sides = vec![Vector3::zeros(); n];
-    for i in (0..n).rev() {
+    // Each segment's width direction, from the head back to the tail.
+    let mut segment_sides = vec![Vector3::zeros(); tangents.len()];
+    for i in (0..tangents.len()).rev() {
         let side = if frozen { None } else { side_of(&tangents[i]) };
         match side {
             Some(mut s) => {
@@ -136,16 +136,25 @@ pub fn arrow_ribbon(
             }
             None => frozen = true,
         }
-        // Keep the side perpendicular to this segment's tangent.
-        let t = tangents[i].normalize();
+        // A frozen width is kept across this segment's tangent.
+        let t = tangents[i].try_normalize(1e-12).unwrap_or(head_dir);
         let s = last - t * last.dot(&t);
-        sides[i] = if s.norm() > 1e-9 { s.normalize() } else { last };
+        segment_sides[i] = s.try_normalize(1e-12).unwrap_or(last);
     }
+    // A sample's width direction: the mean of its segments'.
+    let sides: Vec<Vector3<f64>> = (0..n)
+        .map(|i| {
+            let a = segment_sides[i.saturating_sub(1).min(segment_sides.len() - 1)];
+            let b = segment_sides[i.min(segment_sides.len() - 1)];
+            (a + b).try_normalize(1e-12).unwrap_or(b)
+        })
+        .collect();
     let head = [base + head_side * width, tip, base - head_side * width];
     Some(Ribbon {
         centre,
         sides,
         shade: shades,
+        segment_sides,
         half_width: width / 2.0,
         head,
     })
@@ -186,16 +195,21 @@ mod tests {
         for _ in 0..100 {
             let view = unit(&mut seed);
             let r = arrow_ribbon(&path, &shade, 0.03, &view).unwrap();
-            for i in 0..r.centre.len() - 1 {
+            let mut frozen = false;
+            for i in (0..r.centre.len() - 1).rev() {
                 let t = (r.centre[i + 1] - r.centre[i]).normalize();
-                if t.cross(&view).norm() < 0.1 {
-                    continue; // the paper's degenerate case: the width is frozen there
+                if t.cross(&view).norm() < 0.01 {
+                    frozen = true; // the paper's degenerate case: the width is frozen here
+                }
+                if frozen {
+                    continue; // ... and for the rest of the arrow towards the tail
                 }
                 // Facing: the normal is the view direction's part across the segment.
                 let across = (view - t * t.dot(&view)).normalize();
                 let n = r.segment_normal(i);
-                assert!(n.dot(&across).abs() >= 0.99, "{} at {i}", n.dot(&across));
-                assert!(r.sides[i].dot(&view).abs() < 1e-6);
+                assert!(n.dot(&across).abs() >= 0.99, "{} at {i} of {}, sin {}, len {}", n.dot(&across), r.centre.len(), t.cross(&view).norm(), (r.centre[i + 1] - r.centre[i]).norm());
+                assert!(r.segment_sides[i].dot(&view).abs() < 1e-9);
+                assert!(r.sides[i].dot(&view).abs() < 1e-9);
                 checked += 1;
             }
             // The head is flat and its width is across the view.
