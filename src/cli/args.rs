@@ -60,6 +60,95 @@ pub enum Command {
     /// With no MOTION, inspects the bundled default motion.
     #[command(after_help = EXIT_CODES)]
     Inspect(InspectArgs),
+    /// Motion cues (Bouvier-Zappa et al.): one still picture that explains a motion, with
+    /// arrows, noise waves, stroboscopic ghosts, key poses or numbered footsteps, as SVG
+    /// (vector), PNG (rendered) or GLB (the cues as solids).
+    ///
+    /// With no MOTION, illustrates the bundled default motion.
+    #[command(after_help = EXIT_CODES)]
+    Cues(CuesArgs),
+}
+
+/// Which figure `mosculp cues` draws.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum CueFigureArg {
+    /// Key poses when the body travels over 1.5 body sizes, else the pose.
+    Auto,
+    /// One pose with its arrows, noise waves and ghosts (the paper's Figure 1).
+    Pose,
+    /// Key poses joined by arrows (Figure 10).
+    Keys,
+    /// Numbered footsteps (Figure 11).
+    Steps,
+    /// Everything at once.
+    All,
+}
+
+/// Arguments of `mosculp cues` (the paper's Table 1 parameters and thresholds; defaults
+/// chosen from the motion are reported).
+#[derive(Debug, Args)]
+pub struct CuesArgs {
+    /// The motion to read.
+    #[command(flatten)]
+    pub input: MotionArgs,
+    /// Level of the motion hierarchy: 1 whole body, 2 upper/lower body, 3 torso, head and
+    /// limbs, 4 limb segments.
+    #[arg(long, default_value_t = 3, value_name = "N")]
+    pub level: usize,
+    /// gamma: where along each part the motion is followed, 0 (its root) to 1 (its tip).
+    #[arg(long, default_value_t = 0.75)]
+    pub gamma: f64,
+    /// w_c: arrow width, as a fraction of 4 % of the body's size.
+    #[arg(long = "width", default_value_t = 0.6, value_name = "W_C")]
+    pub width: f64,
+    /// phi: arc angle of rotation arrows, degrees (default: the measured roll).
+    #[arg(long, value_name = "DEG")]
+    pub phi: Option<f64>,
+    /// Smallest roll given a rotation arrow, degrees.
+    #[arg(long, default_value_t = 30.0, value_name = "DEG")]
+    pub roll_min: f64,
+    /// n_w: outlines per noise wave.
+    #[arg(long, default_value_t = 3, value_name = "N")]
+    pub waves: usize,
+    /// epsilon: spacing of noise-wave outlines, in limb radii.
+    #[arg(long, default_value_t = 0.5)]
+    pub epsilon: f64,
+    /// n_s: stroboscopic ghosts.
+    #[arg(long, default_value_t = 4, value_name = "N")]
+    pub ghosts: usize,
+    /// alpha_0: the ghost j steps back has opacity alpha_0^j.
+    #[arg(long, default_value_t = 0.4, value_name = "ALPHA")]
+    pub alpha0: f64,
+    /// Frames between ghosts (default: the ghosts spread over the frames before the pose).
+    #[arg(long, value_name = "FRAMES")]
+    pub strobe_step: Option<usize>,
+    /// th_min in metres: smaller motions are noise (default: 4 x the motion's jitter, at
+    /// least 1 cm).
+    #[arg(long, value_name = "M")]
+    pub th_min: Option<f64>,
+    /// th_max in metres: larger motions get arrows, smaller ones noise waves (default: 8 %
+    /// of the body's size).
+    #[arg(long, value_name = "M")]
+    pub th_max: Option<f64>,
+    /// The frame of the pose drawn (t_i), counted in the frames used (default: the middle).
+    #[arg(long, value_name = "FRAME")]
+    pub pose: Option<usize>,
+    /// Number of key poses (default: from the motion's travel, 2 to 8).
+    #[arg(long, value_name = "N")]
+    pub key_poses: Option<usize>,
+    /// Which figure to draw.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub figure: CueFigureArg,
+    /// View: auto (side-on to the main travel) or AZIMUTH,ELEVATION in degrees.
+    #[arg(long, default_value = "auto", value_name = "VIEW")]
+    pub view: String,
+    /// Picture size (SVG and PNG), WIDTHxHEIGHT in pixels.
+    #[arg(long, default_value = "1024x768", value_name = "WxH", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// The output .svg (vector), .png (rendered) or .glb (cues as solids, with a preview
+    /// beside it), default the motion's name with .svg; the summary as JSON.
+    #[command(flatten)]
+    pub out: OutputArgs,
 }
 
 /// Arguments of `mosculp inspect`.

@@ -3,6 +3,7 @@
 //! JSON. No geometry lives here.
 
 mod args;
+mod cues_cmd;
 mod inspect_cmd;
 mod motion_input;
 mod output;
@@ -58,6 +59,7 @@ fn run(cli: &Cli) -> anyhow::Result<ExitCode> {
         Command::Profiles(args) => print_cmd::run_profiles(args)?,
         Command::Volumes(args) => volumes_cmd::run(args)?,
         Command::Inspect(args) => inspect_cmd::run(args)?,
+        Command::Cues(args) => cues_cmd::run(args)?,
         #[cfg(feature = "render")]
         Command::Render(args) => render_cmd::run(args)?,
         #[cfg(not(feature = "render"))]

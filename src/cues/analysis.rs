@@ -379,7 +379,11 @@ mod tests {
     }
 
     fn verdict(cues: &Cues, node: &str) -> NodeVerdict {
-        cues.nodes.iter().find(|n| n.node == node).expect(node).verdict
+        cues.nodes
+            .iter()
+            .find(|n| n.node == node)
+            .expect(node)
+            .verdict
     }
 
     #[test]
@@ -402,7 +406,11 @@ mod tests {
         // The true ends: the point at gamma 0.75 of the 0.63 m arm from the shoulder (0.2 m).
         let start = Point3::new(0.2 + 0.75 * 0.63, 0.0, 1.5);
         assert!((a.arc.tail - start).norm() < 0.01, "{}", a.arc.tail);
-        assert!((a.arc.head - (start + dir * 0.5)).norm() < 0.01, "{}", a.arc.head);
+        assert!(
+            (a.arc.head - (start + dir * 0.5)).norm() < 0.01,
+            "{}",
+            a.arc.head
+        );
         assert!(a.arc.arc_angle().to_degrees() < 1.0);
         // Eased motion: slow at the ends, fastest in the middle.
         assert!(a.saturation(0.5) > 0.99 && a.saturation(0.0) < 0.1);
@@ -422,7 +430,11 @@ mod tests {
         assert_eq!(a.node, "left forearm");
         let elbow = Point3::new(0.48, 0.0, 1.5);
         assert!((a.sweep_about(&elbow).to_degrees() - 90.0).abs() < 2.0);
-        assert!((a.arc.arc_angle().to_degrees() - 90.0).abs() < 2.0, "{}", a.arc.arc_angle().to_degrees());
+        assert!(
+            (a.arc.arc_angle().to_degrees() - 90.0).abs() < 2.0,
+            "{}",
+            a.arc.arc_angle().to_degrees()
+        );
         assert_eq!(verdict(&cues, "left upper arm"), NodeVerdict::None);
         assert!(cues.rotation_arrows.is_empty());
     }
@@ -516,7 +528,10 @@ mod tests {
             gamma: 1.5,
             ..CueOptions::default()
         };
-        assert!(matches!(analyse(&m, &bad), Err(CueError::BadOption { name: "gamma", .. })));
+        assert!(matches!(
+            analyse(&m, &bad),
+            Err(CueError::BadOption { name: "gamma", .. })
+        ));
         let late = CueOptions {
             pose: Some(500),
             ..CueOptions::default()

@@ -207,7 +207,14 @@ mod tests {
                 // Facing: the normal is the view direction's part across the segment.
                 let across = (view - t * t.dot(&view)).normalize();
                 let n = r.segment_normal(i);
-                assert!(n.dot(&across).abs() >= 0.99, "{} at {i} of {}, sin {}, len {}", n.dot(&across), r.centre.len(), t.cross(&view).norm(), (r.centre[i + 1] - r.centre[i]).norm());
+                assert!(
+                    n.dot(&across).abs() >= 0.99,
+                    "{} at {i} of {}, sin {}, len {}",
+                    n.dot(&across),
+                    r.centre.len(),
+                    t.cross(&view).norm(),
+                    (r.centre[i + 1] - r.centre[i]).norm()
+                );
                 assert!(r.segment_sides[i].dot(&view).abs() < 1e-9);
                 assert!(r.sides[i].dot(&view).abs() < 1e-9);
                 checked += 1;
