@@ -8,7 +8,7 @@ use nalgebra::{Point3, Vector3};
 use crate::motion::{Bone, JointPositions, Side};
 
 /// A foot counts as planted within this height above the lowest foot point of the take.
-pub const PLANT_HEIGHT: f64 = 0.025;
+pub const PLANT_HEIGHT: f64 = 0.05;
 /// ... and below this horizontal speed, metres per second.
 pub const PLANT_SPEED: f64 = 0.4;
 /// Shortest plant, seconds.
