@@ -139,7 +139,8 @@ pub struct CuesArgs {
     /// Which figure to draw.
     #[arg(long, value_enum, default_value = "auto")]
     pub figure: CueFigureArg,
-    /// View: auto (side-on to the main travel) or AZIMUTH,ELEVATION in degrees.
+    /// View: auto (side-on to the main travel, 15 degrees up; 60 for footsteps) or
+    /// AZIMUTH,ELEVATION in degrees.
     #[arg(long, default_value = "auto", value_name = "VIEW")]
     pub view: String,
     /// Picture size (SVG and PNG), WIDTHxHEIGHT in pixels.

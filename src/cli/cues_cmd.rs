@@ -191,8 +191,12 @@ pub fn run(args: &CuesArgs) -> Result<()> {
     bar.set_message("analysing the motion");
     let cues =
         analyse(&motion, &options(args)).with_context(|| format!("cues of {}", motion.source()))?;
-    let (camera, auto_view) = camera(&args.view, &cues)?;
     let (show, figure_name) = figure(args.figure, &cues);
+    let (mut camera, auto_view) = camera(&args.view, &cues)?;
+    if auto_view && figure_name == "steps" {
+        // Footprints lie on the ground: look down on them.
+        camera = CueCamera::from_angles(camera.azimuth, 60f64.to_radians());
+    }
     let model = body_model(&motion)?;
     let title = format!("motion cues of {} ({figure_name})", motion.source());
     bar.set_message(format!("writing {}", output.display()));

@@ -182,6 +182,8 @@ fn choose(
     options: &CueOptions,
     motion: &Motion,
     positions: &[JointPositions],
+    size: f64,
+    keys: usize,
 ) -> Result<ChosenParameters, CueError> {
     let n = motion.frame_count();
     let pose = options.pose.unwrap_or(n / 2);
@@ -192,7 +194,6 @@ fn choose(
             frame_count: n,
         });
     }
-    let size = largest_side(&motion.rest_positions()).max(1e-3);
     let jitter = jitter(positions);
     let th_min = options.th_min.unwrap_or((4.0 * jitter).max(0.01));
     let th_max = options.th_max.unwrap_or((0.08 * size).max(2.0 * th_min));
@@ -203,7 +204,6 @@ fn choose(
             message: format!("must be below th_max ({th_max} m)"),
         });
     }
-    let keys = choose_key_poses(positions, options.key_poses, size).len();
     Ok(ChosenParameters {
         level: options.level,
         gamma: options.gamma,
@@ -278,7 +278,9 @@ pub fn analyse(motion: &Motion, options: &CueOptions) -> Result<Cues, CueError> 
                 .collect()
         })
         .collect();
-    let chosen = choose(options, motion, &positions)?;
+    let size = largest_side(&motion.rest_positions()).max(1e-3);
+    let key_poses = choose_key_poses(&positions, options.key_poses, size);
+    let chosen = choose(options, motion, &positions, size, key_poses.len())?;
     let hierarchy = Hierarchy::new(motion.skeleton());
     let width = chosen.arrow_width_m;
     let (pose, dt) = (chosen.pose, motion.frame_time());
@@ -288,7 +290,7 @@ pub fn analyse(motion: &Motion, options: &CueOptions) -> Result<Cues, CueError> 
         rotation_arrows: Vec::new(),
         noise_waves: Vec::new(),
         ghosts: ghosts(pose, 0, chosen.n_s, chosen.strobe_step, chosen.alpha_0),
-        key_poses: choose_key_poses(&positions, options.key_poses, chosen.body_size_m),
+        key_poses,
         key_arrows: Vec::new(),
         footprints: Vec::new(),
         foot_arrows: Vec::new(),
