@@ -96,11 +96,6 @@ impl Rig {
         self.frames[frame][c..c + 3].copy_from_slice(&zxy);
     }
 
-    /// Frames in the take.
-    pub fn len(&self) -> usize {
-        self.frames.len()
-    }
-
     /// The take as a checked motion.
     pub fn motion(&self) -> Motion {
         let skeleton = Skeleton {
