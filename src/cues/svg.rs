@@ -10,6 +10,7 @@ use nalgebra::Point3;
 use super::analysis::Cues;
 use super::body_drawing::body_outline;
 use super::camera::CueCamera;
+use super::footsteps::Footprint;
 use super::geometry::{foot_colour, print_outline};
 use super::options::Show;
 use super::ribbons::Ribbon;
@@ -179,6 +180,27 @@ fn ribbon_paths(out: &mut String, f: &Frame, r: &Ribbon, index: usize) {
     let _ = writeln!(out, "</g>");
 }
 
+/// A footprint: its outline in the foot's colour and its step number along the foot.
+fn footprint_paths(out: &mut String, f: &Frame, p: &Footprint, outline: &[Point3<f64>]) {
+    let c = foot_colour(p.side);
+    let rim = hex([c[0] * 0.6, c[1] * 0.6, c[2] * 0.6]);
+    let _ = writeln!(
+        out,
+        "<path class=\"footprint\" d=\"{}\" fill=\"{}\" stroke=\"{rim}\" stroke-width=\"1\"/>",
+        f.path(outline, true),
+        hex(c)
+    );
+    let (cx, cy, _) = f.at(&p.centre());
+    let (tx, ty, _) = f.at(&(p.centre() + p.axis() * 0.05));
+    let angle = (ty - cy).atan2(tx - cx).to_degrees() + 90.0;
+    let size = (0.06 * f.scale).clamp(8.0, 40.0);
+    let _ = writeln!(
+        out,
+        "<text x=\"0\" y=\"0\" transform=\"translate({cx:.2} {cy:.2}) rotate({angle:.1})\" font-family=\"sans-serif\" font-size=\"{size:.1}\" text-anchor=\"middle\" dominant-baseline=\"central\" fill=\"#111\">{}</text>",
+        p.number
+    );
+}
+
 /// The SVG picture of `cues` seen by `camera` (see the module doc).
 pub fn cue_svg(cues: &Cues, model: &BodyModel, camera: &CueCamera, options: &SvgOptions) -> String {
     let show = options.show;
@@ -270,23 +292,7 @@ pub fn cue_svg(cues: &Cues, model: &BodyModel, camera: &CueCamera, options: &Svg
     let _ = writeln!(out, "<title>{}</title>", xml_text(&options.title));
     let _ = writeln!(out, "<rect width=\"{w}\" height=\"{h}\" fill=\"#fbfaf7\"/>");
     for (p, outline) in &prints {
-        let c = foot_colour(p.side);
-        let rim = hex([c[0] * 0.6, c[1] * 0.6, c[2] * 0.6]);
-        let _ = writeln!(
-            out,
-            "<path class=\"footprint\" d=\"{}\" fill=\"{}\" stroke=\"{rim}\" stroke-width=\"1\"/>",
-            f.path(outline, true),
-            hex(c)
-        );
-        let (cx, cy, _) = f.at(&p.centre());
-        let (tx, ty, _) = f.at(&(p.centre() + p.axis() * 0.05));
-        let angle = (ty - cy).atan2(tx - cx).to_degrees() + 90.0;
-        let size = (0.06 * f.scale).clamp(8.0, 40.0);
-        let _ = writeln!(
-            out,
-            "<text x=\"0\" y=\"0\" transform=\"translate({cx:.2} {cy:.2}) rotate({angle:.1})\" font-family=\"sans-serif\" font-size=\"{size:.1}\" text-anchor=\"middle\" dominant-baseline=\"central\" fill=\"#111\">{}</text>",
-            p.number
-        );
+        footprint_paths(&mut out, &f, p, outline);
     }
     for &(frame, alpha) in &frames {
         let fill = if frame == pose && show.body {
