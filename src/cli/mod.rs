@@ -3,6 +3,7 @@
 //! JSON. No geometry lives here.
 
 mod args;
+mod cues_cmd;
 mod inspect_cmd;
 mod motion_input;
 mod output;
@@ -64,6 +65,7 @@ fn run(cli: &Cli) -> anyhow::Result<ExitCode> {
         Command::Retarget(args) => retarget_cmd::run(args)?,
         #[cfg(feature = "video")]
         Command::Track(args) => track_cmd::run(args)?,
+        Command::Cues(args) => cues_cmd::run(args)?,
         #[cfg(feature = "render")]
         Command::Render(args) => render_cmd::run(args)?,
         #[cfg(not(feature = "render"))]
