@@ -10,7 +10,7 @@ use std::path::PathBuf;
 
 use common::bvh::cmu_motion;
 use common::cli::TestDir;
-use common::facts::{assert_solid, components};
+use common::facts::{assert_solid, components, winding_number};
 use mosculp::fab::{prepare_with, PrepareOptions, Profile};
 use mosculp::motion::{read_bvh, BodyPart, MapMethod, Motion, SideSource};
 
@@ -353,6 +353,62 @@ fn a_quadruped_is_not_taken_for_a_human() {
         .to_string();
     assert!(err.contains("not a human one"), "{err}");
     assert!(err.contains("need a human skeleton"), "{err}");
+}
+
+#[test]
+fn a_quadruped_sculpts_and_prints_as_one_capsule_per_bone() {
+    let m = rig("quadruped.bvh");
+    let sculpture =
+        mosculp::sculpt::sculpt(&m).expect("a skeleton that is not human still sculpts");
+    assert_eq!(
+        sculpture.scene.parts[0].name,
+        "sculpture (one capsule per bone)"
+    );
+    assert!(
+        sculpture.notes[0].contains("not a human skeleton"),
+        "{:?}",
+        sculpture.notes
+    );
+    // 25 joints have a parent (26 joints, one root), none of zero length.
+    assert!(
+        sculpture.notes[0].contains("25 bones"),
+        "{:?}",
+        sculpture.notes
+    );
+    let mesh = &sculpture.scene.parts[0].mesh;
+    assert_solid(mesh, "quadruped");
+    // Every joint of every frame (the bones' ends: capsule centres) lies inside the solid,
+    // by the generalised winding number of the tests' own.
+    for (f, frame) in m.all_joint_positions().iter().enumerate() {
+        for (j, p) in frame.iter().enumerate() {
+            let w = winding_number(mesh, p);
+            assert!(
+                w > 0.5,
+                "frame {f}, joint {j} outside the sculpture (winding {w})"
+            );
+        }
+    }
+    let j750 = Profile::load("j750").unwrap();
+    let job = prepare_with(&sculpture.scene, &j750, &PrepareOptions::default()).unwrap();
+    assert_solid(job.solid_mm.mesh(), "quadruped print");
+    assert_eq!(components(job.solid_mm.mesh()), 1, "{}", job.report);
+    assert!(job.report.passes(), "{}", job.report);
+
+    // Asking for human parts of it is refused, saying a human skeleton is needed.
+    let options = mosculp::sculpt::SculptOptions {
+        parts: vec![BodyPart::LeftHand],
+        ..Default::default()
+    };
+    let err = mosculp::sculpt::sculpt_with(&m, &options)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("need a human skeleton"), "{err}");
+    // So are motion volumes, which compare human body parts.
+    let dir = TestDir::new();
+    let path = rig_path("quadruped.bvh");
+    let run = dir.run(&["volumes", path.to_str().unwrap()]);
+    assert_eq!(run.code, Some(1), "{}", run.stderr);
+    assert!(run.stderr.contains("human"), "{}", run.stderr);
 }
 
 #[test]

@@ -1,5 +1,6 @@
 //! The limb model: every body part a round cone along its bone, radii proportional to the
-//! bone's rest length, the head a sphere.
+//! bone's rest length, the head a sphere; for a skeleton that is not a human one (a
+//! quadruped, a single arm, a prop), one capsule per bone ([`BodyModel::per_bone`]).
 
 use std::collections::BTreeMap;
 
@@ -49,11 +50,25 @@ impl Default for BodyOptions {
     }
 }
 
-/// One limb: a body part's bone and its radii in metres.
+/// What a limb stands for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LimbLabel {
+    /// A body part of a human skeleton.
+    Part(BodyPart),
+    /// On a skeleton that is not a human one: the bone that ends at this joint (index into
+    /// the skeleton's joints), named after it.
+    Joint(usize),
+}
+
+/// One limb: a bone, what it stands for, and its radii in metres.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Limb {
-    /// The bone (joint indices of its two ends).
-    pub bone: Bone,
+    /// Joint index of the bone's start (where `radius_start` applies).
+    pub start: usize,
+    /// Joint index of the bone's end.
+    pub end: usize,
+    /// The body part or joint the limb stands for.
+    pub label: LimbLabel,
     /// Radius at the bone's start joint, metres.
     pub radius_start: f64,
     /// Radius at the bone's end joint, metres.
@@ -64,8 +79,8 @@ impl Limb {
     /// The limb's shape for joint positions of one frame (world metres). The head is a
     /// sphere centred half-way along its bone.
     pub fn shape(&self, joints: &[Point3<f64>]) -> RoundCone {
-        let (a, b) = (joints[self.bone.start], joints[self.bone.end]);
-        if self.bone.part == BodyPart::Head {
+        let (a, b) = (joints[self.start], joints[self.end]);
+        if self.label == LimbLabel::Part(BodyPart::Head) {
             RoundCone::sphere(nalgebra::center(&a, &b), self.radius_start)
         } else {
             RoundCone {
@@ -76,7 +91,21 @@ impl Limb {
             }
         }
     }
+
+    /// Index of the limb's colour among the part colours: the body part's, or the joint's.
+    pub fn colour_index(&self) -> usize {
+        match self.label {
+            LimbLabel::Part(part) => part as usize,
+            LimbLabel::Joint(joint) => joint,
+        }
+    }
 }
+
+/// Radius of a bone's capsule in the per-bone model, as a fraction of its rest length.
+const PER_BONE_RADIUS_RATIO: f64 = 0.12;
+/// Smallest and largest capsule radius of the per-bone model, as fractions of the rest
+/// pose's largest extent (so that tiny end bones stay visible and long ones stay slim).
+const PER_BONE_RADIUS_RANGE: (f64, f64) = (0.01, 0.04);
 
 /// The body as limbs for a chosen set of parts of one skeleton.
 #[derive(Clone, Debug, PartialEq)]
@@ -123,13 +152,56 @@ impl BodyModel {
                     _ => bone_length(&bone),
                 };
                 Limb {
-                    bone,
+                    start: bone.start,
+                    end: bone.end,
+                    label: LimbLabel::Part(bone.part),
                     radius_start: ratio_start * length * options.radius_scale,
                     radius_end: ratio_end * length * options.radius_scale,
                 }
             })
             .collect();
         Ok(BodyModel { limbs })
+    }
+
+    /// One capsule per bone of `motion`'s skeleton (every joint with a parent, end sites
+    /// included, bones of zero rest length left out), for skeletons that are not human ones.
+    /// Radius 12% of the bone's rest length, kept within 1% to 4% of the rest pose's largest
+    /// extent, times `options.radius_scale`. `None` when the skeleton has no bone of
+    /// positive length.
+    pub fn per_bone(motion: &Motion, options: &BodyOptions) -> Option<Self> {
+        let rest = motion.rest_positions();
+        let extent = crate::mesh::Aabb::from_points(&rest).map_or(0.0, |b| b.size().max());
+        let (low, high) = PER_BONE_RADIUS_RANGE;
+        let limbs: Vec<Limb> = motion
+            .skeleton()
+            .joints
+            .iter()
+            .enumerate()
+            .filter_map(|(end, joint)| {
+                let start = joint.parent?;
+                let length = (rest[end] - rest[start]).norm();
+                (length > 1e-9).then(|| {
+                    let radius = (PER_BONE_RADIUS_RATIO * length)
+                        .clamp(low * extent, high * extent)
+                        * options.radius_scale;
+                    Limb {
+                        start,
+                        end,
+                        label: LimbLabel::Joint(end),
+                        radius_start: radius,
+                        radius_end: radius,
+                    }
+                })
+            })
+            .collect();
+        (!limbs.is_empty()).then_some(BodyModel { limbs })
+    }
+
+    /// Whether the limbs are the per-bone capsules of a skeleton that is not a human one.
+    pub fn is_per_bone(&self) -> bool {
+        self.limbs
+            .iter()
+            .any(|l| matches!(l.label, LimbLabel::Joint(_)))
     }
 
     /// The shapes of all limbs for joint positions of one frame.

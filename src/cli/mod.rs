@@ -3,6 +3,7 @@
 //! JSON. No geometry lives here.
 
 mod args;
+mod batch;
 mod inspect_cmd;
 mod motion_input;
 mod output;
@@ -58,6 +59,11 @@ fn run(cli: &Cli) -> anyhow::Result<ExitCode> {
         Command::Profiles(args) => print_cmd::run_profiles(args)?,
         Command::Volumes(args) => volumes_cmd::run(args)?,
         Command::Inspect(args) => inspect_cmd::run(args)?,
+        Command::Batch(args) => {
+            if !batch::run(args)? {
+                return Ok(ExitCode::from(batch::EXIT_SOME_FAILED));
+            }
+        }
         #[cfg(feature = "render")]
         Command::Render(args) => render_cmd::run(args)?,
         #[cfg(not(feature = "render"))]

@@ -80,6 +80,8 @@ pub struct SculptSummary {
     pub preview: Option<PathBuf>,
     /// Wall-clock seconds for sculpting and writing (and the preview).
     pub seconds: f64,
+    /// What people should know of how it was made (e.g. one capsule per bone).
+    pub notes: Vec<String>,
 }
 
 /// Runs `mosculp sculpt`.
@@ -100,6 +102,9 @@ pub fn run(args: &SculptArgs) -> Result<()> {
     let sculpture =
         sculpt_with(&motion, &options).with_context(|| format!("sculpting {}", motion.source()))?;
     bar.set_message(format!("writing {}", output.display()));
+    for note in &sculpture.notes {
+        bar.suspend(|| eprintln!("note: {note}"));
+    }
     write_scene(&sculpture.scene, &motion, format, &output)?;
     bar.set_message("rendering the preview");
     let preview = write_beside(&output, &inputs, &sculpture.scene, &args.out.preview);
@@ -200,6 +205,7 @@ fn summarise(motion: &Motion, sculpture: &Sculpture, output: &Path, seconds: f64
         output: output.to_path_buf(),
         preview: None,
         seconds,
+        notes: sculpture.notes.clone(),
     }
 }
 

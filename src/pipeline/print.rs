@@ -87,6 +87,7 @@ pub fn sculpt_for_print(
         ));
     }
     let sculpture = sculpt_with(motion, &sculpting).map_err(sculpt_error)?;
+    notes.splice(0..0, sculpture.notes.iter().cloned());
     Ok(SculptureForPrint { sculpture, notes })
 }
 

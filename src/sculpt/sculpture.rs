@@ -12,7 +12,7 @@ use super::time_samples::{sample_poses, TimeSample};
 use super::{SculptError, MAX_GRID_SAMPLES};
 use crate::body::{back_contour, view_direction, BodyModel};
 use crate::mesh::{Aabb, Mesh, Part, PartKind, PartRole, Scene, Smoothing};
-use crate::motion::{BodyPart, JointPositions, Motion};
+use crate::motion::{BodyPart, JointPositions, MapMethod, Motion};
 use crate::units::{is_positive_finite, m_to_mm};
 
 /// A sculpture and the facts of how it was made.
@@ -27,6 +27,9 @@ pub struct Sculpture {
     /// Limb poses swept, summed over limbs (each limb's still frames skipped, fast ones
     /// filled).
     pub samples: usize,
+    /// What people should know of how it was made (e.g. a skeleton that is not a human one,
+    /// sculpted as one capsule per bone).
+    pub notes: Vec<String>,
 }
 
 /// Sculpts `motion` with default options (whole body, swept, coloured by time).
@@ -65,14 +68,7 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
     let limb_samples: Vec<Vec<TimeSample>> = body
         .limbs
         .par_iter()
-        .map(|limb| {
-            sample_poses(
-                &frames,
-                motion.frame_time(),
-                &[limb.bone.start, limb.bone.end],
-                voxel,
-            )
-        })
+        .map(|limb| sample_poses(&frames, motion.frame_time(), &[limb.start, limb.end], voxel))
         .collect();
 
     let mut field = new_field(&bounds, voxel, options.closing_radius)?;
@@ -102,12 +98,16 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
     close(&mut field, options.closing_radius);
     let colour_of = |time: f32, part: u16| match options.colour {
         ColourMode::Time => time_colour(relative(time as f64)),
-        ColourMode::Part => part_colour(body.limbs[part as usize].bone.part as usize),
+        ColourMode::Part => part_colour(body.limbs[part as usize].colour_index()),
     };
     let mut scene = Scene::default();
     let sculpture = labelled_mesh(&field, &colour_of, &options.smoothing);
     scene.parts.push(Part {
-        name: format!("sculpture ({})", parts_label(&options.parts)),
+        name: if body.is_per_bone() {
+            "sculpture (one capsule per bone)".to_owned()
+        } else {
+            format!("sculpture ({})", parts_label(&options.parts))
+        },
         mesh: sculpture,
         colour: NEUTRAL,
         role: PartRole::new(PartKind::Sculpture),
@@ -149,6 +149,7 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
         voxel,
         frames: motion.frame_count(),
         samples: limb_samples.iter().map(Vec::len).sum(),
+        notes: per_bone_note(motion, &body).into_iter().collect(),
     })
 }
 
@@ -198,8 +199,18 @@ fn sampled(motion: &Motion, options: &SculptOptions) -> Result<Sampled, SculptEr
 }
 
 /// The limb model of `options`, with radii raised to `options.min_radius`.
+/// A skeleton that is not a human one, asked for the whole body, gets one capsule per bone.
 fn body_model(motion: &Motion, options: &SculptOptions) -> Result<BodyModel, SculptError> {
-    let mut body = BodyModel::with(motion, &options.parts, &options.body)?;
+    let whole_body = options.parts.len() == BodyPart::ALL.len();
+    let mut body = match BodyModel::with(motion, &options.parts, &options.body) {
+        Ok(body) => body,
+        Err(error) => match (whole_body, motion.skeleton().map().method) {
+            (true, MapMethod::Names { .. }) => {
+                BodyModel::per_bone(motion, &options.body).ok_or(error)?
+            }
+            _ => return Err(error.into()),
+        },
+    };
     if let Some(min) = options.min_radius {
         for limb in &mut body.limbs {
             limb.radius_start = limb.radius_start.max(min);
@@ -209,12 +220,27 @@ fn body_model(motion: &Motion, options: &SculptOptions) -> Result<BodyModel, Scu
     Ok(body)
 }
 
+/// For a per-bone model: which skeleton it is and why it is not taken for a human one.
+fn per_bone_note(motion: &Motion, body: &BodyModel) -> Option<String> {
+    if !body.is_per_bone() {
+        return None;
+    }
+    let why = match motion.skeleton().map().method {
+        MapMethod::Names { not_human } => not_human,
+        MapMethod::Structure { .. } => "its parts were not found".to_owned(),
+    };
+    Some(format!(
+        "{} is not a human skeleton ({why}): sculpted as one capsule per bone ({} bones; \
+         `--colour part` colours each after the joint it ends at); the human body and motion volumes need a \
+         human skeleton",
+        motion.source(),
+        body.limbs.len()
+    ))
+}
+
 /// The joints at the ends of the model's bones.
 fn used_joints(body: &BodyModel) -> Vec<usize> {
-    body.limbs
-        .iter()
-        .flat_map(|l| [l.bone.start, l.bone.end])
-        .collect()
+    body.limbs.iter().flat_map(|l| [l.start, l.end]).collect()
 }
 
 fn validate(options: &SculptOptions) -> Result<(), SculptError> {
