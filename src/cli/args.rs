@@ -599,6 +599,15 @@ pub enum StyleArg {
     Ribbon,
 }
 
+/// The body a sculpture sweeps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum BodyArg {
+    /// The CC0 MakeHuman body, shaped to the take's bone lengths and driven by it.
+    Human,
+    /// Round cones along the bones (faster; the only body of a skeleton that is not human).
+    Mannequin,
+}
+
 /// Sculpture colouring.
 #[derive(Debug, Clone, Copy, ValueEnum)]
 pub enum ColourArg {
@@ -618,6 +627,10 @@ pub struct SculptureArgs {
     /// Sculpture style.
     #[arg(long, value_enum, default_value = "swept")]
     pub style: StyleArg,
+    /// The body swept: a human body (shaped to the take's bone lengths), or the mannequin.
+    /// A skeleton that is not a human one always sweeps one capsule per bone.
+    #[arg(long, value_enum, default_value = "human")]
+    pub body: BodyArg,
     /// Number of keyframe figures (the body at evenly spaced frames) added to the scene.
     #[arg(long, default_value_t = 0, value_name = "N")]
     pub figures: usize,

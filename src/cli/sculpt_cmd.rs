@@ -6,7 +6,7 @@ use std::time::Instant;
 use anyhow::{bail, Context, Result};
 use serde::Serialize;
 
-use super::args::{ColourArg, SculptArgs, SculptureArgs, StyleArg};
+use super::args::{BodyArg, ColourArg, SculptArgs, SculptureArgs, StyleArg};
 use super::motion_input::{load_motion, motion_stem};
 use super::output::outln;
 use super::preview::write_beside;
@@ -15,7 +15,7 @@ use mosculp::body::BodyOptions;
 use mosculp::export::{ensure_not_input, write_glb, write_stl, GlbMetadata};
 use mosculp::mesh::{Mesh, Scene, Smoothing};
 use mosculp::motion::{parse_parts, Motion};
-use mosculp::sculpt::{sculpt_with, ColourMode, SculptOptions, Sculpture, Style};
+use mosculp::sculpt::{sculpt_with, ColourMode, SculptOptions, Sculpture, Style, Surface};
 use mosculp::units::{m_to_mm, mm_to_m};
 
 /// The resolved sculpture options of a command line: `defaults` where a flag is not given
@@ -38,6 +38,10 @@ pub fn sculpt_options(args: &SculptureArgs, defaults: SculptOptions) -> Result<S
         body: BodyOptions {
             radius_scale: args.radius_scale,
             ..BodyOptions::default()
+        },
+        surface: match args.body {
+            BodyArg::Human => Surface::Human { shape: None },
+            BodyArg::Mannequin => Surface::Mannequin,
         },
         ribbon_thickness: mm(args.thickness),
         smoothing: args.smooth.map_or(defaults.smoothing, Smoothing::taubin),

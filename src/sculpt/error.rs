@@ -27,6 +27,9 @@ pub enum SculptError {
         /// What is wrong.
         message: String,
     },
+    /// The human body could not be shaped or driven by the motion.
+    #[error("{0}")]
+    Human(String),
     /// The voxel is too small for the sculpture's size.
     #[error("a {voxel_mm:.2} mm voxel needs {samples} samples for this sculpture (limit {limit}); use a larger --voxel")]
     GridTooLarge {

@@ -8,18 +8,21 @@
 //!
 //! Imports `motion`, `mesh` and `body`.
 
+mod closed_surface_field;
 mod colours;
 mod error;
+mod human_sweep;
 mod labelled_field;
 mod options;
 mod primitive;
 mod sculpture;
 mod time_samples;
 
+pub use closed_surface_field::ClosedSurface;
 pub use colours::{part_colour, time_colour, NEUTRAL};
 pub use error::{SculptError, MAX_GRID_SAMPLES};
 pub use labelled_field::{Labelled, LabelledField};
-pub use options::{ColourMode, SculptOptions, Style, DEFAULT_VOXELS_ALONG_LONGEST_SIDE};
+pub use options::{ColourMode, SculptOptions, Style, Surface, DEFAULT_VOXELS_ALONG_LONGEST_SIDE};
 pub use primitive::{closest_point_on_triangle, PreparedCone, Primitive, ThickTriangle};
 pub use sculpture::{sculpt, sculpt_with, sculpture_bounds, Sculpture};
 pub use time_samples::{sample_poses, TimeSample};

@@ -1,5 +1,6 @@
 //! What a sculpture is made of and how finely: the options of [`super::sculpt_with`].
 
+use crate::body::human::HumanShape;
 use crate::body::BodyOptions;
 use crate::mesh::Smoothing;
 use crate::motion::BodyPart;
@@ -26,6 +27,21 @@ pub enum ColourMode {
     Part,
 }
 
+/// Which body is swept.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub enum Surface {
+    /// Round cones along the bones (the limb model of [`BodyOptions`]). The library's
+    /// default, so that code written against it keeps its output.
+    #[default]
+    Mannequin,
+    /// The CC0 MakeHuman body, shaped to the motion's bone lengths (or to `shape`) and
+    /// driven by it ([`crate::body::human`]). The command line's default.
+    Human {
+        /// The body's shape; `None` fits it to the skeleton's bone lengths.
+        shape: Option<HumanShape>,
+    },
+}
+
 /// Options of a sculpture; every field says its unit and default.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SculptOptions {
@@ -43,8 +59,10 @@ pub struct SculptOptions {
     pub figure_scale: f64,
     /// Colouring. Default by time.
     pub colour: ColourMode,
-    /// Limb radii. Default [`BodyOptions::default`].
+    /// Limb radii of the mannequin. Default [`BodyOptions::default`].
     pub body: BodyOptions,
+    /// The body swept: the mannequin or the human. Default [`Surface::Mannequin`].
+    pub surface: Surface,
     /// Ribbon shell thickness, metres. Default `None`: three voxels.
     pub ribbon_thickness: Option<f64>,
     /// Smoothing of the meshed surface (removes voxel facets). Default Taubin, 6 passes
@@ -72,6 +90,7 @@ impl Default for SculptOptions {
             figure_scale: 1.15,
             colour: ColourMode::Time,
             body: BodyOptions::default(),
+            surface: Surface::Mannequin,
             ribbon_thickness: None,
             smoothing: Smoothing::taubin(6),
             min_radius: None,

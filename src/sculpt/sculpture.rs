@@ -6,7 +6,9 @@ use rayon::prelude::*;
 
 use super::colours::{part_colour, time_colour, NEUTRAL};
 use super::labelled_field::{Labelled, LabelledField};
-use super::options::{ColourMode, SculptOptions, Style, DEFAULT_VOXELS_ALONG_LONGEST_SIDE};
+use super::options::{
+    ColourMode, SculptOptions, Style, Surface, DEFAULT_VOXELS_ALONG_LONGEST_SIDE,
+};
 use super::primitive::{PreparedCone, ThickTriangle};
 use super::time_samples::{sample_poses, TimeSample};
 use super::{SculptError, MAX_GRID_SAMPLES};
@@ -52,6 +54,11 @@ pub fn sculpt(motion: &Motion) -> Result<Sculpture, SculptError> {
 /// [`SculptError`] for an empty motion, a part the skeleton lacks, a bad option, or a voxel
 /// too small for the sculpture's size.
 pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture, SculptError> {
+    // The human body needs a human skeleton; any other sweeps one capsule per bone.
+    let human = matches!(options.surface, Surface::Human { .. });
+    if human && options.style == Style::Swept && motion.skeleton().map().is_complete() {
+        return super::human_sweep::sculpt_human(motion, options);
+    }
     let Sampled {
         body,
         frames,
@@ -243,7 +250,7 @@ fn used_joints(body: &BodyModel) -> Vec<usize> {
     body.limbs.iter().flat_map(|l| [l.start, l.end]).collect()
 }
 
-fn validate(options: &SculptOptions) -> Result<(), SculptError> {
+pub(super) fn validate(options: &SculptOptions) -> Result<(), SculptError> {
     if options.parts.is_empty() {
         return Err(SculptError::NoParts);
     }
@@ -264,7 +271,7 @@ fn validate(options: &SculptOptions) -> Result<(), SculptError> {
 }
 
 /// Bounds of the used joints over `frames`, grown by `margin` metres.
-fn joint_bounds(frames: &[Vec<Point3<f64>>], joints: &[usize], margin: f64) -> Aabb {
+pub(super) fn joint_bounds(frames: &[Vec<Point3<f64>>], joints: &[usize], margin: f64) -> Aabb {
     let mut lo = Point3::from(Vector3::repeat(f64::INFINITY));
     let mut hi = Point3::from(Vector3::repeat(f64::NEG_INFINITY));
     for frame in frames {
@@ -279,7 +286,7 @@ fn joint_bounds(frames: &[Vec<Point3<f64>>], joints: &[usize], margin: f64) -> A
 
 /// A field covering `bounds` with a margin of three voxels (and the closing radius), so the
 /// surface is inside it; exact to a voxel beyond the closing radius, when there is one.
-fn new_field(
+pub(super) fn new_field(
     bounds: &Aabb,
     voxel: f64,
     closing_radius: Option<f64>,
@@ -309,14 +316,14 @@ fn new_field(
 }
 
 /// Closes `field` by `radius` metres, if given.
-fn close(field: &mut LabelledField, radius: Option<f64>) {
+pub(super) fn close(field: &mut LabelledField, radius: Option<f64>) {
     if let Some(r) = radius {
         field.close(r);
     }
 }
 
 /// Meshes a field, colours its vertices from the labels, and smooths it.
-fn labelled_mesh(
+pub(super) fn labelled_mesh(
     field: &LabelledField,
     colour_of: &dyn Fn(f32, u16) -> crate::mesh::Rgba,
     smoothing: &Smoothing,
@@ -388,7 +395,7 @@ fn facing(motion: &Motion, joints: &[Point3<f64>]) -> Option<Vector3<f64>> {
 }
 
 /// `count` frames evenly spaced over `frame_count`, first and last included.
-fn figure_frames(frame_count: usize, count: usize) -> Vec<usize> {
+pub(super) fn figure_frames(frame_count: usize, count: usize) -> Vec<usize> {
     match count {
         0 => Vec::new(),
         1 => vec![frame_count / 2],
@@ -399,7 +406,7 @@ fn figure_frames(frame_count: usize, count: usize) -> Vec<usize> {
 }
 
 /// A short label of the selected parts for the sculpture's name.
-fn parts_label(parts: &[BodyPart]) -> String {
+pub(super) fn parts_label(parts: &[BodyPart]) -> String {
     if parts.len() == BodyPart::ALL.len() {
         "whole body".to_owned()
     } else {

@@ -8,13 +8,15 @@
 //!   a [`Skeleton`](crate::motion::Skeleton) ([`HumanBody::skeleton`]), linear blend skinning
 //!   from per-joint world transforms ([`HumanBody::skin_into`]) and per-vertex regions
 //!   ([`HumanBody::vertex_parts`]);
-//! - [`fit_shape`]: the shape whose bone lengths best match a source skeleton's.
+//! - [`fit_shape`]: the shape whose bone lengths best match a source skeleton's;
+//! - [`HumanModel::drive`]: the fitted body playing any mapped motion ([`DrivenBody`]).
 //!
 //! Metres, +Z up, the body facing -Y (like a Y-up BVH file mapped to the world). Imports
 //! `motion` and `mesh` only.
 
 mod asset;
 mod byte_reader;
+mod driven;
 mod error;
 mod fit;
 mod model;
@@ -25,6 +27,7 @@ mod skeleton;
 mod skinning;
 
 pub use asset::{BUNDLED_ASSET, BUNDLED_ASSET_SOURCE};
+pub use driven::{DriveError, DrivenBody};
 pub use error::HumanError;
 pub use fit::{fit_shape, fit_to_motion, part_lengths, source_part_lengths, ShapeFit, FIT_PARTS};
 pub use model::{HumanJoint, HumanModel};
