@@ -12,6 +12,7 @@ mod print_cmd;
 mod progress;
 #[cfg(feature = "render")]
 mod render_cmd;
+mod retarget_cmd;
 mod sculpt_cmd;
 mod volumes_cmd;
 
@@ -64,6 +65,7 @@ fn run(cli: &Cli) -> anyhow::Result<ExitCode> {
                 return Ok(ExitCode::from(batch::EXIT_SOME_FAILED));
             }
         }
+        Command::Retarget(args) => retarget_cmd::run(args)?,
         #[cfg(feature = "render")]
         Command::Render(args) => render_cmd::run(args)?,
         #[cfg(not(feature = "render"))]
