@@ -10,5 +10,7 @@ mod limb_model;
 mod round_cone;
 
 pub use contour::{back_contour, view_direction};
-pub use limb_model::{default_radius_ratios, BodyModel, BodyOptions, Limb, RadiusRatios};
+pub use limb_model::{
+    default_radius_ratios, BodyModel, BodyOptions, Limb, LimbLabel, RadiusRatios,
+};
 pub use round_cone::RoundCone;

@@ -4,6 +4,7 @@
 
 mod args;
 mod cues_cmd;
+mod batch;
 mod inspect_cmd;
 mod motion_input;
 mod output;
@@ -62,6 +63,11 @@ fn run(cli: &Cli) -> anyhow::Result<ExitCode> {
         Command::Profiles(args) => print_cmd::run_profiles(args)?,
         Command::Volumes(args) => volumes_cmd::run(args)?,
         Command::Inspect(args) => inspect_cmd::run(args)?,
+        Command::Batch(args) => {
+            if !batch::run(args)? {
+                return Ok(ExitCode::from(batch::EXIT_SOME_FAILED));
+            }
+        }
         Command::Retarget(args) => retarget_cmd::run(args)?,
         #[cfg(feature = "video")]
         Command::Track(args) => track_cmd::run(args)?,

@@ -6,13 +6,15 @@ use rayon::prelude::*;
 
 use super::colours::{part_colour, time_colour, NEUTRAL};
 use super::labelled_field::{Labelled, LabelledField};
-use super::options::{ColourMode, SculptOptions, Style, DEFAULT_VOXELS_ALONG_LONGEST_SIDE};
+use super::options::{
+    ColourMode, SculptOptions, Style, Surface, DEFAULT_VOXELS_ALONG_LONGEST_SIDE,
+};
 use super::primitive::{PreparedCone, ThickTriangle};
 use super::time_samples::{sample_poses, TimeSample};
 use super::{SculptError, MAX_GRID_SAMPLES};
 use crate::body::{back_contour, view_direction, BodyModel};
 use crate::mesh::{Aabb, Mesh, Part, PartKind, PartRole, Scene, Smoothing};
-use crate::motion::{BodyPart, JointPositions, Motion};
+use crate::motion::{BodyPart, JointPositions, MapMethod, Motion};
 use crate::units::{is_positive_finite, m_to_mm};
 
 /// A sculpture and the facts of how it was made.
@@ -27,6 +29,9 @@ pub struct Sculpture {
     /// Limb poses swept, summed over limbs (each limb's still frames skipped, fast ones
     /// filled).
     pub samples: usize,
+    /// What people should know of how it was made (e.g. a skeleton that is not a human one,
+    /// sculpted as one capsule per bone).
+    pub notes: Vec<String>,
 }
 
 /// Sculpts `motion` with default options (whole body, swept, coloured by time).
@@ -49,6 +54,11 @@ pub fn sculpt(motion: &Motion) -> Result<Sculpture, SculptError> {
 /// [`SculptError`] for an empty motion, a part the skeleton lacks, a bad option, or a voxel
 /// too small for the sculpture's size.
 pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture, SculptError> {
+    // The human body needs a human skeleton; any other sweeps one capsule per bone.
+    let human = matches!(options.surface, Surface::Human { .. });
+    if human && options.style == Style::Swept && motion.skeleton().map().is_complete() {
+        return super::human_sweep::sculpt_human(motion, options);
+    }
     let Sampled {
         body,
         frames,
@@ -65,14 +75,7 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
     let limb_samples: Vec<Vec<TimeSample>> = body
         .limbs
         .par_iter()
-        .map(|limb| {
-            sample_poses(
-                &frames,
-                motion.frame_time(),
-                &[limb.bone.start, limb.bone.end],
-                voxel,
-            )
-        })
+        .map(|limb| sample_poses(&frames, motion.frame_time(), &[limb.start, limb.end], voxel))
         .collect();
 
     let mut field = new_field(&bounds, voxel, options.closing_radius)?;
@@ -102,12 +105,16 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
     close(&mut field, options.closing_radius);
     let colour_of = |time: f32, part: u16| match options.colour {
         ColourMode::Time => time_colour(relative(time as f64)),
-        ColourMode::Part => part_colour(body.limbs[part as usize].bone.part as usize),
+        ColourMode::Part => part_colour(body.limbs[part as usize].colour_index()),
     };
     let mut scene = Scene::default();
     let sculpture = labelled_mesh(&field, &colour_of, &options.smoothing);
     scene.parts.push(Part {
-        name: format!("sculpture ({})", parts_label(&options.parts)),
+        name: if body.is_per_bone() {
+            "sculpture (one capsule per bone)".to_owned()
+        } else {
+            format!("sculpture ({})", parts_label(&options.parts))
+        },
         mesh: sculpture,
         colour: NEUTRAL,
         role: PartRole::new(PartKind::Sculpture),
@@ -149,6 +156,7 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
         voxel,
         frames: motion.frame_count(),
         samples: limb_samples.iter().map(Vec::len).sum(),
+        notes: per_bone_note(motion, &body).into_iter().collect(),
     })
 }
 
@@ -198,8 +206,18 @@ fn sampled(motion: &Motion, options: &SculptOptions) -> Result<Sampled, SculptEr
 }
 
 /// The limb model of `options`, with radii raised to `options.min_radius`.
+/// A skeleton that is not a human one, asked for the whole body, gets one capsule per bone.
 fn body_model(motion: &Motion, options: &SculptOptions) -> Result<BodyModel, SculptError> {
-    let mut body = BodyModel::with(motion, &options.parts, &options.body)?;
+    let whole_body = options.parts.len() == BodyPart::ALL.len();
+    let mut body = match BodyModel::with(motion, &options.parts, &options.body) {
+        Ok(body) => body,
+        Err(error) => match (whole_body, motion.skeleton().map().method) {
+            (true, MapMethod::Names { .. }) => {
+                BodyModel::per_bone(motion, &options.body).ok_or(error)?
+            }
+            _ => return Err(error.into()),
+        },
+    };
     if let Some(min) = options.min_radius {
         for limb in &mut body.limbs {
             limb.radius_start = limb.radius_start.max(min);
@@ -209,15 +227,30 @@ fn body_model(motion: &Motion, options: &SculptOptions) -> Result<BodyModel, Scu
     Ok(body)
 }
 
-/// The joints at the ends of the model's bones.
-fn used_joints(body: &BodyModel) -> Vec<usize> {
-    body.limbs
-        .iter()
-        .flat_map(|l| [l.bone.start, l.bone.end])
-        .collect()
+/// For a per-bone model: which skeleton it is and why it is not taken for a human one.
+fn per_bone_note(motion: &Motion, body: &BodyModel) -> Option<String> {
+    if !body.is_per_bone() {
+        return None;
+    }
+    let why = match motion.skeleton().map().method {
+        MapMethod::Names { not_human } => not_human,
+        MapMethod::Structure { .. } => "its parts were not found".to_owned(),
+    };
+    Some(format!(
+        "{} is not a human skeleton ({why}): sculpted as one capsule per bone ({} bones; \
+         `--colour part` colours each after the joint it ends at); the human body and motion volumes need a \
+         human skeleton",
+        motion.source(),
+        body.limbs.len()
+    ))
 }
 
-fn validate(options: &SculptOptions) -> Result<(), SculptError> {
+/// The joints at the ends of the model's bones.
+fn used_joints(body: &BodyModel) -> Vec<usize> {
+    body.limbs.iter().flat_map(|l| [l.start, l.end]).collect()
+}
+
+pub(super) fn validate(options: &SculptOptions) -> Result<(), SculptError> {
     if options.parts.is_empty() {
         return Err(SculptError::NoParts);
     }
@@ -238,7 +271,7 @@ fn validate(options: &SculptOptions) -> Result<(), SculptError> {
 }
 
 /// Bounds of the used joints over `frames`, grown by `margin` metres.
-fn joint_bounds(frames: &[Vec<Point3<f64>>], joints: &[usize], margin: f64) -> Aabb {
+pub(super) fn joint_bounds(frames: &[Vec<Point3<f64>>], joints: &[usize], margin: f64) -> Aabb {
     let mut lo = Point3::from(Vector3::repeat(f64::INFINITY));
     let mut hi = Point3::from(Vector3::repeat(f64::NEG_INFINITY));
     for frame in frames {
@@ -253,7 +286,7 @@ fn joint_bounds(frames: &[Vec<Point3<f64>>], joints: &[usize], margin: f64) -> A
 
 /// A field covering `bounds` with a margin of three voxels (and the closing radius), so the
 /// surface is inside it; exact to a voxel beyond the closing radius, when there is one.
-fn new_field(
+pub(super) fn new_field(
     bounds: &Aabb,
     voxel: f64,
     closing_radius: Option<f64>,
@@ -283,14 +316,14 @@ fn new_field(
 }
 
 /// Closes `field` by `radius` metres, if given.
-fn close(field: &mut LabelledField, radius: Option<f64>) {
+pub(super) fn close(field: &mut LabelledField, radius: Option<f64>) {
     if let Some(r) = radius {
         field.close(r);
     }
 }
 
 /// Meshes a field, colours its vertices from the labels, and smooths it.
-fn labelled_mesh(
+pub(super) fn labelled_mesh(
     field: &LabelledField,
     colour_of: &dyn Fn(f32, u16) -> crate::mesh::Rgba,
     smoothing: &Smoothing,
@@ -362,7 +395,7 @@ fn facing(motion: &Motion, joints: &[Point3<f64>]) -> Option<Vector3<f64>> {
 }
 
 /// `count` frames evenly spaced over `frame_count`, first and last included.
-fn figure_frames(frame_count: usize, count: usize) -> Vec<usize> {
+pub(super) fn figure_frames(frame_count: usize, count: usize) -> Vec<usize> {
     match count {
         0 => Vec::new(),
         1 => vec![frame_count / 2],
@@ -373,7 +406,7 @@ fn figure_frames(frame_count: usize, count: usize) -> Vec<usize> {
 }
 
 /// A short label of the selected parts for the sculpture's name.
-fn parts_label(parts: &[BodyPart]) -> String {
+pub(super) fn parts_label(parts: &[BodyPart]) -> String {
     if parts.len() == BodyPart::ALL.len() {
         "whole body".to_owned()
     } else {
