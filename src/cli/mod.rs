@@ -3,8 +3,8 @@
 //! JSON. No geometry lives here.
 
 mod args;
-mod cues_cmd;
 mod batch;
+mod cues_cmd;
 mod inspect_cmd;
 mod motion_input;
 mod output;
