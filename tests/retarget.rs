@@ -370,3 +370,39 @@ fn the_retarget_command_writes_bvh_and_reports_and_refuses_a_quadruped() {
     assert!(bad.stderr.contains("quadruped.bvh"), "{}", bad.stderr);
     assert!(!dir.join("no.bvh").exists());
 }
+
+/// Issue 18, item 3: a compared take of another rig is put on the set's body before the
+/// comparison; one of the set's own skeleton is kept as recorded.
+#[test]
+fn compared_takes_of_other_rigs_are_put_on_the_sets_body() {
+    let set = mosculp::motion::default_motion();
+    let mixamo_take = onto(&set, &rig("mixamo.bvh")).motion;
+    let body = mosculp::pipeline::onto_body(&set, &[set.clone(), mixamo_take.clone()]).unwrap();
+    assert!(!body[0].retargeted, "the set's own skeleton is kept");
+    assert_eq!(body[0].motion.frames(), set.frames());
+    assert!(body[1].retargeted, "another rig is retargeted");
+    assert_eq!(
+        body[1].motion.skeleton().joints.len(),
+        set.skeleton().joints.len()
+    );
+    // Back on the set's skeleton, the round trip CMU -> Mixamo -> CMU moves the mapped
+    // joints little: bone directions are kept both ways and the bones are the set's again.
+    let back = body[1].motion.all_joint_positions();
+    let original = set.all_joint_positions();
+    let map = set.skeleton().map();
+    let mut worst: f64 = 0.0;
+    for (part, bone) in &map.bones {
+        let bone = bone.as_ref().unwrap_or_else(|e| panic!("{part:?}: {e}"));
+        for (a, b) in back.iter().zip(&original) {
+            worst = worst.max((a[bone.end] - b[bone.end]).norm());
+        }
+    }
+    println!(
+        "CMU -> Mixamo -> CMU: mapped joints within {:.1} mm",
+        m_to_mm(worst)
+    );
+    assert!(worst < 0.15, "{worst} m");
+    // A take that is not a human rig is refused, naming it.
+    let err = mosculp::pipeline::onto_body(&set, &[rig("quadruped.bvh")]).unwrap_err();
+    assert!(err.to_string().contains("quadruped.bvh"), "{err}");
+}

@@ -14,7 +14,7 @@ use gltf_json as json;
 use json::validation::{Checked::Valid, USize64};
 use nalgebra::{Matrix3, Matrix4, Point3, Vector3};
 
-use super::glb_buffers::check_buffer_uris;
+use super::glb_buffers::{check_accessor_indices, check_buffer_uris};
 use super::glb_instances::check_instancing;
 use super::validate::check_mesh;
 use super::{write_atomic, ExportError, STREAM_LABEL};
@@ -440,6 +440,7 @@ pub fn read_glb(path: &Path) -> Result<Scene, ExportError> {
 /// As [`read_glb`].
 pub fn read_glb_with_metadata(path: &Path) -> Result<(Scene, GlbMetadata), ExportError> {
     let bytes = std::fs::read(path).map_err(|e| ExportError::io(path, e))?;
+    check_accessor_indices(&bytes, path)?;
     let gltf::Gltf { document, blob } = gltf::Gltf::from_slice(&bytes)
         .map_err(|e| ExportError::malformed(path, "document", e.to_string()))?;
     let base = path

@@ -1,4 +1,11 @@
-//! The glTF reader's checks of buffer URIs, before `gltf::import_buffers` reads them: that
+//! The glTF reader's checks of what the gltf crate would otherwise panic on.
+//!
+//! Accessor indices, before `gltf::Gltf::from_slice` validates the document: gltf-json
+//! 1.4.1's validation indexes a primitive's POSITION accessor without a bounds check
+//! (`mesh.rs`, `primitive_validate_hook`), so a file naming an accessor it does not have
+//! panicked (found by fuzzing, `fuzz/regressions/glb`).
+//!
+//! Buffer URIs, before `gltf::import_buffers` reads them: that
 //! function panics on a relative URI whose percent escapes do not decode to UTF-8 (gltf 1.4
 //! unwraps the decoding), and reads whatever file a URI names to its end, so `/dev/zero`
 //! would fill the memory and a named pipe would wait forever. A buffer's URI must be a data
@@ -42,6 +49,40 @@ fn uri_file(uri: &str, base: &Path) -> Result<Option<PathBuf>, String> {
     let decoded = String::from_utf8(percent_decode(uri))
         .map_err(|_| format!("URI {uri:?} does not decode to UTF-8 text"))?;
     Ok(Some(base.join(decoded)))
+}
+
+/// Refuses, naming the mesh and primitive, a primitive whose attributes, indices or morph
+/// targets name an accessor the file does not have. `bytes` is the whole GLB or glTF file.
+pub(super) fn check_accessor_indices(bytes: &[u8], path: &Path) -> Result<(), ExportError> {
+    // Not validated: this check is what makes gltf's validation safe to run after it.
+    let Ok(gltf) = gltf::Gltf::from_slice_without_validation(bytes) else {
+        return Ok(()); // not parseable: left to `from_slice`'s own error
+    };
+    let root = gltf.as_json();
+    let count = root.accessors.len();
+    for (m, mesh) in root.meshes.iter().enumerate() {
+        for (p, primitive) in mesh.primitives.iter().enumerate() {
+            let targets = primitive.targets.iter().flatten();
+            let named = primitive
+                .attributes
+                .values()
+                .copied()
+                .chain(primitive.indices)
+                .chain(
+                    targets
+                        .flat_map(|t| [t.positions, t.normals, t.tangents])
+                        .flatten(),
+                );
+            if let Some(bad) = named.into_iter().find(|i| i.value() >= count) {
+                return Err(ExportError::malformed(
+                    path,
+                    format!("mesh {m}, primitive {p}"),
+                    format!("names accessor {}, but the file has {count}", bad.value()),
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Refuses, naming the buffer, a buffer whose URI does not decode or names something other

@@ -50,4 +50,13 @@ pub enum PipelineError {
     /// A file could not be written or would overwrite an input.
     #[error(transparent)]
     Export(#[from] ExportError),
+    /// A compared take could not be retargeted onto the set's body.
+    #[error("retargeting {source_name} onto the set's body")]
+    Retarget {
+        /// The take.
+        source_name: String,
+        /// Why.
+        #[source]
+        cause: crate::motion::RetargetError,
+    },
 }

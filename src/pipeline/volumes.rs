@@ -2,7 +2,7 @@
 //! other takes, in one scene: the takes cut ([`cut_takes`]: ranges, or the repeats of the
 //! action found by [`segment_form`]), their key timings chosen ([`resolve_keys`]: given,
 //! the jump detector, or the significant points of any form), the takes put on one body
-//! ([`onto_body`], the seam where retargeting will plug in), then the volumes and the
+//! ([`onto_body`]: takes of other rigs or people retargeted onto the set's), then the volumes and the
 //! comparison ([`volumes_of_takes`]), and for the coach one picture per key timing
 //! ([`key_scene`], [`write_key_pictures`]).
 
@@ -10,7 +10,7 @@ use std::ops::Range;
 use std::path::{Path, PathBuf};
 
 use crate::mesh::{PartKind, PartSet, Scene};
-use crate::motion::{BodyPart, Motion, Skeleton};
+use crate::motion::{retarget, BodyPart, Motion, RetargetOptions, TargetRig};
 use crate::volumes::{
     carry_form_keys, choose_carrier, compare, form_keys, motion_volumes, segment_form,
     takes_from_ranges, Comparison, FormKeyOptions, FormKeys, FormSegmentOptions, KeySource,
@@ -191,19 +191,55 @@ pub fn resolve_keys(
     })
 }
 
-/// `takes` put on the body of `skeleton`, the seam of issue 18's item 3: a take whose
-/// skeleton differs will be retargeted onto it (`motion::retarget`, in progress) and marked
-/// `retargeted`. Until then every take keeps its own skeleton and is marked as not
-/// retargeted; volumes of takes from different rigs are then measured on their own bodies.
-pub fn onto_body(skeleton: &Skeleton, takes: &[Motion]) -> Vec<BodyTake> {
-    let _ = skeleton;
+/// `takes` put on the body of the set's `reference` take (issue 18, item 3): a take whose
+/// skeleton differs from the reference's (other joints, or bones more than a millimetre
+/// longer or shorter: another rig or another person) is retargeted onto it
+/// ([`crate::motion::retarget`]) and marked `retargeted`; a take of the same skeleton is
+/// kept as recorded.
+///
+/// # Errors
+/// [`PipelineError::Retarget`] naming the take that cannot be retargeted (not a human rig).
+pub fn onto_body(reference: &Motion, takes: &[Motion]) -> Result<Vec<BodyTake>, PipelineError> {
+    let rig = TargetRig::of(reference);
     takes
         .iter()
-        .map(|t| BodyTake {
-            motion: t.clone(),
-            retargeted: false,
+        .map(|t| {
+            if same_body(reference, t) {
+                return Ok(BodyTake {
+                    motion: t.clone(),
+                    retargeted: false,
+                });
+            }
+            let moved = retarget(t, &rig, &RetargetOptions::default()).map_err(|cause| {
+                PipelineError::Retarget {
+                    source_name: t.source().to_string(),
+                    cause,
+                }
+            })?;
+            Ok(BodyTake {
+                motion: moved.motion,
+                retargeted: true,
+            })
         })
         .collect()
+}
+
+/// Whether two takes share a skeleton: the same joint names in the same order and rest
+/// positions within a millimetre of each other (in metres, whatever their units).
+fn same_body(a: &Motion, b: &Motion) -> bool {
+    let names = |m: &Motion| {
+        m.skeleton()
+            .joints
+            .iter()
+            .map(|j| j.name.clone())
+            .collect::<Vec<_>>()
+    };
+    if names(a) != names(b) {
+        return false;
+    }
+    let (ra, rb) = (a.rest_positions(), b.rest_positions());
+    let root = |r: &[nalgebra::Point3<f64>], k: usize| r[k] - r[0];
+    (0..ra.len()).all(|k| (root(&ra, k) - root(&rb, k)).norm() < 1e-3)
 }
 
 /// The key source for `compared` takes that matches the set's `keys`: keys found by
@@ -269,7 +305,7 @@ pub fn volumes_of_takes_keyed(
     let (comparison, retargeted) = if compared.is_empty() {
         (None, Vec::new())
     } else {
-        let body = onto_body(takes[0].skeleton(), compared);
+        let body = onto_body(&takes[0], compared)?;
         let others: Vec<Motion> = body.iter().map(|b| b.motion.clone()).collect();
         let mut keyed = options.clone();
         if let Some(k) = compared_keys {

@@ -132,7 +132,7 @@ impl LocalField {
             let last = ((hi[a] + band - grid.origin[a]) / spacing)
                 .floor()
                 .min(grid.dims[a] as f64 - 1.0);
-            if !(first <= last) {
+            if first.is_nan() || last.is_nan() || first > last {
                 return None;
             }
             offset[a] = first as usize;
