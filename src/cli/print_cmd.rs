@@ -14,6 +14,7 @@ use super::progress::spinner;
 use super::sculpt_cmd::sculpt_options;
 use mosculp::export::{ensure_not_input, read_mesh_file, write_3mf, write_stl, ThreeMfMetadata};
 use mosculp::fab::{check_mesh_mm, Base, Orient, PrepareOptions, PrintJob, PrintReport, Profile};
+use mosculp::mesh::repair::{repair_topology, PRINT_RESOLUTION_MM};
 use mosculp::mesh::{Mesh, Scene};
 use mosculp::pipeline::{prepare_scene, print_preview_scene, sculpt_for_print, PrintOptions};
 use mosculp::units::{is_positive_finite, m_to_mm};
@@ -25,6 +26,18 @@ pub(super) fn is_mesh_file(path: &Path) -> bool {
     path.extension()
         .and_then(|e| e.to_str())
         .is_some_and(|e| MESH_EXTENSIONS.contains(&e.to_ascii_lowercase().as_str()))
+}
+
+/// Extensions of meshes in millimetres, printed at their own size unless `--height` or
+/// `--scale` says otherwise (GLB and glTF are in metres: life-size scenes, printed at the
+/// default longest side like a sculpture).
+const SIZED_MESH_EXTENSIONS: [&str; 3] = ["stl", "3mf", "obj"];
+
+/// Whether `path` is a mesh that keeps its size by default ([`SIZED_MESH_EXTENSIONS`]).
+fn keeps_its_size(path: &Path) -> bool {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| SIZED_MESH_EXTENSIONS.contains(&e.to_ascii_lowercase().as_str()))
 }
 
 /// Parses a length such as `150mm`, `12cm`, `0.2m` or `150` (millimetres) into millimetres.
@@ -99,7 +112,7 @@ struct PrintSummary<'a> {
 pub fn run_print(args: &PrintArgs) -> Result<()> {
     let started = Instant::now();
     let profile = Profile::load(&args.prepare.profile)?;
-    let options = prepare_options(&args.prepare)?;
+    let mut options = prepare_options(&args.prepare)?;
     let (output, as_stl) = print_output(args)?;
     let inputs: Vec<&Path> = args.input.motion.as_deref().into_iter().collect();
     ensure_not_input(&output, &inputs)?;
@@ -109,7 +122,10 @@ pub fn run_print(args: &PrintArgs) -> Result<()> {
     // What sculpting did for the printer, for the report.
     let mut sculpt_notes = Vec::new();
     let (scene, source) = match &args.input.motion {
-        Some(path) if is_mesh_file(path) => (read_mesh_file(path)?, path.display().to_string()),
+        Some(path) if is_mesh_file(path) => {
+            options.keep_size = keeps_its_size(path);
+            (read_mesh_file(path)?, path.display().to_string())
+        }
         _ => {
             let motion = load_motion(&args.input)?;
             steps.lap("read");
@@ -313,7 +329,20 @@ pub fn run_check(args: &CheckArgs) -> Result<bool> {
     }
     // read_mesh_file gives metres; the check works in millimetres.
     mesh_mm.scale(m_to_mm(1.0));
-    let report = check_mesh_mm(&mesh_mm, &profile);
+    let mut report = check_mesh_mm(&mesh_mm, &profile);
+    // What print would repair (check reports, does not repair).
+    let repair = repair_topology(&mesh_mm);
+    let mut would: Vec<String> = repair.notes;
+    if !repair.closed {
+        would.push(format!(
+            "rebuild from the winding number at {PRINT_RESOLUTION_MM:.2} mm"
+        ));
+    }
+    if !would.is_empty() {
+        report
+            .notes
+            .push(format!("print would repair: {}", would.join(", ")));
+    }
     if args.json {
         outln!("{}", serde_json::to_string_pretty(&report)?)?;
     } else {

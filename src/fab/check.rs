@@ -309,7 +309,12 @@ impl fmt::Display for PrintReport {
             "  size {x:.1} x {y:.1} x {z:.1} mm (tray {tx} x {ty} x {tz} mm)"
         )?;
         if let Some(s) = self.scale {
-            if s > 0.0 {
+            // Print size over life size: 1:1 at life size, 1:12.5 smaller, 3.0:1 larger.
+            if (s - 1.0).abs() < 1e-9 {
+                write!(f, ", scale 1:1 (life size)")?;
+            } else if s > 1.0 {
+                write!(f, ", scale {s:.1}:1")?;
+            } else if s > 0.0 {
                 write!(f, ", scale 1:{:.1}", 1.0 / s)?;
             }
         }

@@ -227,10 +227,16 @@ fn orient_and_scale(
     let room = room(profile, options);
     let scale = scale_for(&(life_size / MM_PER_M), profile, options);
     if let Some(shrink) = scale.shrunk {
+        // The longest side asked for: the solid's own (mm) where it keeps its size.
+        let asked_mm = if options.keep_size {
+            life_size.max()
+        } else {
+            options.longest_side_mm
+        };
         notes.push(format!(
             "reduced from a longest side of {:.1} mm to {:.1} mm to fit the {} tray",
-            options.longest_side_mm,
-            options.longest_side_mm * shrink,
+            asked_mm,
+            asked_mm * shrink,
             profile.name
         ));
     }

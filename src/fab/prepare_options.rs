@@ -35,6 +35,12 @@ pub struct PrepareOptions {
     /// Longest side of the print when neither `height_mm` nor `scale` is given, mm; reduced
     /// (with a note) if the tray is smaller. Default 150.
     pub longest_side_mm: f64,
+    /// Print at the scene's own size (1:1, a life-size metre is 1000 mm) when neither
+    /// `height_mm` nor `scale` is given, instead of at `longest_side_mm`; reduced (with a
+    /// note) if the tray is smaller. For a mesh whose file gives its size (STL, 3MF and OBJ
+    /// are in millimetres). Default `false`.
+    #[serde(default)]
+    pub keep_size: bool,
     /// Orientation on the tray. Default [`Orient::AsIs`].
     pub orient: Orient,
     /// Base under the sculpture. Default [`Base::Auto`].
@@ -59,6 +65,7 @@ impl Default for PrepareOptions {
             height_mm: None,
             scale: None,
             longest_side_mm: 150.0,
+            keep_size: false,
             orient: Orient::AsIs,
             base: Base::Auto,
             thicken_walls: true,

@@ -56,7 +56,11 @@ pub(crate) fn scale_for(
             shrunk: None,
         };
     }
-    let k = options.longest_side_mm / size_m.max().max(f64::MIN_POSITIVE);
+    let k = if options.keep_size {
+        units::m_to_mm(1.0)
+    } else {
+        options.longest_side_mm / size_m.max().max(f64::MIN_POSITIVE)
+    };
     let shrink = shrink_to_fit(&(size_m * k), &room(profile, options));
     Scale {
         mm_per_m: k * shrink,

@@ -11,7 +11,9 @@ use super::inner_shells::drop_cavities_and_slivers;
 use super::manifold_io::{import_strict, signed_volume, status_text, to_mesh, to_mesh_glp};
 use super::self_intersections::self_intersections;
 use super::PrepareError;
+use crate::mesh::repair::repair_for_print;
 use crate::mesh::{Aabb, Mesh, Part, Solid};
+use crate::units::MM_PER_M;
 use manifold_rust::manifold::Manifold;
 use manifold_rust::types::{Error as EngineError, WindingRule};
 use nalgebra::Point3;
@@ -36,7 +38,7 @@ pub(crate) struct Imported {
 ///
 /// # Errors
 /// [`PrepareError::BadPart`] when the part is empty, has non-finite positions, or is not
-/// closed (a surface with holes encloses no solid).
+/// closed even after [`repair_for_print`] (holes filled, or rebuilt from the winding number).
 pub(crate) fn import_part(part: &Part, scale: f64) -> Result<Imported, PrepareError> {
     let bad = |reason: String| PrepareError::BadPart {
         part: part.name.clone(),
@@ -96,15 +98,22 @@ pub(crate) fn import_part(part: &Part, scale: f64) -> Result<Imported, PrepareEr
     }
     if solid.status() != EngineError::NoError {
         // Not a manifold by index: keep it as a closed soup and rebuild it.
-        let soup = Manifold::from_mesh_glp_robust(&to_mesh_glp(&scaled, part.colour));
+        let mut soup = Manifold::from_mesh_glp_robust(&to_mesh_glp(&scaled, part.colour));
         if soup.status() != EngineError::NoError {
-            return Err(bad(format!(
-                "is not a closed surface and encloses no solid ({})",
-                status_text(soup.status())
-            )));
+            // Open, or wound every which way: repaired as a slicer would (mesh::repair).
+            let fixed = repair_for_print(&scaled, MM_PER_M / scale);
+            soup = Manifold::from_mesh_glp_robust(&to_mesh_glp(&fixed.mesh, part.colour));
+            if soup.status() != EngineError::NoError {
+                return Err(bad(format!(
+                    "is not a closed surface and encloses no solid ({})",
+                    status_text(soup.status())
+                )));
+            }
+            repairs.extend(fixed.notes);
+        } else {
+            repairs.push("rebuilt a non-manifold surface from its winding numbers".into());
         }
         solid = rebuild(&soup, WindingRule::Nonzero, "is not a 2-manifold").map_err(bad)?;
-        repairs.push("rebuilt a non-manifold surface from its winding numbers".into());
     }
     if signed_volume(&solid) < 0.0 {
         let flipped = Mesh {

@@ -15,6 +15,8 @@
 //! - `marching_cubes` and `marching_cubes_table`: [`marching_cubes`];
 //! - `smooth`: [`Smoothing`], [`laplacian_smooth`], [`taubin_smooth`];
 //! - `weld`: vertex welding and compaction; `transform`: rigid and affine maps, `append`;
+//! - `repair`: repairs of meshes from elsewhere (duplicates, orientation, holes, a solid from
+//!   the winding number), each saying what it did ([`repair::repair_for_print`]);
 //! - `part_role`: what a scene's [`Part`] shows ([`PartRole`], [`PartKind`], [`PartSet`]);
 //! - `error`: [`MeshError`].
 //!
@@ -36,6 +38,7 @@ mod marching_cubes;
 mod marching_cubes_table;
 mod metrics;
 mod part_role;
+pub mod repair;
 pub mod shapes;
 mod smooth;
 mod solid;
