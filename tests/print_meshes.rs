@@ -156,14 +156,12 @@ fn the_m3_nut_prints_at_its_own_size() {
     // The STL's own box, read by stl_io.
     let mut file = std::fs::File::open(&path).unwrap();
     let stl = stl_io::read_stl(&mut file).unwrap();
-    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-    for v in &stl.vertices {
-        for k in 0..3 {
-            lo[k] = lo[k].min(f64::from(v[k]));
-            hi[k] = hi[k].max(f64::from(v[k]));
-        }
-    }
-    let own: Vec<f64> = (0..3).map(|k| hi[k] - lo[k]).collect();
+    let own: Vec<f64> = (0..3)
+        .map(|k| {
+            let values = || stl.vertices.iter().map(move |v| f64::from(v[k]));
+            values().fold(f64::NEG_INFINITY, f64::max) - values().fold(f64::INFINITY, f64::min)
+        })
+        .collect();
     // About 5.5 mm across the flats.
     assert!((own[0] - 5.5).abs() < 0.01, "{own:?}");
     let dir = TestDir::new();

@@ -11,7 +11,7 @@ use super::inner_shells::drop_cavities_and_slivers;
 use super::manifold_io::{import_strict, signed_volume, status_text, to_mesh, to_mesh_glp};
 use super::self_intersections::self_intersections;
 use super::PrepareError;
-use crate::mesh::repair::repair_for_print;
+use crate::mesh::repair::{rebuild_from_winding, repair_topology};
 use crate::mesh::{Aabb, Mesh, Part, Solid};
 use crate::units::MM_PER_M;
 use manifold_rust::manifold::Manifold;
@@ -38,7 +38,8 @@ pub(crate) struct Imported {
 ///
 /// # Errors
 /// [`PrepareError::BadPart`] when the part is empty, has non-finite positions, or is not
-/// closed even after [`repair_for_print`] (holes filled, or rebuilt from the winding number).
+/// closed even after the repairs of `mesh::repair` (holes filled, or rebuilt from the
+/// winding number).
 pub(crate) fn import_part(part: &Part, scale: f64) -> Result<Imported, PrepareError> {
     let bad = |reason: String| PrepareError::BadPart {
         part: part.name.clone(),
@@ -100,9 +101,14 @@ pub(crate) fn import_part(part: &Part, scale: f64) -> Result<Imported, PrepareEr
         // Not a manifold by index: keep it as a closed soup and rebuild it.
         let mut soup = Manifold::from_mesh_glp_robust(&to_mesh_glp(&scaled, part.colour));
         if soup.status() != EngineError::NoError {
-            // Open, or wound every which way: repaired as a slicer would (mesh::repair).
-            let fixed = repair_for_print(&scaled, MM_PER_M / scale);
+            // Open, or wound every which way: repaired as a slicer would (mesh::repair),
+            // rebuilt from the winding number where the engine still finds it open.
+            let mut fixed = repair_topology(&scaled);
             soup = Manifold::from_mesh_glp_robust(&to_mesh_glp(&fixed.mesh, part.colour));
+            if soup.status() != EngineError::NoError && !fixed.mesh.is_empty() {
+                fixed = rebuild_from_winding(fixed, MM_PER_M / scale);
+                soup = Manifold::from_mesh_glp_robust(&to_mesh_glp(&fixed.mesh, part.colour));
+            }
             if soup.status() != EngineError::NoError {
                 return Err(bad(format!(
                     "is not a closed surface and encloses no solid ({})",

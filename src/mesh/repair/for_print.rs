@@ -1,6 +1,6 @@
 //! The repairs in the order a print needs them: [`repair_topology`] (duplicates,
 //! orientation, holes), then, where the mesh is still not closed, [`repair_for_print`]'s
-//! rebuild from the winding number.
+//! rebuild from the winding number ([`rebuild_from_winding`]).
 
 use super::{
     drop_duplicates, fill_holes, orient, orient_consistently, solid_from_winding, MAX_EVALUATIONS,
@@ -46,28 +46,39 @@ pub fn repair_topology(mesh: &Mesh) -> Repaired {
     }
 }
 
-/// [`repair_topology`], then, when the mesh is still not closed, the solid where its winding
-/// number exceeds 1/2 at [`PRINT_RESOLUTION_MM`] (coarser for a large soup, see
-/// [`MAX_EVALUATIONS`]). `unit_mm` is the length of one unit of the mesh in millimetres (1
-/// for a mesh in mm), for the spacing and the notes.
+/// [`repair_topology`], then, when the mesh is still not closed,
+/// [`rebuild_from_winding`]. `unit_mm` is the length of one unit of the mesh in millimetres
+/// (1 for a mesh in mm), for the spacing and the notes.
 pub fn repair_for_print(mesh: &Mesh, unit_mm: f64) -> Repaired {
-    let mut r = repair_topology(mesh);
+    let r = repair_topology(mesh);
     if r.closed || r.mesh.is_empty() {
         return r;
     }
+    rebuild_from_winding(r, unit_mm)
+}
+
+/// The last resort after [`repair_topology`] (for a mesh still open, or that the boolean
+/// engine will not take): the solid where the winding number of `repaired.mesh` exceeds 1/2,
+/// at [`PRINT_RESOLUTION_MM`] or a hundredth of the mesh's longest side, whichever is finer
+/// (a small model keeps its shape), coarsened for a large soup (see [`MAX_EVALUATIONS`]).
+/// `unit_mm` is the length of one unit of the mesh in millimetres. Its note is added to
+/// those of the topology repairs.
+pub fn rebuild_from_winding(mut repaired: Repaired, unit_mm: f64) -> Repaired {
     let unit_mm = if crate::units::is_positive_finite(unit_mm) {
         unit_mm
     } else {
         1.0
     };
-    let rebuilt = solid_from_winding(&r.mesh, PRINT_RESOLUTION_MM / unit_mm, MAX_EVALUATIONS);
-    r.notes.push(format!(
+    let longest = repaired.mesh.bounding_box().map_or(0.0, |b| b.size().max());
+    let spacing = (PRINT_RESOLUTION_MM / unit_mm).min(longest / 100.0);
+    let rebuilt = solid_from_winding(&repaired.mesh, spacing, MAX_EVALUATIONS);
+    repaired.notes.push(format!(
         "rebuilt from the winding number at {:.2} mm",
         rebuilt.spacing * unit_mm
     ));
-    r.closed = !rebuilt.mesh.is_empty();
-    r.mesh = rebuilt.mesh;
-    r
+    repaired.closed = !rebuilt.mesh.is_empty();
+    repaired.mesh = rebuilt.mesh;
+    repaired
 }
 
 #[cfg(test)]
@@ -114,7 +125,7 @@ mod tests {
         assert!((r.mesh.signed_volume() - 1000.0).abs() < 50.0);
         assert_eq!(
             r.notes.last().unwrap(),
-            "rebuilt from the winding number at 0.20 mm"
+            "rebuilt from the winding number at 0.15 mm"
         );
     }
 }

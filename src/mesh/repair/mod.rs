@@ -13,7 +13,8 @@
 //! - `holes`: boundary loops closed by triangles ([`fill_holes`], [`boundary_loops`]);
 //! - `winding_solid`: the solid where the winding number exceeds 1/2
 //!   ([`solid_from_winding`]);
-//! - `for_print`: all of them in order ([`repair_for_print`], [`repair_topology`]).
+//! - `for_print`: all of them in order ([`repair_for_print`], [`repair_topology`],
+//!   [`rebuild_from_winding`]).
 
 mod duplicates;
 mod for_print;
@@ -22,7 +23,9 @@ mod orientation;
 mod winding_solid;
 
 pub use duplicates::{drop_duplicates, Duplicates};
-pub use for_print::{repair_for_print, repair_topology, Repaired, PRINT_RESOLUTION_MM};
+pub use for_print::{
+    rebuild_from_winding, repair_for_print, repair_topology, Repaired, PRINT_RESOLUTION_MM,
+};
 pub use holes::{boundary_loops, fill_holes, Holes};
 pub use orientation::{orient, orient_consistently, Orientation};
 pub use winding_solid::{solid_from_winding, WindingSolid, MAX_EVALUATIONS};

@@ -1,7 +1,7 @@
 //! Orientation of a mesh from elsewhere: triangles wound against their neighbours turned to
 //! agree, then every shell turned to face outward.
 
-use crate::mesh::{EdgeTopology, Mesh};
+use crate::mesh::{Aabb, EdgeTopology, Mesh};
 use std::collections::VecDeque;
 
 /// What [`orient`] did.
@@ -117,23 +117,24 @@ fn agree(mesh: &mut Mesh) -> (usize, Vec<u32>, u32) {
 /// Turns inside out every shell of negative signed volume; returns how many.
 fn turn_outward(mesh: &mut Mesh, shell: &[u32], shells: u32) -> usize {
     // Signed volume per shell, about the shell's box centre.
-    let mut lo = vec![[f64::INFINITY; 3]; shells as usize];
-    let mut hi = vec![[f64::NEG_INFINITY; 3]; shells as usize];
+    let mut boxes: Vec<Option<Aabb>> = vec![None; shells as usize];
     for (t, tri) in mesh.triangles.iter().enumerate() {
         let s = shell[t] as usize;
         for &i in tri {
             let p = mesh.positions[i as usize];
-            for k in 0..3 {
-                lo[s][k] = lo[s][k].min(p[k]);
-                hi[s][k] = hi[s][k].max(p[k]);
+            match &mut boxes[s] {
+                Some(b) => b.include(&p),
+                slot => *slot = Some(Aabb::new(p, p)),
             }
         }
     }
     let mut volume = vec![0.0; shells as usize];
     for (t, tri) in mesh.triangles.iter().enumerate() {
         let s = shell[t] as usize;
-        let c = nalgebra::Vector3::from_fn(|k, _| 0.5 * (lo[s][k] + hi[s][k]));
-        let [a, b, d] = tri.map(|i| mesh.positions[i as usize].coords - c);
+        let c = boxes[s]
+            .as_ref()
+            .map_or(nalgebra::Point3::origin(), Aabb::center);
+        let [a, b, d] = tri.map(|i| mesh.positions[i as usize] - c);
         volume[s] += a.dot(&b.cross(&d)) / 6.0;
     }
     for (t, tri) in mesh.triangles.iter_mut().enumerate() {
