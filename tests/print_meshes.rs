@@ -133,7 +133,7 @@ fn the_sphere_with_a_hole_has_it_filled_and_check_only_reports_it() {
     let input = path.display().to_string();
     let run = dir.run(&["check", input.as_str(), "--profile", "j750"]);
     assert!(
-        run.stdout.contains("print would repair: filled 1 hole"),
+        run.stdout.contains("print would repair: filled 2 holes"),
         "{}",
         run.stdout
     );

@@ -14,7 +14,7 @@ use super::progress::spinner;
 use super::sculpt_cmd::sculpt_options;
 use mosculp::export::{ensure_not_input, read_mesh_file, write_3mf, write_stl, ThreeMfMetadata};
 use mosculp::fab::{check_mesh_mm, Base, Orient, PrepareOptions, PrintJob, PrintReport, Profile};
-use mosculp::mesh::repair::{repair_topology, PRINT_RESOLUTION_MM};
+use mosculp::mesh::repair::repair_topology;
 use mosculp::mesh::{Mesh, Scene};
 use mosculp::pipeline::{prepare_scene, print_preview_scene, sculpt_for_print, PrintOptions};
 use mosculp::units::{is_positive_finite, m_to_mm};
@@ -334,9 +334,7 @@ pub fn run_check(args: &CheckArgs) -> Result<bool> {
     let repair = repair_topology(&mesh_mm);
     let mut would: Vec<String> = repair.notes;
     if !repair.closed {
-        would.push(format!(
-            "rebuild from the winding number at {PRINT_RESOLUTION_MM:.2} mm"
-        ));
+        would.push("rebuild it from the winding number".to_owned());
     }
     if !would.is_empty() {
         report
