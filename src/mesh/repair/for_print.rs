@@ -32,6 +32,9 @@ pub fn repair_topology(mesh: &Mesh) -> Repaired {
     let duplicates = drop_duplicates(&mut m);
     let agreed = orient_consistently(&mut m);
     let holes = fill_holes(&mut m);
+    // A fill that only doubles a surface back on itself (a lone triangle's hole) encloses
+    // nothing: its triangles repeat the old ones reversed and are dropped again.
+    let _ = drop_duplicates(&mut m);
     let mut flipped = orient(&mut m);
     flipped.flipped_triangles += agreed;
     let notes = [duplicates.note(), flipped.note(), holes.note()]
