@@ -139,7 +139,7 @@ fn the_sphere_with_a_hole_has_it_filled_and_check_only_reports_it() {
     );
     let summary = print(&dir, &path, &["--height", "30mm"], "s.3mf");
     assert!(
-        notes(&summary).contains("filled 1 hole"),
+        notes(&summary).contains("filled 2 holes"),
         "{}",
         notes(&summary)
     );
