@@ -109,6 +109,14 @@ struct LocalField {
     time: f32,
 }
 
+/// Whether a sample is inside the surface, as the first line through it that could tell says.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Side {
+    Unknown,
+    Inside,
+    Outside,
+}
+
 /// Where a grid line meets the surface: its coordinate along the line and the triangle.
 #[derive(Clone, Copy)]
 struct Crossing {
@@ -142,15 +150,17 @@ impl LocalField {
         let mut local = LocalField {
             offset,
             dims,
-            values: vec![band; n],
+            values: vec![f64::INFINITY; n],
             parts: vec![0; n],
             time: surface.time,
         };
         let origin = Point3::from(
             grid.origin.coords + nalgebra::Vector3::from(offset.map(|o| o as f64)) * spacing,
         );
-        // z first: it decides inside and outside; x and y only shorten distances.
-        let mut inside = vec![false; n];
+        // z first: it decides inside and outside (x and y where a z line was skipped); x and
+        // y then shorten distances. Distances stay unclamped while the passes compare them,
+        // so that deep samples still take the label of their nearest triangle.
+        let mut inside = vec![Side::Unknown; n];
         for axis in [2, 0, 1] {
             let crossings = crossings(surface, &origin, spacing, dims, axis);
             local.apply(
@@ -165,11 +175,13 @@ impl LocalField {
         }
         for (k, value) in local.values.iter_mut().enumerate() {
             let part = local.parts[k] as usize;
-            if inside[k] && !kept.get(part).copied().unwrap_or(true) {
+            *value = match inside[k] {
                 // Inside, nearest to a part left out: just outside, so the kept parts end
                 // half a voxel into the others.
-                *value = 0.5 * spacing;
-            }
+                Side::Inside if !kept.get(part).copied().unwrap_or(true) => 0.5 * spacing,
+                Side::Inside => -value.min(band + spacing),
+                Side::Outside | Side::Unknown => value.min(band),
+            };
         }
         Some(local)
     }
@@ -184,7 +196,7 @@ impl LocalField {
         origin: &Point3<f64>,
         spacing: f64,
         band: f64,
-        inside: &mut [bool],
+        inside: &mut [Side],
     ) {
         let (u, v) = other_axes(axis);
         let [d0, d1, _] = self.dims;
@@ -228,19 +240,14 @@ impl LocalField {
                 };
                 let distance = (at - nearest.at).abs();
                 let k = base + s * strides[axis];
-                if axis == 2 {
-                    inside[k] = within;
-                } else if within != inside[k] {
-                    continue; // a grazing line of this axis disagrees with z: trust z
+                let side = if within { Side::Inside } else { Side::Outside };
+                if inside[k] == Side::Unknown {
+                    inside[k] = side;
+                } else if inside[k] != side {
+                    continue; // a line that disagrees with an earlier pass: trust the earlier
                 }
-                let signed = if within {
-                    -distance.min(band + spacing)
-                } else {
-                    distance.min(band)
-                };
-                // The z pass meets each sample once and sets it; the others only shorten.
-                if axis == 2 || signed.abs() < self.values[k].abs() {
-                    self.values[k] = signed;
+                if distance < self.values[k] {
+                    self.values[k] = distance;
                     self.parts[k] = surface.triangle_parts[nearest.triangle as usize];
                 }
             }
@@ -355,8 +362,12 @@ fn crossings(
 }
 
 /// Twice the signed area of the triangle `(a, b, s)`: positive when `s` is left of `a -> b`.
+/// Its sign is exact (Shewchuk's adaptive predicate, the `robust` crate): two triangles that
+/// share an edge then always agree on which side of it a grid point lies, so a line through
+/// a shared edge or vertex is counted once, never twice or not at all.
 fn cross(a: [f64; 2], b: [f64; 2], s: [f64; 2]) -> f64 {
-    (b[0] - a[0]) * (s[1] - a[1]) - (b[1] - a[1]) * (s[0] - a[0])
+    let c = |p: [f64; 2]| robust::Coord { x: p[0], y: p[1] };
+    robust::orient2d(c(a), c(b), c(s))
 }
 
 /// Whether the edge `a -> b` of a counter-clockwise triangle owns a point with edge
