@@ -185,12 +185,11 @@ fn a_manifest_sets_command_options_and_outputs_per_job() {
         &manifest,
         r#"
 command = "sculpt"
-args = ["--no-preview", "--voxel", "40"]
 out_dir = "out"
 
 [[job]]
 input = "takes/jump_0.bvh"
-args = ["--parts", "arms"]
+args = ["--no-preview", "--voxel", "40", "--parts", "arms"]
 output = "out/arms_of_jump_0.glb"
 
 [[job]]
