@@ -411,14 +411,32 @@ fn a_self_intersecting_part_is_repaired() {
 }
 
 #[test]
-fn an_open_part_is_rejected_with_the_reason() {
+fn an_open_part_is_repaired_and_one_with_no_inside_is_rejected() {
+    // A box with one face (two triangles) missing: its hole is filled, the report says so,
+    // and the print is the whole box.
     let mut m = box_mesh([0.0; 3], [0.02; 3]);
     m.triangles.truncate(10);
     let j750 = Profile::load("j750").unwrap();
-    match prepare_with(&scene(vec![m]), &j750, &life_size()) {
+    let job = prepare_with(&scene(vec![m]), &j750, &life_size()).unwrap();
+    assert_volume(job.solid_mm.mesh(), 8000.0, 1e-6);
+    assert!(
+        job.report
+            .notes
+            .iter()
+            .any(|n| n.contains("part 0") && n.contains("filled 1 hole")),
+        "{:?}",
+        job.report.notes
+    );
+    // A lone triangle encloses nothing however it is repaired: refused, naming the part.
+    let mut lone = box_mesh([0.0; 3], [0.02; 3]);
+    lone.triangles.truncate(1);
+    match prepare_with(&scene(vec![lone]), &j750, &life_size()) {
         Err(PrepareError::BadPart { part, reason }) => {
             assert_eq!(part, "part 0");
-            assert!(reason.contains("closed"), "{reason}");
+            assert!(
+                reason.contains("manifold") || reason.contains("closed"),
+                "{reason}"
+            );
         }
         other => panic!("expected BadPart, got {other:?}"),
     }

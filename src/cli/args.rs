@@ -757,9 +757,10 @@ pub struct SculptureArgs {
     /// Sculpture style.
     #[arg(long, value_enum, default_value = "swept")]
     pub style: StyleArg,
-    /// The body swept: a human body (shaped to the take's bone lengths), or the mannequin.
-    /// A skeleton that is not a human one always sweeps one capsule per bone.
-    #[arg(long, value_enum, default_value = "human")]
+    /// The body swept: the mannequin (round cones), or a human body (the CC0 MakeHuman body
+    /// shaped to the take's limb lengths and driven by it). A skeleton that is not a human one
+    /// always sweeps one capsule per bone.
+    #[arg(long, value_enum, default_value = "mannequin")]
     pub body: BodyArg,
     /// Number of keyframe figures (the body at evenly spaced frames) added to the scene.
     #[arg(long, default_value_t = 0, value_name = "N")]

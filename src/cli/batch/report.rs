@@ -35,8 +35,6 @@ pub struct Summary {
 /// One job in the summary.
 #[derive(Debug, Serialize)]
 pub struct Row {
-    /// Position in the whole batch (0-based).
-    pub index: usize,
     /// The job's name.
     pub name: String,
     /// The command run.
@@ -71,7 +69,6 @@ impl Summary {
             .iter()
             .zip(results)
             .map(|(job, result)| Row {
-                index: job.index,
                 name: job.spec.name.clone(),
                 command: job.spec.command.name(),
                 input: job.spec.input.clone(),
@@ -163,7 +160,7 @@ pub fn write_csv(summary: &Summary, path: &Path) -> Result<()> {
     for row in &summary.rows {
         let status = serde_json::to_value(row.result.status)?;
         writer.write_record([
-            row.index.to_string(),
+            row.result.index.to_string(),
             row.name.clone(),
             row.command.to_owned(),
             row.input.display().to_string(),
