@@ -4,6 +4,7 @@
 
 mod args;
 mod batch;
+mod batch_args;
 mod cues_cmd;
 mod inspect_cmd;
 mod motion_input;
