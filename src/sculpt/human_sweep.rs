@@ -12,7 +12,8 @@ use super::closed_surface_field::ClosedSurface;
 use super::colours::{part_colour, time_colour, NEUTRAL};
 use super::options::{ColourMode, SculptOptions, Surface, DEFAULT_VOXELS_ALONG_LONGEST_SIDE};
 use super::sculpture::{
-    close, figure_frames, joint_bounds, labelled_mesh, new_field, parts_label, validate, Sculpture,
+    close, figure_frames, figure_part, joint_bounds, labelled_mesh, new_field, parts_label,
+    validate, Sculpture,
 };
 use super::time_samples::sample_poses;
 use super::SculptError;
@@ -96,16 +97,14 @@ pub(super) fn sculpt_human(
         figure_field
             .add_closed_surfaces(&[prepared.surface(&vertices, time as f32)], &prepared.kept);
         close(&mut figure_field, options.closing_radius);
-        scene.parts.push(Part {
-            name: format!("figure {} (frame {frame}, {time:.2} s)", k + 1),
-            mesh: labelled_mesh(&figure_field, &colour_of, &options.smoothing),
-            colour: time_colour(relative(time)),
-            role: PartRole::new(PartKind::Figure {
-                index: k,
-                frame,
-                time_s: time,
-            }),
-        });
+        let mesh = labelled_mesh(&figure_field, &colour_of, &options.smoothing);
+        scene.parts.push(figure_part(
+            k,
+            frame,
+            time,
+            mesh,
+            time_colour(relative(time)),
+        ));
     }
     Ok(Sculpture {
         scene,

@@ -140,16 +140,7 @@ pub fn sculpt_with(motion: &Motion, options: &SculptOptions) -> Result<Sculpture
         close(&mut figure_field, options.closing_radius);
         let mesh = labelled_mesh(&figure_field, &colour_of, &options.smoothing);
         let colour = time_colour(relative(time));
-        scene.parts.push(Part {
-            name: format!("figure {} (frame {frame}, {time:.2} s)", k + 1),
-            mesh,
-            colour,
-            role: PartRole::new(PartKind::Figure {
-                index: k,
-                frame,
-                time_s: time,
-            }),
-        });
+        scene.parts.push(figure_part(k, frame, time, mesh, colour));
     }
     Ok(Sculpture {
         scene,
@@ -392,6 +383,26 @@ fn facing(motion: &Motion, joints: &[Point3<f64>]) -> Option<Vector3<f64>> {
     let pelvis = motion.skeleton().bone(BodyPart::Pelvis).ok()?;
     let right = joints[pelvis.end] - joints[pelvis.start];
     Vector3::z().cross(&right).try_normalize(1e-9)
+}
+
+/// The scene part of keyframe figure `k` (from 0): the body at `frame`, `time` seconds in.
+pub(super) fn figure_part(
+    k: usize,
+    frame: usize,
+    time: f64,
+    mesh: Mesh,
+    colour: crate::mesh::Rgba,
+) -> Part {
+    Part {
+        name: format!("figure {} (frame {frame}, {time:.2} s)", k + 1),
+        mesh,
+        colour,
+        role: PartRole::new(PartKind::Figure {
+            index: k,
+            frame,
+            time_s: time,
+        }),
+    }
 }
 
 /// `count` frames evenly spaced over `frame_count`, first and last included.
